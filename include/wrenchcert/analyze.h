@@ -1,0 +1,32 @@
+// One call from a validated model to all computed data (Pinocchio style:
+// the model is never modified; everything computed lives in Analysis).
+#pragma once
+
+#include "wrenchcert/internal_force.h"
+#include "wrenchcert/polyhedron.h"
+#include "wrenchcert/stability.h"
+
+#include <optional>
+
+namespace wrenchcert {
+
+struct AnalyzeOptions {
+  HullOptions hull;
+  StabilityOptions stability;
+};
+
+struct Analysis {
+  WrenchData data;
+  std::optional<Polyhedron> polyhedron;      ///< absent in matrix mode without W
+  std::optional<StabilityResult> stability;  ///< absent in matrix mode without W
+  InternalForceResult internal_force;
+};
+
+/// Build P, decide stability and internal force, exactly.
+/// Throws std::logic_error only on an internal invariant failure.
+Analysis analyze(const Model& model, const AnalyzeOptions& options = {});
+
+/// The tool's version string.
+const char* version();
+
+}  // namespace wrenchcert

@@ -1,0 +1,38 @@
+// The excessive-internal-force judgement (spec §3), decided by two
+// independent exact methods that must agree.
+#pragma once
+
+#include "wrenchcert/model.h"
+
+#include <vector>
+
+namespace wrenchcert {
+
+enum class InternalForceVerdict { never, may };
+const char* to_string(InternalForceVerdict v);
+
+/// Self-equilibrating force of one contact in the internal-force mode.
+struct ContactForce {
+  int contact = -1;   ///< index into Model::contacts (-1 in matrix mode)
+  RVec k;             ///< the contact's share of the certificate k
+  RVec force;         ///< f = C k (geometry mode)
+};
+
+struct InternalForceResult {
+  InternalForceVerdict verdict = InternalForceVerdict::never;
+  std::vector<WrenchColumn> columns;  ///< W0
+  /// may: k >= 0, sum k = 1, W0 k = 0.  never: empty.
+  RVec k;
+  /// never: y with y . w > 0 for every column w (Gordan).  may: empty.
+  RVec y;
+  std::vector<ContactForce> forces;   ///< may: per contact, contacts with nonzero share
+  bool lp_may = false;                ///< method 1: exact LP feasibility
+  bool hull_may = false;              ///< method 2: origin in conv(W0 columns), CGAL
+  std::vector<int> zero_columns;      ///< columns of W0 that are zero (degenerate input)
+};
+
+/// Decide and certify.  Throws std::logic_error if the two methods disagree
+/// (an internal error: never hidden).
+InternalForceResult judge_internal_force(const Model& model, const WrenchData& data);
+
+}  // namespace wrenchcert

@@ -1,0 +1,63 @@
+// Small exact linear algebra over the rationals (row-major dense matrices).
+//
+// Sizes here are tiny (at most a few hundred entries), so plain fraction
+// arithmetic with full pivot search for a nonzero is enough; no pivot choice
+// depends on magnitudes, so every result is exact and deterministic.
+#pragma once
+
+#include "wrenchcert/rational.h"
+
+#include <cstddef>
+#include <vector>
+
+namespace wrenchcert {
+
+/// Dense rows x cols rational matrix, row-major.
+struct RMat {
+  std::size_t rows = 0, cols = 0;
+  std::vector<Rational> data;
+
+  RMat() = default;
+  RMat(std::size_t r, std::size_t c) : rows(r), cols(c), data(r * c) {}
+  Rational& operator()(std::size_t r, std::size_t c) { return data[r * cols + c]; }
+  const Rational& operator()(std::size_t r, std::size_t c) const { return data[r * cols + c]; }
+
+  static RMat identity(std::size_t n);
+  /// Matrix whose columns are the given vectors (all of length `rows`).
+  static RMat from_columns(const std::vector<RVec>& columns, std::size_t rows);
+  RVec column(std::size_t c) const;
+  RVec row(std::size_t r) const;
+  RMat transposed() const;
+  bool operator==(const RMat& o) const { return rows == o.rows && cols == o.cols && data == o.data; }
+};
+
+RMat operator*(const RMat& a, const RMat& b);
+RVec operator*(const RMat& a, const RVec& x);
+RVec operator+(const RVec& a, const RVec& b);
+RVec operator-(const RVec& a, const RVec& b);
+RVec operator*(const Rational& s, const RVec& a);
+Rational dot(const RVec& a, const RVec& b);
+bool is_zero(const RVec& a);
+
+/// Reduced row echelon form in place; returns the pivot column of each
+/// nonzero row (so its size is the rank).
+std::vector<std::size_t> rref(RMat& a);
+std::size_t rank(RMat a);
+/// Basis of the null space {x : a x = 0} (one vector per free column).
+std::vector<RVec> null_space(RMat a);
+/// A solution of a x = b, or empty optional if the system is inconsistent.
+std::optional<RVec> solve(const RMat& a, const RVec& b);
+/// Inverse of a square nonsingular matrix; throws std::domain_error if singular.
+RMat inverse(const RMat& a);
+/// Exact determinant (fraction-free elimination would be faster; sizes are tiny).
+Rational determinant(RMat a);
+
+/// Leading principal minors all > 0 (Sylvester), for symmetric a.
+bool is_positive_definite(const RMat& a);
+bool is_symmetric(const RMat& a);
+
+/// Scale v by a positive rational so that its entries are coprime integers
+/// (the canonical representative of the ray through v).  v = 0 stays 0.
+RVec primitive_integer(const RVec& v);
+
+}  // namespace wrenchcert

@@ -1,0 +1,82 @@
+// The exact polyhedron P of possible total wrenches (spec §1):
+//   P = q_known + cone(free columns) + sum_j { GC_j k : A_j k = tau_j, k >= 0 }.
+//
+// build_polyhedron computes both representations exactly:
+//  * V: generators (points and rays), the Minkowski sum of the
+//    force-controlled parts' vertex images and the free columns;
+//  * H: facets a.w <= b (a primitive integer vector, outward), the equations
+//    of the affine hull, and the lineality space.
+// The H-representation comes from an exact CGAL triangulation
+// (Epeck_d, dynamic dimension) of the homogenised cone, quotiented by its
+// lineality space and sliced by a hyperplane c.x = 1 (docs/theory.md#hull).
+#pragma once
+
+#include "wrenchcert/model.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace wrenchcert {
+
+/// A V-representation element of P.
+struct Generator {
+  bool is_point = false;   ///< a point of P (otherwise a ray of its recession cone)
+  RVec w;                  ///< length n
+  /// Which contact edges contribute: for rays, the single (contact, edge);
+  /// for points, the force-controlled contacts' vertex choice (contact, vertex).
+  std::vector<std::pair<int, int>> sources;
+};
+
+/// Facet a.w <= b of P.  a is a primitive integer vector; for a
+/// lower-dimensional P, a lies in the direction space of aff(P).
+struct Facet {
+  RVec a;
+  Rational b;
+  std::vector<int> tight;  ///< indices of generators with a.g = b (points) / a.g = 0 (rays)
+};
+
+/// Equation a.w = b of the affine hull of P (a primitive integer).
+struct Equation {
+  RVec a;
+  Rational b;
+};
+
+struct HullOptions {
+  /// Check every facet against every generator exactly (an invariant; cheap).
+  bool verify_facets = true;
+};
+
+struct Polyhedron {
+  int n = 0;                                ///< wrench-space dimension
+  bool empty = false;                       ///< a force-controlled contact cannot realise its torque
+  int empty_contact = -1;                   ///< which one (index into Model::contacts)
+  std::vector<Generator> generators;
+  std::vector<Facet> facets;                ///< sorted canonically
+  std::vector<Equation> equations;          ///< empty iff P is full-dimensional
+  std::vector<RVec> lineality;              ///< basis of the lineality space (primitive integer)
+  int dimension = 0;                        ///< affine dimension of P (-1 if empty)
+  bool bounded = true;
+  bool whole_space() const { return !empty && facets.empty() && equations.empty(); }
+  /// Vertices of P (points that are extreme), when P is pointed.
+  std::vector<int> vertices;
+  std::string construction;                 ///< how the hull was computed, for the report
+};
+
+/// Vertices and extreme rays of { k in R^s : A k = tau, k >= 0 } (exact,
+/// by basis enumeration; s is a pyramid's edge count, so this is small).
+/// Returns nullopt if the set is empty.
+struct KPolyhedron {
+  std::vector<RVec> vertices, rays;
+};
+std::optional<KPolyhedron> nonnegative_solutions(const RMat& A, const RVec& tau);
+
+/// Build P from the model's wrench data.
+Polyhedron build_polyhedron(const WrenchData& data, const HullOptions& options = {});
+
+/// Exact sign-only predicate: is the origin in the convex hull of `points`
+/// (each of length n)?  CGAL triangulation of the points in their affine hull
+/// and an exact point location (the internal-force hull method).
+bool origin_in_convex_hull(const std::vector<RVec>& points, int n);
+
+}  // namespace wrenchcert

@@ -1,0 +1,104 @@
+#include "wrenchcert/internal_force.h"
+
+#include "wrenchcert/exact_lp.h"
+#include "wrenchcert/polyhedron.h"
+
+#include <stdexcept>
+
+namespace wrenchcert {
+
+const char* to_string(InternalForceVerdict v) { return v == InternalForceVerdict::may ? "may" : "never"; }
+
+InternalForceResult judge_internal_force(const Model& model, const WrenchData& data) {
+  InternalForceResult r;
+  r.columns = data.w0;
+  const std::size_t n = static_cast<std::size_t>(data.n), m = r.columns.size();
+  for (std::size_t j = 0; j < m; ++j)
+    if (is_zero(r.columns[j].wrench)) r.zero_columns.push_back(static_cast<int>(j));
+
+  // Method 1, exact LPs.  Gordan's alternative: exactly one of
+  //   (a) W0 k = 0, 1^T k = 1, k >= 0      (internal force may be generated)
+  //   (b) W0^T y >= 1, y free              (never)
+  // is feasible; solving both is itself a check.
+  RVec k;
+  bool a_feasible = false;
+  if (m > 0) {
+    Program pa;
+    pa.variables = m;
+    for (std::size_t i = 0; i < n; ++i) {
+      RVec row(m);
+      for (std::size_t j = 0; j < m; ++j) row[j] = r.columns[j].wrench[i];
+      pa.add_row(std::move(row), Relation::equal, 0);
+    }
+    pa.add_row(RVec(m, Rational(1)), Relation::equal, 1);
+    ProgramSolution sa = solve_program(pa);
+    a_feasible = sa.status == ProgramStatus::optimal;
+    if (a_feasible) k = sa.x;
+  }
+  RVec y;
+  bool b_feasible = false;
+  {
+    Program pb;
+    pb.variables = n;
+    pb.lower.assign(n, std::nullopt);
+    pb.upper.assign(n, std::nullopt);
+    for (const auto& c : r.columns) pb.add_row(c.wrench, Relation::greater_equal, 1);
+    if (m == 0) {
+      b_feasible = true;  // vacuous: no column to separate
+      y = RVec(n);
+    } else {
+      ProgramSolution sb = solve_program(pb);
+      b_feasible = sb.status == ProgramStatus::optimal;
+      if (b_feasible) y = sb.x;
+    }
+  }
+  if (a_feasible == b_feasible)
+    throw std::logic_error("wrenchcert internal error: Gordan alternative violated (both or neither LP feasible)");
+  r.lp_may = a_feasible;
+
+  // Method 2, CGAL: is the origin in the convex hull of the columns?
+  std::vector<RVec> pts;
+  for (const auto& c : r.columns) pts.push_back(c.wrench);
+  r.hull_may = origin_in_convex_hull(pts, data.n);
+  if (r.hull_may != r.lp_may)
+    throw std::logic_error(std::string("wrenchcert internal error: internal-force methods disagree (LP: ") +
+                           (r.lp_may ? "may" : "never") + ", hull: " + (r.hull_may ? "may" : "never") + ")");
+
+  // Re-check the certificate with plain arithmetic before reporting it.
+  if (r.lp_may) {
+    r.verdict = InternalForceVerdict::may;
+    r.k = k;
+    RVec sum(n);
+    Rational total = 0;
+    for (std::size_t j = 0; j < m; ++j) {
+      if (k[j] < 0) throw std::logic_error("wrenchcert internal error: negative internal-force multiplier");
+      sum = sum + k[j] * r.columns[j].wrench;
+      total += k[j];
+    }
+    if (!is_zero(sum) || total != 1) throw std::logic_error("wrenchcert internal error: internal-force certificate fails");
+    if (!model.matrix_mode) {
+      for (std::size_t c = 0; c < model.contacts.size(); ++c) {
+        const Contact& ct = model.contacts[c];
+        ContactForce cf;
+        cf.contact = static_cast<int>(c);
+        cf.force = RVec(static_cast<std::size_t>(model.dimension));
+        bool any = false;
+        for (std::size_t j = 0; j < m; ++j)
+          if (r.columns[j].contact == static_cast<int>(c)) {
+            cf.k.push_back(k[j]);
+            cf.force = cf.force + k[j] * ct.edge_vectors[static_cast<std::size_t>(r.columns[j].edge)];
+            any = any || k[j] != 0;
+          }
+        if (any) r.forces.push_back(std::move(cf));
+      }
+    }
+  } else {
+    r.verdict = InternalForceVerdict::never;
+    r.y = y;
+    for (const auto& c : r.columns)
+      if (dot(y, c.wrench) <= 0) throw std::logic_error("wrenchcert internal error: Gordan certificate fails");
+  }
+  return r;
+}
+
+}  // namespace wrenchcert

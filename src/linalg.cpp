@@ -1,0 +1,215 @@
+#include "wrenchcert/linalg.h"
+
+#include <numeric>
+#include <stdexcept>
+
+namespace wrenchcert {
+
+RMat RMat::identity(std::size_t n) {
+  RMat m(n, n);
+  for (std::size_t i = 0; i < n; ++i) m(i, i) = 1;
+  return m;
+}
+
+RMat RMat::from_columns(const std::vector<RVec>& columns, std::size_t rows) {
+  RMat m(rows, columns.size());
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    if (columns[c].size() != rows) throw std::invalid_argument("RMat::from_columns: column length mismatch");
+    for (std::size_t r = 0; r < rows; ++r) m(r, c) = columns[c][r];
+  }
+  return m;
+}
+
+RVec RMat::column(std::size_t c) const {
+  RVec v(rows);
+  for (std::size_t r = 0; r < rows; ++r) v[r] = (*this)(r, c);
+  return v;
+}
+
+RVec RMat::row(std::size_t r) const {
+  return RVec(data.begin() + static_cast<long>(r * cols), data.begin() + static_cast<long>((r + 1) * cols));
+}
+
+RMat RMat::transposed() const {
+  RMat t(cols, rows);
+  for (std::size_t r = 0; r < rows; ++r)
+    for (std::size_t c = 0; c < cols; ++c) t(c, r) = (*this)(r, c);
+  return t;
+}
+
+RMat operator*(const RMat& a, const RMat& b) {
+  if (a.cols != b.rows) throw std::invalid_argument("matrix product: shape mismatch");
+  RMat p(a.rows, b.cols);
+  for (std::size_t i = 0; i < a.rows; ++i)
+    for (std::size_t k = 0; k < a.cols; ++k) {
+      if (a(i, k) == 0) continue;
+      for (std::size_t j = 0; j < b.cols; ++j) p(i, j) += a(i, k) * b(k, j);
+    }
+  return p;
+}
+
+RVec operator*(const RMat& a, const RVec& x) {
+  if (a.cols != x.size()) throw std::invalid_argument("matrix-vector product: shape mismatch");
+  RVec y(a.rows);
+  for (std::size_t i = 0; i < a.rows; ++i)
+    for (std::size_t k = 0; k < a.cols; ++k) y[i] += a(i, k) * x[k];
+  return y;
+}
+
+RVec operator+(const RVec& a, const RVec& b) {
+  if (a.size() != b.size()) throw std::invalid_argument("vector sum: length mismatch");
+  RVec s(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) s[i] = a[i] + b[i];
+  return s;
+}
+
+RVec operator-(const RVec& a, const RVec& b) {
+  if (a.size() != b.size()) throw std::invalid_argument("vector difference: length mismatch");
+  RVec s(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) s[i] = a[i] - b[i];
+  return s;
+}
+
+RVec operator*(const Rational& s, const RVec& a) {
+  RVec r(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) r[i] = s * a[i];
+  return r;
+}
+
+Rational dot(const RVec& a, const RVec& b) {
+  if (a.size() != b.size()) throw std::invalid_argument("dot: length mismatch");
+  Rational s = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
+  return s;
+}
+
+bool is_zero(const RVec& a) {
+  for (const auto& x : a)
+    if (x != 0) return false;
+  return true;
+}
+
+std::vector<std::size_t> rref(RMat& a) {
+  std::vector<std::size_t> pivots;
+  std::size_t r = 0;
+  for (std::size_t c = 0; c < a.cols && r < a.rows; ++c) {
+    std::size_t p = r;
+    while (p < a.rows && a(p, c) == 0) ++p;
+    if (p == a.rows) continue;
+    if (p != r)
+      for (std::size_t j = 0; j < a.cols; ++j) std::swap(a(p, j), a(r, j));
+    Rational inv = 1 / a(r, c);
+    for (std::size_t j = c; j < a.cols; ++j) a(r, j) *= inv;
+    for (std::size_t i = 0; i < a.rows; ++i) {
+      if (i == r || a(i, c) == 0) continue;
+      Rational f = a(i, c);
+      for (std::size_t j = c; j < a.cols; ++j) a(i, j) -= f * a(r, j);
+    }
+    pivots.push_back(c);
+    ++r;
+  }
+  return pivots;
+}
+
+std::size_t rank(RMat a) { return rref(a).size(); }
+
+std::vector<RVec> null_space(RMat a) {
+  auto pivots = rref(a);
+  std::vector<bool> is_pivot(a.cols, false);
+  for (auto p : pivots) is_pivot[p] = true;
+  std::vector<RVec> basis;
+  for (std::size_t f = 0; f < a.cols; ++f) {
+    if (is_pivot[f]) continue;
+    RVec v(a.cols);
+    v[f] = 1;
+    for (std::size_t i = 0; i < pivots.size(); ++i) v[pivots[i]] = -a(i, f);
+    basis.push_back(std::move(v));
+  }
+  return basis;
+}
+
+std::optional<RVec> solve(const RMat& a, const RVec& b) {
+  if (b.size() != a.rows) throw std::invalid_argument("solve: shape mismatch");
+  RMat aug(a.rows, a.cols + 1);
+  for (std::size_t i = 0; i < a.rows; ++i) {
+    for (std::size_t j = 0; j < a.cols; ++j) aug(i, j) = a(i, j);
+    aug(i, a.cols) = b[i];
+  }
+  auto pivots = rref(aug);
+  if (!pivots.empty() && pivots.back() == a.cols) return std::nullopt;
+  RVec x(a.cols);
+  for (std::size_t i = 0; i < pivots.size(); ++i) x[pivots[i]] = aug(i, a.cols);
+  return x;
+}
+
+RMat inverse(const RMat& a) {
+  if (a.rows != a.cols) throw std::domain_error("inverse of a non-square matrix");
+  std::size_t n = a.rows;
+  RMat aug(n, 2 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < n; ++j) aug(i, j) = a(i, j);
+    aug(i, n + i) = 1;
+  }
+  auto pivots = rref(aug);
+  if (pivots.size() < n || pivots[n - 1] != n - 1) throw std::domain_error("inverse of a singular matrix");
+  RMat inv(n, n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j) inv(i, j) = aug(i, n + j);
+  return inv;
+}
+
+Rational determinant(RMat a) {
+  if (a.rows != a.cols) throw std::domain_error("determinant of a non-square matrix");
+  Rational det = 1;
+  std::size_t n = a.rows;
+  for (std::size_t c = 0; c < n; ++c) {
+    std::size_t p = c;
+    while (p < n && a(p, c) == 0) ++p;
+    if (p == n) return 0;
+    if (p != c) {
+      for (std::size_t j = 0; j < n; ++j) std::swap(a(p, j), a(c, j));
+      det = -det;
+    }
+    det *= a(c, c);
+    for (std::size_t i = c + 1; i < n; ++i) {
+      if (a(i, c) == 0) continue;
+      Rational f = a(i, c) / a(c, c);
+      for (std::size_t j = c; j < n; ++j) a(i, j) -= f * a(c, j);
+    }
+  }
+  return det;
+}
+
+bool is_symmetric(const RMat& a) {
+  if (a.rows != a.cols) return false;
+  for (std::size_t i = 0; i < a.rows; ++i)
+    for (std::size_t j = i + 1; j < a.cols; ++j)
+      if (a(i, j) != a(j, i)) return false;
+  return true;
+}
+
+bool is_positive_definite(const RMat& a) {
+  if (!is_symmetric(a)) return false;
+  for (std::size_t k = 1; k <= a.rows; ++k) {
+    RMat minor(k, k);
+    for (std::size_t i = 0; i < k; ++i)
+      for (std::size_t j = 0; j < k; ++j) minor(i, j) = a(i, j);
+    if (determinant(minor) <= 0) return false;
+  }
+  return true;
+}
+
+RVec primitive_integer(const RVec& v) {
+  if (is_zero(v)) return v;
+  Integer l = 1, g = 0;
+  for (const auto& x : v) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), x.get_den().get_mpz_t());
+  RVec r(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    r[i] = v[i] * l;
+    mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), r[i].get_num().get_mpz_t());
+  }
+  for (auto& x : r) x /= g;
+  return r;
+}
+
+}  // namespace wrenchcert

@@ -1,0 +1,70 @@
+#include "wrenchcert/model.h"
+
+#include <stdexcept>
+
+namespace wrenchcert {
+
+const char* to_string(ContactKind k) {
+  switch (k) {
+    case ContactKind::environment: return "environment";
+    case ContactKind::position_controlled: return "position_controlled";
+    case ContactKind::force_controlled: return "force_controlled";
+  }
+  return "?";
+}
+
+const char* to_string(PyramidFit f) { return f == PyramidFit::inscribed ? "inscribed" : "circumscribed"; }
+
+RVec contact_wrench(const Model& m, const RVec& position, const RVec& force) {
+  const RVec& o = m.reference_point;
+  if (m.dimension == 2) {
+    Rational rx = position[0] - o[0], ry = position[1] - o[1];
+    return {force[0], force[1], rx * force[1] - ry * force[0]};
+  }
+  if (m.dimension == 3) {
+    RVec r = position - o;
+    return {force[0], force[1], force[2],
+            r[1] * force[2] - r[2] * force[1], r[2] * force[0] - r[0] * force[2], r[0] * force[1] - r[1] * force[0]};
+  }
+  throw std::logic_error("contact_wrench: model has no geometry (matrix mode)");
+}
+
+WrenchData wrench_data(const Model& m) {
+  WrenchData d;
+  d.n = m.wrench_dim;
+  d.q_known = RVec(static_cast<std::size_t>(d.n));
+  for (const auto& kw : m.known_wrenches) d.q_known = d.q_known + kw.wrench;
+  if (m.matrix_mode) {
+    for (std::size_t j = 0; j < m.matrix_W0.cols; ++j) d.w0.push_back({-1, static_cast<int>(j), m.matrix_W0.column(j)});
+    d.has_stability = m.matrix_W.has_value();
+    if (m.matrix_W)
+      for (std::size_t j = 0; j < m.matrix_W->cols; ++j) d.free.push_back({-1, static_cast<int>(j), m.matrix_W->column(j)});
+    return d;
+  }
+  for (std::size_t i = 0; i < m.contacts.size(); ++i) {
+    const Contact& c = m.contacts[i];
+    if (c.kind != ContactKind::force_controlled) {
+      for (std::size_t e = 0; e < c.edge_vectors.size(); ++e) {
+        WrenchColumn col{static_cast<int>(i), static_cast<int>(e), contact_wrench(m, c.position, c.edge_vectors[e])};
+        d.free.push_back(col);
+        d.w0.push_back(std::move(col));
+      }
+      continue;
+    }
+    ForceControlledPart part;
+    part.contact = static_cast<int>(i);
+    std::size_t s = c.edge_vectors.size();
+    RMat C = RMat::from_columns(c.edge_vectors, static_cast<std::size_t>(m.dimension));
+    part.A = c.jacobian.transposed() * C;
+    part.tau = c.torque;
+    part.GC = RMat(static_cast<std::size_t>(d.n), s);
+    for (std::size_t e = 0; e < s; ++e) {
+      RVec w = contact_wrench(m, c.position, c.edge_vectors[e]);
+      for (std::size_t r = 0; r < w.size(); ++r) part.GC(r, e) = w[r];
+    }
+    d.force_controlled.push_back(std::move(part));
+  }
+  return d;
+}
+
+}  // namespace wrenchcert

@@ -1,0 +1,469 @@
+// CGAL translation unit: the dD triangulation templates live here only.
+#define CGAL_USE_GMPXX 1
+#include "wrenchcert/polyhedron.h"
+
+#include "wrenchcert/exact_lp.h"
+
+#include <CGAL/gmpxx.h>
+#include <CGAL/Epeck_d.h>
+#include <CGAL/Triangulation.h>
+
+#include <algorithm>
+#include <functional>
+#include <unordered_map>
+#include <map>
+#include <numeric>
+#include <stdexcept>
+
+namespace wrenchcert {
+namespace {
+
+// Exact predicates (interval filter first) and exact constructions, any dimension.
+using Kernel = CGAL::Epeck_d<CGAL::Dynamic_dimension_tag>;
+using TVertex = CGAL::Triangulation_vertex<Kernel>;
+using TCell = CGAL::Triangulation_full_cell<Kernel>;
+using TDS = CGAL::Triangulation_data_structure<CGAL::Dynamic_dimension_tag, TVertex, TCell>;
+using Triangulation = CGAL::Triangulation<Kernel, TDS>;
+using KPoint = Kernel::Point_d;
+
+KPoint to_point(const RVec& x) {
+  std::vector<Kernel::FT> c;
+  c.reserve(x.size());
+  for (const auto& v : x) c.emplace_back(v);
+  return KPoint(static_cast<int>(x.size()), c.begin(), c.end());
+}
+
+[[noreturn]] void invariant_failed(const std::string& what) {
+  throw std::logic_error("wrenchcert internal invariant violated in build_polyhedron: " + what);
+}
+
+// All k-subsets of {0..s-1}, lexicographic, visited by f(subset).
+template <class F>
+void for_each_subset(std::size_t s, std::size_t k, F&& f) {
+  if (k > s) return;
+  std::vector<std::size_t> idx(k);
+  std::iota(idx.begin(), idx.end(), 0);
+  while (true) {
+    f(idx);
+    std::size_t i = k;
+    while (i > 0 && idx[i - 1] == s - k + i - 1) --i;
+    if (i == 0) return;
+    ++idx[i - 1];
+    for (std::size_t j = i; j < k; ++j) idx[j] = idx[j - 1] + 1;
+  }
+}
+
+RMat select_columns(const RMat& a, const std::vector<std::size_t>& cols) {
+  RMat r(a.rows, cols.size());
+  for (std::size_t i = 0; i < a.rows; ++i)
+    for (std::size_t j = 0; j < cols.size(); ++j) r(i, j) = a(i, cols[j]);
+  return r;
+}
+
+void push_unique(std::vector<RVec>& list, RVec v) {
+  if (std::find(list.begin(), list.end(), v) == list.end()) list.push_back(std::move(v));
+}
+
+// Lexicographic order on rational vectors, for canonical output.
+bool lex_less(const RVec& a, const RVec& b) {
+  return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end());
+}
+
+// Orthogonal projection of v onto the orthogonal complement of span(rows of B), B with independent rows.
+struct ComplementProjector {
+  RMat b;      // k x N
+  RMat gram_inv;  // (B B^T)^-1
+  explicit ComplementProjector(const std::vector<RVec>& basis, std::size_t dim) {
+    b = RMat(basis.size(), dim);
+    for (std::size_t i = 0; i < basis.size(); ++i)
+      for (std::size_t j = 0; j < dim; ++j) b(i, j) = basis[i][j];
+    if (!basis.empty()) gram_inv = inverse(b * b.transposed());
+  }
+  RVec operator()(const RVec& v) const {
+    if (b.rows == 0) return v;
+    RVec coeff = gram_inv * (b * v);
+    return v - (b.transposed() * coeff);
+  }
+};
+
+}  // namespace
+
+std::optional<KPolyhedron> nonnegative_solutions(const RMat& A, const RVec& tau) {
+  const std::size_t s = A.cols;
+  KPolyhedron out;
+  if (!solve(A, tau)) return std::nullopt;
+  const std::size_t r = rank(A);
+  // Vertices: basic solutions k_B = A_B^-1 tau on column sets of full rank r.
+  if (r == 0) {
+    out.vertices.push_back(RVec(s));
+  } else {
+    for_each_subset(s, r, [&](const std::vector<std::size_t>& cols) {
+      RMat ab = select_columns(A, cols);
+      if (rank(ab) != r) return;
+      auto kb = solve(ab, tau);
+      if (!kb) return;
+      for (const auto& x : *kb)
+        if (x < 0) return;
+      RVec k(s);
+      for (std::size_t j = 0; j < cols.size(); ++j) k[cols[j]] = (*kb)[j];
+      push_unique(out.vertices, std::move(k));
+    });
+  }
+  if (out.vertices.empty()) return std::nullopt;
+  // Extreme rays of {A k = 0, k >= 0}: minimal supports S with rank(A_S) = |S|-1
+  // whose null vector has one sign on all of S.
+  for (std::size_t size = 1; size <= r + 1 && size <= s; ++size) {
+    for_each_subset(s, size, [&](const std::vector<std::size_t>& cols) {
+      RMat as = select_columns(A, cols);
+      if (rank(as) != size - 1) return;
+      auto ns = null_space(as);
+      if (ns.size() != 1) return;
+      const RVec& v = ns[0];
+      int sg = 0;
+      for (const auto& x : v) {
+        int t = sgn(x);
+        if (t == 0) return;
+        if (sg == 0) sg = t;
+        if (t != sg) return;
+      }
+      RVec k(s);
+      for (std::size_t j = 0; j < cols.size(); ++j) k[cols[j]] = sg * v[j];
+      push_unique(out.rays, primitive_integer(k));
+    });
+  }
+  return out;
+}
+
+Polyhedron build_polyhedron(const WrenchData& data, const HullOptions& options) {
+  Polyhedron P;
+  P.n = data.n;
+  const std::size_t n = static_cast<std::size_t>(data.n), N = n + 1;
+
+  // --- V-representation -------------------------------------------------------
+  std::vector<Generator> points{{true, data.q_known, {}}};
+  std::vector<Generator> rays;
+  for (const auto& col : data.free)
+    if (!is_zero(col.wrench)) rays.push_back({false, col.wrench, {{col.contact, col.edge}}});
+  for (const auto& part : data.force_controlled) {
+    auto kp = nonnegative_solutions(part.A, part.tau);
+    if (!kp) {
+      P.empty = true;
+      P.empty_contact = part.contact;
+      P.dimension = -1;
+      P.construction = "empty: a force-controlled contact cannot realise its torque";
+      return P;
+    }
+    std::vector<RVec> images;
+    for (const auto& v : kp->vertices) push_unique(images, part.GC * v);
+    std::vector<Generator> next;
+    for (const auto& p : points)
+      for (std::size_t j = 0; j < images.size(); ++j) {
+        RVec w = p.w + images[j];
+        bool seen = false;
+        for (const auto& q : next) seen = seen || q.w == w;
+        if (seen) continue;
+        Generator g{true, std::move(w), p.sources};
+        g.sources.emplace_back(part.contact, static_cast<int>(j));
+        next.push_back(std::move(g));
+      }
+    points = std::move(next);
+    for (std::size_t j = 0; j < kp->rays.size(); ++j) {
+      RVec w = part.GC * kp->rays[j];
+      if (!is_zero(w)) rays.push_back({false, std::move(w), {{part.contact, -1 - static_cast<int>(j)}}});
+    }
+  }
+  P.generators = points;
+  P.generators.insert(P.generators.end(), rays.begin(), rays.end());
+  P.bounded = rays.empty();
+  const std::size_t G = P.generators.size();
+
+  // Homogenised generators (w, 1) / (r, 0) of the cone C with P = {x : (x,1) in C}.
+  std::vector<RVec> hom(G);
+  for (std::size_t i = 0; i < G; ++i) {
+    hom[i] = P.generators[i].w;
+    hom[i].push_back(P.generators[i].is_point ? Rational(1) : Rational(0));
+  }
+
+  // --- lineality space: rays r_i with -r_i in the cone ------------------------
+  // One exact LP: maximise sum t_i, sum lambda_i r_i = 0, 0 <= t_i <= min(lambda_i, 1).
+  // Because the feasible lambdas form a cone, the optimum has t_i = 1 exactly on
+  // the rays that lie in the lineality space and 0 elsewhere.
+  std::vector<bool> in_lineality(G, false);
+  std::vector<RVec> lin_basis;  // in R^N (t = 0)
+  const std::size_t R = rays.size(), first_ray = points.size();
+  if (R > 0) {
+    Program lp;
+    lp.variables = 2 * R;
+    for (std::size_t comp = 0; comp < n; ++comp) {
+      RVec row(2 * R);
+      for (std::size_t i = 0; i < R; ++i) row[i] = rays[i].w[comp];
+      lp.add_row(std::move(row), Relation::equal, 0);
+    }
+    for (std::size_t i = 0; i < R; ++i) {
+      RVec row(2 * R);
+      row[R + i] = 1;
+      row[i] = -1;
+      lp.add_row(std::move(row), Relation::less_equal, 0);
+    }
+    lp.objective = RVec(2 * R);
+    lp.lower.assign(2 * R, Rational(0));
+    lp.upper.assign(2 * R, std::nullopt);
+    for (std::size_t i = 0; i < R; ++i) {
+      lp.objective[R + i] = -1;
+      lp.upper[R + i] = Rational(1);
+    }
+    ProgramSolution sol = solve_program(lp);
+    if (sol.status != ProgramStatus::optimal) invariant_failed("lineality LP not optimal");
+    RMat lin_rows;
+    std::vector<RVec> lin_rays;
+    for (std::size_t i = 0; i < R; ++i)
+      if (sol.x[R + i] == 1) {
+        in_lineality[first_ray + i] = true;
+        lin_rays.push_back(hom[first_ray + i]);
+      } else if (sol.x[R + i] != 0) {
+        invariant_failed("lineality LP gave a fractional indicator");
+      }
+    if (!lin_rays.empty()) {
+      RMat m = RMat::from_columns(lin_rays, N).transposed();
+      auto piv = rref(m);
+      for (std::size_t i = 0; i < piv.size(); ++i) lin_basis.push_back(primitive_integer(m.row(i)));
+    }
+  }
+  for (const auto& l : lin_basis) P.lineality.push_back(RVec(l.begin(), l.end() - 1));
+
+  // --- span of the cone and the affine hull of P --------------------------------
+  RMat gen_rows = RMat::from_columns(hom, N).transposed();  // G x N
+  std::vector<RVec> s_perp = null_space(gen_rows);          // basis of span(C)^perp
+  const std::size_t dim_span = N - s_perp.size();
+  P.dimension = static_cast<int>(dim_span) - 1;
+  for (const auto& e : s_perp) {
+    RVec ex(e.begin(), e.end() - 1);
+    if (is_zero(ex)) invariant_failed("affine-hull equation without a wrench part");
+    RVec full = primitive_integer(e);
+    P.equations.push_back({RVec(full.begin(), full.end() - 1), -full.back()});
+  }
+  {  // canonical equations: reduced row echelon form of [a | b], primitive rows
+    if (!P.equations.empty()) {
+      RMat m(P.equations.size(), n + 1);
+      for (std::size_t i = 0; i < P.equations.size(); ++i) {
+        for (std::size_t j = 0; j < n; ++j) m(i, j) = P.equations[i].a[j];
+        m(i, n) = P.equations[i].b;
+      }
+      rref(m);
+      for (std::size_t i = 0; i < P.equations.size(); ++i) {
+        RVec row = primitive_integer(m.row(i));
+        P.equations[i] = {RVec(row.begin(), row.end() - 1), row.back()};
+      }
+    }
+  }
+
+  // --- quotient by the lineality space, chart of the pointed cone ---------------
+  ComplementProjector project(lin_basis, N);
+  std::vector<RVec> proj(G);
+  std::vector<RVec> nonzero_rows;
+  for (std::size_t i = 0; i < G; ++i) {
+    if (in_lineality[i]) continue;
+    proj[i] = project(hom[i]);
+    if (!is_zero(proj[i])) nonzero_rows.push_back(proj[i]);
+  }
+  RMat chart_m = RMat::from_columns(nonzero_rows, N).transposed();
+  std::vector<std::size_t> chart = rref(chart_m);  // pivot coordinates: injective on the quotient span
+  const std::size_t dq = chart.size();
+  if (dq != dim_span - lin_basis.size()) invariant_failed("quotient dimension mismatch");
+  auto chart_of = [&](const RVec& v) {
+    RVec c(dq);
+    for (std::size_t k = 0; k < dq; ++k) c[k] = v[chart[k]];
+    return c;
+  };
+
+  std::vector<std::size_t> active;  // generators of the pointed cone
+  std::vector<RVec> coords(G);
+  for (std::size_t i = 0; i < G; ++i)
+    if (!in_lineality[i] && !is_zero(proj[i])) {
+      active.push_back(i);
+      coords[i] = chart_of(proj[i]);
+    }
+
+  P.construction = "exact CGAL triangulation (Epeck_d) of the homogenised cone, quotient by a " +
+                   std::to_string(lin_basis.size()) + "-dimensional lineality space, sliced in dimension " +
+                   std::to_string(dq == 0 ? 0 : dq - 1);
+  if (dq <= 1) {
+    // The quotient cone is one ray (through a point of P): P is an affine
+    // subspace (point + lineality), with no facets.
+    return P;
+  }
+
+  // c with c.g >= 1 for every active generator: the slicing hyperplane.
+  RVec c(dq);
+  {
+    bool t_only = true;  // all active generators are points and t is a chart coordinate
+    std::size_t t_pos = dq;
+    for (std::size_t k = 0; k < dq; ++k)
+      if (chart[k] == N - 1) t_pos = k;
+    for (auto i : active) t_only = t_only && P.generators[i].is_point;
+    if (t_only && t_pos < dq) {
+      c[t_pos] = 1;  // points keep t = 1 through the projection
+    } else {
+      Program lp;
+      lp.variables = dq;
+      for (auto i : active) lp.add_row(coords[i], Relation::greater_equal, 1);
+      lp.lower.assign(dq, std::nullopt);
+      lp.upper.assign(dq, std::nullopt);
+      ProgramSolution sol = solve_program(lp);
+      if (sol.status != ProgramStatus::optimal) invariant_failed("quotient cone is not pointed");
+      c = sol.x;
+    }
+  }
+  std::size_t drop = 0;
+  while (c[drop] == 0) ++drop;
+
+  const int h = static_cast<int>(dq) - 1;  // dimension of the slice
+  Triangulation tri(h);
+  std::unordered_map<const void*, std::size_t> generator_of;  // first generator at each vertex
+  for (auto i : active) {
+    Rational scale = 1 / dot(c, coords[i]);
+    RVec x;
+    x.reserve(static_cast<std::size_t>(h));
+    for (std::size_t k = 0; k < dq; ++k)
+      if (k != drop) x.push_back(coords[i][k] * scale);
+    auto vh = tri.insert(to_point(x));
+    generator_of.emplace(static_cast<const void*>(&*vh), i);
+  }
+  if (tri.current_dimension() != h) invariant_failed("slice is not full-dimensional");
+
+  // Boundary simplices = finite faces of infinite cells; merge coplanar neighbours.
+  std::map<const void*, std::size_t> id;
+  std::vector<Triangulation::Full_cell_handle> cells;
+  for (auto it = tri.full_cells_begin(); it != tri.full_cells_end(); ++it)
+    if (tri.is_infinite(it)) {
+      id[static_cast<const void*>(&*it)] = cells.size();
+      cells.push_back(it);
+    }
+  std::vector<std::size_t> parent(cells.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  std::function<std::size_t(std::size_t)> find = [&](std::size_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  auto orientation = tri.geom_traits().orientation_d_object();
+  for (std::size_t ci = 0; ci < cells.size(); ++ci) {
+    auto ch = cells[ci];
+    int inf_index = -1;
+    std::vector<KPoint> simplex;
+    for (int j = 0; j <= h; ++j) {
+      if (tri.is_infinite(ch->vertex(j))) inf_index = j;
+      else simplex.push_back(ch->vertex(j)->point());
+    }
+    for (int j = 0; j <= h; ++j) {
+      if (j == inf_index) continue;
+      auto nb = ch->neighbor(j);
+      std::size_t ni = id.at(static_cast<const void*>(&*nb));
+      if (find(ni) == find(ci)) continue;
+      auto q = nb->vertex(ch->mirror_index(j));
+      if (tri.is_infinite(q)) invariant_failed("neighbouring hull cell opposite vertex is infinite");
+      std::vector<KPoint> pts = simplex;
+      pts.push_back(q->point());
+      if (orientation(pts.begin(), pts.end()) == CGAL::ZERO) parent[find(ni)] = find(ci);
+    }
+  }
+
+  // One exact hyperplane per merged facet.
+  std::map<std::size_t, std::size_t> seen_group;
+  for (std::size_t ci = 0; ci < cells.size(); ++ci) {
+    std::size_t root = find(ci);
+    if (seen_group.count(root)) continue;
+    seen_group[root] = ci;
+    auto ch = cells[root];
+    std::vector<RVec> rows;
+    for (int j = 0; j <= h; ++j)
+      if (!tri.is_infinite(ch->vertex(j))) rows.push_back(hom[generator_of.at(static_cast<const void*>(&*ch->vertex(j)))]);
+    for (const auto& l : lin_basis) rows.push_back(l);
+    for (const auto& e : s_perp) rows.push_back(e);
+    RMat m = RMat::from_columns(rows, N).transposed();
+    auto ns = null_space(m);
+    if (ns.size() != 1) invariant_failed("facet hyperplane is not unique");
+    RVec a = ns[0];
+    // Orient inward (a.g >= 0 on the cone) and collect the tight generators.
+    int orient = 0;
+    std::vector<int> tight;
+    std::vector<Rational> values(G);
+    for (std::size_t i = 0; i < G; ++i) {
+      values[i] = dot(a, hom[i]);
+      if (orient == 0) orient = sgn(values[i]);
+    }
+    if (orient == 0) invariant_failed("facet hyperplane contains every generator");
+    bool has_point = false;
+    for (std::size_t i = 0; i < G; ++i) {
+      int sv = sgn(values[i]) * orient;
+      if (sv == 0) {
+        tight.push_back(static_cast<int>(i));
+        has_point = has_point || P.generators[i].is_point;
+      } else if (sv < 0) {
+        if (options.verify_facets) invariant_failed("a generator violates a computed facet");
+      }
+      if (!options.verify_facets && sv != 0 && orient == 0) break;
+    }
+    if (!has_point) continue;  // the face at infinity (t >= 0), not a facet of P
+    if (orient < 0) a = Rational(-1) * a;
+    RVec ax(a.begin(), a.end() - 1);
+    RVec out_a = Rational(-1) * ax;  // outward: out_a . w <= a_t
+    Rational out_b = a.back();
+    if (!P.equations.empty()) {
+      // Canonical normal: project onto the direction space of aff(P).
+      std::vector<RVec> ex;
+      for (const auto& e : P.equations) ex.push_back(e.a);
+      // Orthogonal projection onto the complement of span(ex); ex rows are independent (rref).
+      ComplementProjector pr(ex, n);
+      out_a = pr(out_a);
+      const Generator* on = nullptr;
+      for (int t : tight)
+        if (P.generators[static_cast<std::size_t>(t)].is_point) { on = &P.generators[static_cast<std::size_t>(t)]; break; }
+      out_b = dot(out_a, on->w);
+    }
+    // Primitive integer normal; b scaled by the same positive factor.
+    RVec prim = primitive_integer(out_a);
+    std::size_t nz = 0;
+    while (out_a[nz] == 0) ++nz;
+    Rational factor = prim[nz] / out_a[nz];
+    P.facets.push_back({prim, out_b * factor, std::move(tight)});
+  }
+  std::sort(P.facets.begin(), P.facets.end(), [](const Facet& x, const Facet& y) {
+    if (x.a != y.a) return lex_less(x.a, y.a);
+    return x.b < y.b;
+  });
+  for (std::size_t i = 1; i < P.facets.size(); ++i)
+    if (P.facets[i].a == P.facets[i - 1].a) invariant_failed("two facets share a normal");
+
+  // Vertices (pointed P): points whose tight facet normals span the quotient.
+  if (lin_basis.empty()) {
+    std::vector<RVec> seen;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      std::vector<RVec> normals;
+      for (const auto& f : P.facets)
+        if (std::binary_search(f.tight.begin(), f.tight.end(), static_cast<int>(i))) normals.push_back(f.a);
+      for (const auto& e : P.equations) normals.push_back(e.a);
+      if (normals.empty()) {
+        if (P.dimension == 0) P.vertices.push_back(static_cast<int>(i));
+        continue;
+      }
+      if (rank(RMat::from_columns(normals, n)) == n && std::find(seen.begin(), seen.end(), points[i].w) == seen.end()) {
+        seen.push_back(points[i].w);
+        P.vertices.push_back(static_cast<int>(i));
+      }
+    }
+  }
+  return P;
+}
+
+bool origin_in_convex_hull(const std::vector<RVec>& points, int n) {
+  if (points.empty()) return false;
+  Triangulation tri(n);
+  for (const auto& p : points) tri.insert(to_point(p));
+  Triangulation::Locate_type lt;
+  Triangulation::Face f(tri.maximal_dimension());
+  Triangulation::Facet ft;
+  tri.locate(to_point(RVec(static_cast<std::size_t>(n))), lt, f, ft);
+  return lt != Triangulation::OUTSIDE_CONVEX_HULL && lt != Triangulation::OUTSIDE_AFFINE_HULL;
+}
+
+}  // namespace wrenchcert

@@ -1,0 +1,284 @@
+#include "wrenchcert/report.h"
+
+#include <sstream>
+
+namespace wrenchcert {
+
+using nlohmann::json;
+
+json exact_vector(const RVec& v) {
+  json a = json::array();
+  for (const auto& x : v) a.push_back(to_string(x));
+  return a;
+}
+
+namespace {
+
+std::string contact_label(const Model& m, int c) {
+  if (c < 0) return "matrix";
+  return m.contacts[static_cast<std::size_t>(c)].name;
+}
+
+// JSON number printed from an exact decimal string (printing only).
+json decimal_number(const std::string& text) {
+  if (text == "inf") return "inf";
+  if (text == "unavailable") return nullptr;
+  return std::stod(text);
+}
+
+json measure_json(const SignedMeasure& m, int digits) {
+  json j;
+  j["sign"] = m.sign;
+  j["infinite"] = m.infinite;
+  if (m.infinite) {
+    j["squared"] = "inf";
+    j["exact"] = "inf";
+    j["decimal"] = "inf";
+  } else {
+    j["squared"] = m.squared ? json(to_string(*m.squared)) : json(nullptr);
+    j["exact"] = m.value ? json(to_string(*m.value)) : json(nullptr);
+    std::string d = m.decimal(digits);
+    j["decimal"] = decimal_number(d);
+    j["decimal_text"] = d;
+  }
+  j["note"] = m.note;
+  return j;
+}
+
+json facet_json(const Model& model, const Polyhedron& P, const Facet& f) {
+  json j;
+  j["normal"] = exact_vector(f.a);
+  j["offset"] = to_string(f.b);
+  std::vector<std::string> contacts;
+  for (int t : f.tight)
+    for (auto [c, e] : P.generators[static_cast<std::size_t>(t)].sources) {
+      std::string l = contact_label(model, c);
+      if (std::find(contacts.begin(), contacts.end(), l) == contacts.end()) contacts.push_back(l);
+    }
+  j["tight_generators"] = f.tight;
+  j["tight_contacts"] = contacts;
+  return j;
+}
+
+std::string fmt_vec(const RVec& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + to_string(v[i]);
+  return s + "]";
+}
+
+std::string fmt_strs(const std::vector<std::string>& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + v[i];
+  return s + "]";
+}
+
+std::string measure_text(const SignedMeasure& m, int digits) {
+  if (m.infinite) return "+inf";
+  if (!m.squared) return std::string("unavailable (sign ") + std::to_string(m.sign) + "): " + m.note;
+  std::string s = m.decimal(digits);
+  if (m.value) s += "  (exactly " + to_string(*m.value) + ")";
+  else s += "  (" + std::string(m.sign < 0 ? "-" : "") + "sqrt(" + to_string(*m.squared) + "))";
+  return s;
+}
+
+}  // namespace
+
+json to_json(const Model& model, const Analysis& a, const ReportOptions& options) {
+  const int digits = options.digits;
+  json j;
+  j["tool"] = {{"name", "wrenchcert"}, {"version", version()}};
+  j["case"] = {{"name", model.name},
+               {"source", model.source},
+               {"mode", model.matrix_mode ? "matrix" : "geometry"},
+               {"dimension", model.dimension},
+               {"wrench_dimension", model.wrench_dim}};
+  json contacts = json::array();
+  for (const auto& c : model.contacts) {
+    json cj;
+    cj["name"] = c.name;
+    cj["kind"] = to_string(c.kind);
+    json edges = json::array();
+    for (const auto& e : c.edge_vectors) edges.push_back(exact_vector(e));
+    cj["edge_vectors"] = edges;
+    cj["pyramid"] = c.explicit_edges ? "explicit edge vectors" : c.edge_construction;
+    if (!c.explicit_edges) cj["mu"] = to_string(c.mu);
+    contacts.push_back(cj);
+  }
+  j["model"] = {{"contacts", contacts}, {"q_known", exact_vector(a.data.q_known)},
+                {"pyramid_fit", to_string(model.pyramid_fit)}};
+
+  if (a.polyhedron) {
+    const Polyhedron& P = *a.polyhedron;
+    json pj;
+    pj["empty"] = P.empty;
+    if (P.empty) {
+      pj["empty_contact"] = contact_label(model, P.empty_contact);
+    } else {
+      pj["dimension"] = P.dimension;
+      pj["bounded"] = P.bounded;
+      pj["whole_space"] = P.whole_space();
+      pj["lineality_dimension"] = P.lineality.size();
+      json lin = json::array();
+      for (const auto& l : P.lineality) lin.push_back(exact_vector(l));
+      pj["lineality"] = lin;
+      pj["generator_count"] = P.generators.size();
+      pj["vertex_count"] = P.vertices.size();
+      json fl = json::array();
+      for (const auto& f : P.facets) fl.push_back(facet_json(model, P, f));
+      pj["facets"] = fl;
+      pj["facet_count"] = P.facets.size();
+      json eq = json::array();
+      for (const auto& e : P.equations) eq.push_back({{"normal", exact_vector(e.a)}, {"offset", to_string(e.b)}});
+      pj["equations"] = eq;
+    }
+    pj["construction"] = P.construction;
+    j["polyhedron"] = pj;
+  } else {
+    j["polyhedron"] = nullptr;
+  }
+
+  if (a.stability) {
+    const StabilityResult& s = *a.stability;
+    json sj;
+    sj["verdict"] = to_string(s.verdict);
+    if (s.verdict == Verdict::infeasible) sj["infeasible_contact"] = contact_label(model, s.infeasible_contact);
+    sj["z"] = measure_json(s.z, digits);
+    sj["z1"] = measure_json(s.z1, digits);
+    json wd = json::array();
+    for (const auto& d : s.weakest_direction_unit) wd.push_back(decimal_number(d));
+    sj["weakest_direction"] = wd;
+    sj["weakest_direction_exact"] = exact_vector(s.weakest_direction);
+    sj["weakest_direction_z1"] = exact_vector(s.weakest_direction_z1);
+    if (s.nearest_facet >= 0) sj["nearest_facet"] = s.nearest_facet;
+    if (s.nearest_facet_z1 >= 0) sj["nearest_facet_z1"] = s.nearest_facet_z1;
+    if (s.nearest_point) sj["nearest_point"] = exact_vector(*s.nearest_point);
+    if (s.nearest_point_z1) sj["nearest_point_z1"] = exact_vector(*s.nearest_point_z1);
+    json motion = json::array();
+    if (s.nearest_facet >= 0)
+      for (std::size_t c = 0; c < s.contact_motion.size(); ++c)
+        motion.push_back({{"contact", model.contacts[c].name}, {"motion", to_string(s.contact_motion[c])}});
+    sj["contact_motion"] = motion;
+    if (s.z1_factor) {
+      json k = json::array();
+      for (std::size_t r = 0; r < s.z1_factor->rows; ++r) k.push_back(exact_vector(s.z1_factor->row(r)));
+      sj["z1_factor"] = k;
+    }
+    j["stability"] = sj;
+  } else {
+    j["stability"] = nullptr;
+  }
+
+  const InternalForceResult& f = a.internal_force;
+  json ij;
+  ij["verdict"] = to_string(f.verdict);
+  json cert;
+  if (f.verdict == InternalForceVerdict::may) {
+    cert["type"] = "internal_force_mode";
+    cert["k"] = exact_vector(f.k);
+    json forces = json::array();
+    for (const auto& cf : f.forces)
+      forces.push_back({{"contact", contact_label(model, cf.contact)}, {"k", exact_vector(cf.k)}, {"force", exact_vector(cf.force)}});
+    cert["contact_forces"] = forces;
+  } else {
+    cert["type"] = "gordan";
+    cert["y"] = exact_vector(f.y);
+  }
+  ij["certificate"] = cert;
+  ij["methods"] = {{"lp", f.lp_may ? "may" : "never"}, {"hull", f.hull_may ? "may" : "never"}};
+  json cols = json::array();
+  for (const auto& c : f.columns)
+    cols.push_back({{"contact", contact_label(model, c.contact)}, {"edge", c.edge}, {"wrench", exact_vector(c.wrench)}});
+  ij["W0"] = cols;
+  ij["zero_columns"] = f.zero_columns;
+  j["internal_force"] = ij;
+  return j;
+}
+
+std::string to_text(const Model& model, const Analysis& a, const ReportOptions& options) {
+  const int digits = options.digits;
+  std::ostringstream o;
+  o << "wrenchcert " << version() << " — " << model.name << "\n";
+  o << "  source: " << model.source << "\n";
+  if (model.matrix_mode) o << "  matrix mode: W0 is " << model.matrix_W0.rows << " x " << model.matrix_W0.cols << "\n";
+  else o << "  " << (model.dimension == 2 ? "planar" : "spatial") << " task, " << model.contacts.size()
+         << " contacts, wrench space R^" << model.wrench_dim << "\n";
+  for (const auto& c : model.contacts)
+    o << "    " << c.name << " (" << to_string(c.kind) << "): " << c.edge_vectors.size() << " edge(s), "
+      << (c.explicit_edges ? "explicit edge vectors" : c.edge_construction) << "\n";
+  o << "  known wrench Q_known = " << fmt_vec(a.data.q_known) << "\n\n";
+
+  if (a.polyhedron) {
+    const Polyhedron& P = *a.polyhedron;
+    o << "Polyhedron of possible wrenches P\n";
+    if (P.empty) {
+      o << "  empty: contact \"" << contact_label(model, P.empty_contact) << "\" cannot realise its commanded torque/force inside its friction pyramid\n\n";
+    } else {
+      o << "  dimension " << P.dimension << (P.bounded ? ", bounded" : ", unbounded");
+      if (!P.lineality.empty()) o << ", lineality space of dimension " << P.lineality.size();
+      if (P.whole_space()) o << ", all of wrench space";
+      o << "\n  " << P.generators.size() << " generators, " << P.facets.size() << " facets";
+      if (!P.equations.empty()) o << ", " << P.equations.size() << " affine-hull equation(s)";
+      o << "\n";
+      std::size_t shown = 0;
+      for (const auto& f : P.facets) {
+        if (shown++ == 12) { o << "    ... (" << P.facets.size() - 12 << " more; see --json)\n"; break; }
+        o << "    " << fmt_vec(f.a) << " . w <= " << to_string(f.b) << "\n";
+      }
+      for (const auto& e : P.equations) o << "    " << fmt_vec(e.a) << " . w  = " << to_string(e.b) << "\n";
+      o << "\n";
+    }
+  }
+
+  if (a.stability) {
+    const StabilityResult& s = *a.stability;
+    o << "Stability\n  verdict: " << to_string(s.verdict);
+    switch (s.verdict) {
+      case Verdict::stable: o << " (the origin is interior to P: gravity closure)"; break;
+      case Verdict::unstable_equilibrium: o << " (the origin is on the boundary of P)"; break;
+      case Verdict::non_equilibrium: o << " (the origin is outside P: no contact forces balance the known wrench)"; break;
+      case Verdict::infeasible: o << " (contact \"" << contact_label(model, s.infeasible_contact) << "\" is infeasible)"; break;
+    }
+    o << "\n";
+    if (s.verdict != Verdict::infeasible) {
+      o << "  z  = " << measure_text(s.z, digits) << "\n";
+      if (s.z.squared && !s.z.infinite) o << "       z^2 = " << to_string(*s.z.squared) << "\n";
+      o << "  z1 = " << measure_text(s.z1, digits) << "   (the seed's LP measure)\n";
+      if (s.z1.squared && !s.z1.infinite) o << "       z1^2 = " << to_string(*s.z1.squared) << "\n";
+      if (!s.weakest_direction_unit.empty())
+        o << "  weakest direction (unit twist, metric M): " << fmt_strs(s.weakest_direction_unit) << "\n";
+      if (!s.weakest_direction_z1.empty() && !is_zero(s.weakest_direction_z1))
+        o << "  weakest direction for z1: " << fmt_vec(s.weakest_direction_z1) << "\n";
+      if (s.nearest_point) o << "  nearest point of P to the origin: " << fmt_vec(*s.nearest_point) << "\n";
+      if (s.nearest_facet >= 0 && a.polyhedron) {
+        const Facet& f = a.polyhedron->facets[static_cast<std::size_t>(s.nearest_facet)];
+        o << "  nearest facet: " << fmt_vec(f.a) << " . w <= " << to_string(f.b) << "\n";
+        o << "  under the weakest disturbance:\n";
+        for (std::size_t c = 0; c < s.contact_motion.size(); ++c)
+          o << "    " << model.contacts[c].name << ": " << to_string(s.contact_motion[c]) << "\n";
+      }
+    }
+    o << "\n";
+  }
+
+  const InternalForceResult& f = a.internal_force;
+  o << "Excessive internal force\n  verdict: " << to_string(f.verdict);
+  if (f.verdict == InternalForceVerdict::may) {
+    o << " be generated: the environment and position-controlled contacts can squeeze the object\n";
+    o << "  internal-force mode (self-equilibrating contact forces, sum k = 1):\n";
+    if (model.matrix_mode) o << "    k = " << fmt_vec(f.k) << "\n";
+    for (const auto& cf : f.forces) o << "    " << contact_label(model, cf.contact) << ": f = " << fmt_vec(cf.force) << "\n";
+    if (f.forces.size() >= 2) {
+      o << "  (";
+      for (std::size_t i = 0; i < f.forces.size(); ++i) o << (i ? ", " : "") << contact_label(model, f.forces[i].contact);
+      o << " squeeze against each other)\n";
+    }
+    if (!f.zero_columns.empty()) o << "  note: W0 has zero column(s), which alone allow unbounded multipliers\n";
+  } else {
+    o << " be generated\n  proof (Gordan): y = " << fmt_vec(f.y) << " has y . w > 0 for every column w of W0\n";
+  }
+  o << "  methods: exact LP says " << (f.lp_may ? "may" : "never") << ", CGAL hull says " << (f.hull_may ? "may" : "never")
+    << " (they must agree)\n";
+  return o.str();
+}
+
+}  // namespace wrenchcert

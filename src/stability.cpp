@@ -1,0 +1,292 @@
+#include "wrenchcert/stability.h"
+
+#include "wrenchcert/exact_lp.h"
+
+#include <stdexcept>
+
+namespace wrenchcert {
+
+const char* to_string(Verdict v) {
+  switch (v) {
+    case Verdict::stable: return "stable";
+    case Verdict::unstable_equilibrium: return "unstable_equilibrium";
+    case Verdict::non_equilibrium: return "non_equilibrium";
+    case Verdict::infeasible: return "infeasible";
+  }
+  return "?";
+}
+
+const char* to_string(ContactMotion m) {
+  switch (m) {
+    case ContactMotion::keeps_contact: return "keeps_contact";
+    case ContactMotion::slides: return "slides";
+    case ContactMotion::separates: return "separates";
+    case ContactMotion::force_controlled: return "force_controlled";
+  }
+  return "?";
+}
+
+std::string SignedMeasure::decimal(int significant) const {
+  if (infinite) return "inf";
+  if (!squared) return "unavailable";
+  return sqrt_to_decimal(*squared, sign, significant);
+}
+
+namespace {
+
+SignedMeasure measure_from_squared(int sign, const Rational& sq) {
+  SignedMeasure m;
+  m.sign = sq == 0 ? 0 : sign;
+  m.squared = sq;
+  if (auto r = exact_sqrt(sq)) m.value = m.sign < 0 ? Rational(-*r) : *r;
+  return m;
+}
+
+Rational quad(const RMat& m, const RVec& x) { return dot(x, m * x); }
+
+// Q in P minimising Q^T D Q (D = M^-1) or |K^-1 Q|_1 (D empty, kinv given):
+// variables Q (free), lambda (points, sum 1), mu (rays), [s (|.|_1 bounds)].
+ProgramSolution nearest_point_program(const Polyhedron& P, const RMat* metric_inv, const RMat* kinv) {
+  const std::size_t n = static_cast<std::size_t>(P.n), G = P.generators.size();
+  const std::size_t extra = kinv ? n : 0, nv = n + G + extra;
+  Program p;
+  p.variables = nv;
+  p.lower.assign(nv, Rational(0));
+  p.upper.assign(nv, std::nullopt);
+  for (std::size_t i = 0; i < n; ++i) p.set_free(i);
+  for (std::size_t r = 0; r < n; ++r) {  // Q - sum g lambda/mu = 0
+    RVec row(nv);
+    row[r] = 1;
+    for (std::size_t g = 0; g < G; ++g) row[n + g] = -P.generators[g].w[r];
+    p.add_row(std::move(row), Relation::equal, 0);
+  }
+  RVec conv(nv);
+  for (std::size_t g = 0; g < G; ++g)
+    if (P.generators[g].is_point) conv[n + g] = 1;
+  p.add_row(std::move(conv), Relation::equal, 1);
+  if (metric_inv) {
+    p.quadratic = RMat(nv, nv);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j) p.quadratic(i, j) = (*metric_inv)(i, j);
+  } else {
+    // s_i >= +-(K^-1 Q)_i, minimise sum s.
+    p.objective = RVec(nv);
+    for (std::size_t i = 0; i < n; ++i) {
+      p.objective[n + G + i] = 1;
+      for (int sgn_ : {1, -1}) {
+        RVec row(nv);
+        row[n + G + i] = 1;
+        for (std::size_t j = 0; j < n; ++j) row[j] = -sgn_ * (*kinv)(i, j);
+        p.add_row(std::move(row), Relation::greater_equal, 0);
+      }
+    }
+  }
+  ProgramSolution s = solve_program(p);
+  if (s.status != ProgramStatus::optimal) throw std::logic_error("wrenchcert internal error: nearest-point program not optimal");
+  return s;
+}
+
+std::vector<std::string> unit_decimal(const RVec& d, const RMat& metric, int digits) {
+  // d / sqrt(d^T M d), each component printed from the exact square.
+  Rational norm2 = quad(metric, d);
+  std::vector<std::string> out;
+  for (const auto& x : d) out.push_back(sqrt_to_decimal(x * x / norm2, sgn(x), digits));
+  return out;
+}
+
+// Squared binding value max_i (a . l_i)^2 with l_i = K e_i (or a_i^2 M_ii for diagonal M),
+// and the binding axis i.
+struct Binding { Rational value; std::size_t axis; int sign; };
+Binding z1_binding(const RVec& a, const Model& m, const std::optional<RMat>& k, bool diagonal) {
+  Binding b{0, 0, 0};
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    Rational v, al;
+    if (k) {
+      al = 0;
+      for (std::size_t r = 0; r < a.size(); ++r) al += a[r] * (*k)(r, i);
+      v = al * al;
+    } else if (diagonal) {
+      al = a[i];
+      v = a[i] * a[i] * m.inertia(i, i);
+    }
+    if (v > b.value) b = {v, i, sgn(al)};
+  }
+  return b;
+}
+
+bool is_diagonal(const RMat& m) {
+  for (std::size_t i = 0; i < m.rows; ++i)
+    for (std::size_t j = 0; j < m.cols; ++j)
+      if (i != j && m(i, j) != 0) return false;
+  return true;
+}
+
+}  // namespace
+
+std::optional<RMat> rational_inertia_factor(const Model& model) {
+  if (model.inertia_factor) return model.inertia_factor;
+  const RMat& M = model.inertia;
+  const std::size_t n = M.rows;
+  // M = L D L^T (L unit lower triangular); K = sqrt(D) L^T.
+  RMat L = RMat::identity(n);
+  RVec D(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    Rational s = M(j, j);
+    for (std::size_t k = 0; k < j; ++k) s -= L(j, k) * L(j, k) * D[k];
+    D[j] = s;
+    if (D[j] <= 0) return std::nullopt;  // not reached for SPD M
+    for (std::size_t i = j + 1; i < n; ++i) {
+      Rational t = M(i, j);
+      for (std::size_t k = 0; k < j; ++k) t -= L(i, k) * L(j, k) * D[k];
+      L(i, j) = t / D[j];
+    }
+  }
+  RMat K(n, n);
+  for (std::size_t i = 0; i < n; ++i) {
+    auto r = exact_sqrt(D[i]);
+    if (!r) return std::nullopt;
+    for (std::size_t j = 0; j < n; ++j) K(i, j) = *r * L(j, i);
+  }
+  return K;
+}
+
+StabilityResult analyze_stability(const Model& model, const WrenchData& data, const Polyhedron& P,
+                                  const StabilityOptions& options) {
+  (void)data;
+  StabilityResult r;
+  const std::size_t n = static_cast<std::size_t>(P.n);
+  const int digits = options.decimal_digits;
+  if (P.empty) {
+    r.verdict = Verdict::infeasible;
+    r.infeasible_contact = P.empty_contact;
+    r.z.note = r.z1.note = "P is empty: no measure";
+    return r;
+  }
+  const RMat& M = model.inertia;
+  const RMat Minv = inverse(M);
+  r.z1_factor = rational_inertia_factor(model);
+  const bool diagonal = is_diagonal(M);
+  r.contact_motion.assign(model.contacts.size(), ContactMotion::keeps_contact);
+
+  if (P.whole_space()) {
+    r.verdict = Verdict::stable;
+    r.z.sign = r.z1.sign = 1;
+    r.z.infinite = r.z1.infinite = true;
+    r.z.note = r.z1.note = "P is all of wrench space";
+    return r;
+  }
+
+  // Where is the origin?  a.0 <= b  <=>  b >= 0; equations need b = 0.
+  bool outside = false, on_boundary = !P.equations.empty();
+  for (const auto& e : P.equations) outside = outside || e.b != 0;
+  for (const auto& f : P.facets) {
+    outside = outside || f.b < 0;
+    on_boundary = on_boundary || f.b == 0;
+  }
+
+  auto fill_motion = [&](const Facet& f) {
+    // Per contact: tight free edges among its edges decide its motion.
+    std::vector<int> tight_count(model.contacts.size(), 0), edge_count(model.contacts.size(), 0);
+    for (const auto& g : P.generators)
+      if (!g.is_point)
+        for (auto [c, e] : g.sources)
+          if (c >= 0 && e >= 0) ++edge_count[static_cast<std::size_t>(c)];
+    for (int t : f.tight) {
+      const auto& g = P.generators[static_cast<std::size_t>(t)];
+      if (!g.is_point)
+        for (auto [c, e] : g.sources)
+          if (c >= 0 && e >= 0) ++tight_count[static_cast<std::size_t>(c)];
+    }
+    for (std::size_t c = 0; c < model.contacts.size(); ++c) {
+      if (model.contacts[c].kind == ContactKind::force_controlled) r.contact_motion[c] = ContactMotion::force_controlled;
+      else if (edge_count[c] == 0 || tight_count[c] == 0) r.contact_motion[c] = ContactMotion::separates;
+      else if (tight_count[c] == edge_count[c]) r.contact_motion[c] = ContactMotion::keeps_contact;
+      else r.contact_motion[c] = ContactMotion::slides;
+    }
+  };
+
+  if (!outside && !on_boundary) {
+    r.verdict = Verdict::stable;
+    // z^2 = min b^2 / (a^T M a); z1^2 = min b^2 / max_i (a.l_i)^2.
+    std::optional<Rational> best, best1;
+    bool z1_ok = r.z1_factor || diagonal;
+    for (std::size_t i = 0; i < P.facets.size(); ++i) {
+      const Facet& f = P.facets[i];
+      Rational v = f.b * f.b / quad(M, f.a);
+      if (!best || v < *best) { best = v; r.nearest_facet = static_cast<int>(i); }
+      if (z1_ok) {
+        Binding bnd = z1_binding(f.a, model, r.z1_factor, diagonal);
+        Rational v1 = f.b * f.b / bnd.value;
+        if (!best1 || v1 < *best1) {
+          best1 = v1;
+          r.nearest_facet_z1 = static_cast<int>(i);
+          r.weakest_direction_z1 = RVec(n);
+          r.weakest_direction_z1[bnd.axis] = -bnd.sign;
+        }
+      }
+    }
+    r.z = measure_from_squared(1, *best);
+    r.z.note = "min over facets of b^2 / (a^T M a)";
+    if (best1) {
+      r.z1 = measure_from_squared(1, *best1);
+      r.z1.note = "min over facets of b^2 / max_i (a . l_i)^2";
+    } else {
+      r.z1.sign = 1;
+      r.z1.note = "unavailable: the inertia has no rational factor K (give object.inertia_factor)";
+    }
+    const Facet& f = P.facets[static_cast<std::size_t>(r.nearest_facet)];
+    r.weakest_direction = Rational(-1) * f.a;
+    r.weakest_direction_unit = unit_decimal(r.weakest_direction, M, digits);
+    fill_motion(f);
+    return r;
+  }
+
+  if (!outside) {
+    r.verdict = Verdict::unstable_equilibrium;
+    r.z = measure_from_squared(0, 0);
+    r.z1 = measure_from_squared(0, 0);
+    r.z.note = r.z1.note = P.equations.empty() ? "the origin lies on a facet of P" : "P is lower-dimensional and contains the origin";
+    for (std::size_t i = 0; i < P.facets.size(); ++i)
+      if (P.facets[i].b == 0) {
+        r.nearest_facet = r.nearest_facet_z1 = static_cast<int>(i);
+        break;
+      }
+    if (r.nearest_facet >= 0) {
+      const Facet& f = P.facets[static_cast<std::size_t>(r.nearest_facet)];
+      r.weakest_direction = Rational(-1) * f.a;
+      Binding bnd = z1_binding(f.a, model, r.z1_factor, diagonal);
+      r.weakest_direction_z1 = RVec(n);
+      if (bnd.sign != 0) r.weakest_direction_z1[bnd.axis] = -bnd.sign;
+      fill_motion(f);
+    } else {
+      // Any twist out of the affine hull breaks equilibrium.
+      r.weakest_direction = Minv * P.equations.front().a;
+      r.weakest_direction = primitive_integer(r.weakest_direction);
+      r.weakest_direction_z1 = RVec(n);
+    }
+    r.weakest_direction_unit = unit_decimal(r.weakest_direction, M, digits);
+    return r;
+  }
+
+  r.verdict = Verdict::non_equilibrium;
+  ProgramSolution s = nearest_point_program(P, &Minv, nullptr);
+  RVec q(s.x.begin(), s.x.begin() + static_cast<long>(n));
+  r.nearest_point = q;
+  r.z = measure_from_squared(-1, quad(Minv, q));
+  r.z.note = "minus the distance from the origin to P, by an exact QP (CGAL QP solver)";
+  r.weakest_direction = Minv * q;
+  r.weakest_direction_unit = unit_decimal(r.weakest_direction, M, digits);
+  if (r.z1_factor) {
+    RMat kinv = inverse(*r.z1_factor);
+    ProgramSolution s1 = nearest_point_program(P, nullptr, &kinv);
+    r.nearest_point_z1 = RVec(s1.x.begin(), s1.x.begin() + static_cast<long>(n));
+    r.z1 = measure_from_squared(-1, s1.value * s1.value);
+    r.z1.note = "minus min over P of |K^-1 Q|_1, by an exact LP";
+  } else {
+    r.z1.sign = -1;
+    r.z1.note = "unavailable: |K^-1 Q|_1 has irrational weights for this inertia (give object.inertia_factor); the sign is exact";
+  }
+  return r;
+}
+
+}  // namespace wrenchcert
