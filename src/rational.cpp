@@ -65,7 +65,7 @@ long digit_count(const Integer& n) { return static_cast<long>(n.get_str().size()
 
 // Format a positive value given as integer `digits` (exactly `significant`
 // digits, possibly one more after rounding carry) times 10^exp10.
-std::string format_scaled(bool negative, Integer digits, long exp10, int significant) {
+std::string format_scaled(bool negative, Integer digits, long exp10, int significant, bool exact) {
   std::string d = digits.get_str();
   if (static_cast<int>(d.size()) > significant) {  // rounding carried into a new digit (99.. -> 100..)
     d.pop_back();
@@ -74,8 +74,10 @@ std::string format_scaled(bool negative, Integer digits, long exp10, int signifi
   // value = 0.d1d2... * 10^(exp10 + len)
   long point = exp10 + static_cast<long>(d.size());  // position of decimal point from the left of d
   std::string out = negative ? "-" : "";
-  // strip trailing zeros of the significand (they carry no information).
-  while (d.size() > 1 && d.back() == '0') d.pop_back();
+  // Trailing zeros of an exact decimal carry no information; those of a
+  // rounded one state its precision, so they stay.
+  if (exact)
+    while (d.size() > 1 && d.back() == '0') d.pop_back();
   if (point > 21 || point < -6) {
     out += d.substr(0, 1);
     if (d.size() > 1) out += "." + d.substr(1);
@@ -132,7 +134,8 @@ std::string to_decimal(const Rational& q, int significant) {
   n += den * (e < 0 ? Integer(1) : pow10(e));  // + 1/2 in units of the scaled denominator
   Integer r;
   mpz_fdiv_q(r.get_mpz_t(), n.get_mpz_t(), d.get_mpz_t());
-  return format_scaled(negative, r, e, significant);
+  Rational scaled = e < 0 ? a * Rational(pow10(-e)) : a / Rational(pow10(e));
+  return format_scaled(negative, r, e, significant, scaled.get_den() == 1);
 }
 
 std::string sqrt_to_decimal(const Rational& q, int sign_, int significant) {
@@ -158,7 +161,7 @@ std::string sqrt_to_decimal(const Rational& q, int sign_, int significant) {
   if (e < 0) n *= pow10(-2 * e); else d *= pow10(2 * e);
   Integer h = 2 * f + 1;
   if (n > h * h * d) f += 1;
-  return format_scaled(sign_ < 0, f, e, significant);
+  return format_scaled(sign_ < 0, f, e, significant, false);
 }
 
 std::optional<Rational> exact_sqrt(const Rational& q) {

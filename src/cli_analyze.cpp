@@ -1,0 +1,47 @@
+// `wrenchcert analyze CASE [--json] [--certificate FILE]`
+#include "cli.h"
+#include "wrenchcert/analyze.h"
+#include "wrenchcert/certificate.h"
+#include "wrenchcert/report.h"
+
+#include <fstream>
+#include <iostream>
+
+namespace wrenchcert::cli {
+namespace {
+
+struct AnalyzeArgs {
+  std::string case_path, certificate;
+  bool json = false;
+  int digits = 17;
+  Common* common = nullptr;
+} args;
+
+int run_analyze() {
+  Model model = load_case(args.case_path, args.common->limits);
+  Analysis a = analyze(model);
+  ReportOptions ro;
+  ro.digits = args.digits;
+  // Build all output first: on any error nothing partial is printed.
+  std::string out = args.json ? to_json(model, a, ro).dump(2) + "\n" : to_text(model, a, ro);
+  if (!args.certificate.empty()) write_certificate_file(args.certificate, model, a);
+  std::cout << out;
+  return code(ExitCode::ok);
+}
+
+WRENCHCERT_COMMAND(Command{
+    "analyze", 10,
+    [](CLI::App& app, Common& common) {
+      args.common = &common;
+      CLI::App* sub = app.add_subcommand("analyze", "analyse a case: polyhedron, stability measure, internal force");
+      sub->add_option("CASE", args.case_path, "case file (JSON, docs/case-format.md)")->required();
+      sub->add_flag("--json", args.json, "print JSON instead of the readable report");
+      sub->add_option("--certificate", args.certificate, "also write a checkable certificate (docs/certificates.md)");
+      sub->add_option("--digits", args.digits, "significant digits of decimals")->check(CLI::Range(15, 1000))->capture_default_str();
+      common.add_limit_options(sub);
+      return sub;
+    },
+    run_analyze});
+
+}  // namespace
+}  // namespace wrenchcert::cli

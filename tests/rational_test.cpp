@@ -1,0 +1,65 @@
+// Exact reading and printing of numbers.  Expected values are written by
+// hand from the decimal definitions.
+#include "wrenchcert/rational.h"
+
+#include <gtest/gtest.h>
+
+using wrenchcert::parse_rational;
+using wrenchcert::Rational;
+
+TEST(ParseRational, DecimalsAreExact) {
+  EXPECT_EQ(*parse_rational("0.25"), Rational(1, 4));
+  EXPECT_EQ(*parse_rational("-0.3"), Rational(-3, 10));
+  EXPECT_EQ(*parse_rational("0.1"), Rational(1, 10));  // not 0.1000000000000000055...
+  EXPECT_EQ(*parse_rational("1e-9"), Rational(1, 1000000000));
+  EXPECT_EQ(*parse_rational("3.5E+2"), Rational(350));
+  EXPECT_EQ(*parse_rational("+7"), Rational(7));
+  EXPECT_EQ(*parse_rational(".5"), Rational(1, 2));
+}
+
+TEST(ParseRational, Fractions) {
+  EXPECT_EQ(*parse_rational("-3/10"), Rational(-3, 10));
+  EXPECT_EQ(*parse_rational("1/3"), Rational(1, 3));
+  EXPECT_EQ(*parse_rational("1.5/7"), Rational(3, 14));
+  EXPECT_EQ(*parse_rational("4/-8"), Rational(-1, 2));
+}
+
+TEST(ParseRational, RejectsNonNumbers) {
+  for (const char* bad : {"", "nan", "NaN", "inf", "-inf", "Infinity", "0x10", "1/0", "1//2", "1e", "e5", "1.2.3",
+                          " 1", "1 ", "--1", "1/", "/2", "1e99999999999"})
+    EXPECT_FALSE(parse_rational(bad).has_value()) << bad;
+}
+
+TEST(ParseRational, DigitLimit) {
+  std::string big(2000, '7');
+  EXPECT_FALSE(parse_rational(big, 1000).has_value());
+  EXPECT_TRUE(parse_rational(big, 5000).has_value());
+}
+
+TEST(Decimal, RoundsFromTheExactValue) {
+  using wrenchcert::to_decimal;
+  EXPECT_EQ(to_decimal(Rational(1, 3), 5), "0.33333");
+  EXPECT_EQ(to_decimal(Rational(2, 3), 5), "0.66667");
+  EXPECT_EQ(to_decimal(Rational(-67, 340), 6), "-0.197059");
+  EXPECT_EQ(to_decimal(Rational(1, 8), 2), "0.13");  // half away from zero
+  EXPECT_EQ(to_decimal(Rational(999999, 1000), 3), "1000");  // 999.999
+  EXPECT_EQ(to_decimal(Rational(999999, 1000000), 3), "1.00");  // rounded: precision kept
+  EXPECT_EQ(to_decimal(Rational(0), 5), "0");
+  EXPECT_EQ(to_decimal(Rational(1, 1000000000), 3), "1e-9");
+}
+
+TEST(Decimal, SquareRootsFromTheExactSquare) {
+  using wrenchcert::sqrt_to_decimal;
+  // sqrt(2) = 1.41421356237309504880...
+  EXPECT_EQ(sqrt_to_decimal(Rational(2), 1, 20), "1.4142135623730950488");
+  // seed: z = 67 / sqrt(129200) = 0.186398986165010...
+  EXPECT_EQ(sqrt_to_decimal(Rational(4489, 129200), 1, 15), "0.186398986165010");
+  EXPECT_EQ(sqrt_to_decimal(Rational(4489, 129200), -1, 6), "-0.186399");
+  EXPECT_EQ(sqrt_to_decimal(Rational(9, 4), 1, 5), "1.5");
+}
+
+TEST(ExactSqrt, OnlyRationalSquares) {
+  EXPECT_EQ(*wrenchcert::exact_sqrt(Rational(4489, 115600)), Rational(67, 340));
+  EXPECT_FALSE(wrenchcert::exact_sqrt(Rational(2)).has_value());
+  EXPECT_FALSE(wrenchcert::exact_sqrt(Rational(-4)).has_value());
+}
