@@ -134,7 +134,7 @@ std::string to_decimal(const Rational& q, int significant) {
   n += den * (e < 0 ? Integer(1) : pow10(e));  // + 1/2 in units of the scaled denominator
   Integer r;
   mpz_fdiv_q(r.get_mpz_t(), n.get_mpz_t(), d.get_mpz_t());
-  Rational scaled = e < 0 ? a * Rational(pow10(-e)) : a / Rational(pow10(e));
+  Rational scaled = e < 0 ? Rational(a * Rational(pow10(-e))) : Rational(a / Rational(pow10(e)));
   return format_scaled(negative, r, e, significant, scaled.get_den() == 1);
 }
 
