@@ -1,26 +1,300 @@
-// Placeholder-free minimal writer; the full certificate (stability proofs) is
-// built in this file.  See docs/certificates.md.
+// Building certificates (docs/certificates.md).  The witnesses come from
+// exact LPs (exact_lp.h) over the wrench data; the finished certificate is
+// run through the rational-only checker before it leaves this file.
 #include "wrenchcert/certificate.h"
 
 #include "wrenchcert/case_io.h"
+#include "wrenchcert/certificate_check.h"
+#include "wrenchcert/exact_lp.h"
 #include "wrenchcert/report.h"
 
 #include <fstream>
+#include <sstream>
+#include <stdexcept>
 
 namespace wrenchcert {
 
-nlohmann::json make_certificate(const Model& model, const Analysis& a) {
-  nlohmann::json c;
+namespace {
+
+using json = nlohmann::json;
+
+[[noreturn]] void internal(const std::string& what) {
+  throw std::logic_error("wrenchcert internal error: certificate: " + what);
+}
+
+json exact_matrix(const RMat& m) {
+  json a = json::array();
+  for (std::size_t r = 0; r < m.rows; ++r) a.push_back(exact_vector(m.row(r)));
+  return a;
+}
+
+std::size_t part_size(const WrenchData& d) {
+  std::size_t s = 0;
+  for (const auto& fc : d.force_controlled) s += fc.A.cols;
+  return s;
+}
+
+// Membership of `target` in P (homogeneous: in the recession cone, i.e.
+// q_known and tau replaced by 0).  Variables: k (free columns), then each k_j.
+json combination(const WrenchData& d, const RVec& target, bool homogeneous) {
+  const std::size_t n = static_cast<std::size_t>(d.n), F = d.free.size(), nv = F + part_size(d);
+  json out;
+  out[homogeneous ? "direction" : "point"] = exact_vector(target);
+  if (nv == 0) {  // P = {q_known}
+    if (!(homogeneous ? is_zero(target) : target == d.q_known)) internal("point not in P");
+    out["k"] = json::array();
+    out["k_parts"] = json::array();
+    return out;
+  }
+  Program p;
+  p.variables = nv;
+  RVec rhs = homogeneous ? target : target - d.q_known;
+  for (std::size_t r = 0; r < n; ++r) {
+    RVec row(nv);
+    for (std::size_t i = 0; i < F; ++i) row[i] = d.free[i].wrench[r];
+    std::size_t off = F;
+    for (const auto& fc : d.force_controlled) {
+      for (std::size_t e = 0; e < fc.A.cols; ++e) row[off + e] = fc.GC(r, e);
+      off += fc.A.cols;
+    }
+    p.add_row(std::move(row), Relation::equal, rhs[r]);
+  }
+  std::size_t off = F;
+  for (const auto& fc : d.force_controlled) {
+    for (std::size_t r = 0; r < fc.A.rows; ++r) {
+      RVec row(nv);
+      for (std::size_t e = 0; e < fc.A.cols; ++e) row[off + e] = fc.A(r, e);
+      p.add_row(std::move(row), Relation::equal, homogeneous ? Rational(0) : fc.tau[r]);
+    }
+    off += fc.A.cols;
+  }
+  ProgramSolution s = solve_program(p);
+  if (s.status != ProgramStatus::optimal) internal("membership program infeasible");
+  out["k"] = exact_vector(RVec(s.x.begin(), s.x.begin() + static_cast<long>(F)));
+  json parts = json::array();
+  off = F;
+  for (const auto& fc : d.force_controlled) {
+    parts.push_back(exact_vector(RVec(s.x.begin() + static_cast<long>(off), s.x.begin() + static_cast<long>(off + fc.A.cols))));
+    off += fc.A.cols;
+  }
+  out["k_parts"] = parts;
+  return out;
+}
+
+// Valid inequality a.Q <= b: per force-controlled part the LP dual
+// y_j = argmin tau_j.y s.t. A_j^T y >= GC_j^T a (y free).
+json valid_inequality(const WrenchData& d, const RVec& a, const Rational& b) {
+  json ys = json::array();
+  Rational bound = dot(a, d.q_known);
+  for (const auto& fc : d.force_controlled) {
+    const std::size_t joints = fc.A.rows;
+    RVec y(joints);
+    if (joints > 0) {
+      Program p;
+      p.variables = joints;
+      p.lower.assign(joints, std::nullopt);
+      p.upper.assign(joints, std::nullopt);
+      p.objective = fc.tau;
+      for (std::size_t e = 0; e < fc.A.cols; ++e) {
+        Rational ga = 0;
+        for (std::size_t r = 0; r < fc.GC.rows; ++r) ga += fc.GC(r, e) * a[r];
+        p.add_row(fc.A.column(e), Relation::greater_equal, ga);
+      }
+      ProgramSolution s = solve_program(p);
+      if (s.status != ProgramStatus::optimal) internal("valid-inequality dual program not optimal");
+      y = s.x;
+    }
+    bound += dot(fc.tau, y);
+    ys.push_back(exact_vector(y));
+  }
+  if (bound > b) internal("inequality is not valid on P");
+  return json{{"a", exact_vector(a)}, {"b", to_string(b)}, {"y", ys}};
+}
+
+json claim(const SignedMeasure& m, const char* bound) {
+  json c;
+  c["sign"] = m.sign;
+  if (m.infinite) c["infinite"] = true;
+  else if (m.squared) c["squared"] = to_string(*m.squared);
+  if (bound && !m.infinite) c["bound"] = bound;
+  return c;
+}
+
+json stable_proof(const Model& model, const WrenchData& d, const Polyhedron& P, const StabilityResult& r, json& s) {
+  const std::size_t n = static_cast<std::size_t>(d.n);
+  if (r.z.infinite) {
+    s["point"] = combination(d, RVec(n), false);
+    json dirs = json::array();
+    for (std::size_t i = 0; i < 2 * n; ++i) {
+      RVec e(n);
+      e[i / 2] = i % 2 ? -1 : 1;
+      dirs.push_back(combination(d, e, true));
+    }
+    s["directions"] = dirs;
+    return s;
+  }
+  // Cross-polytope: K = the z1 factor when rational (certifies z1), else I.
+  const bool certifies_z1 = r.z1_factor.has_value();
+  const RMat K = certifies_z1 ? *r.z1_factor : RMat::identity(n);
+  std::optional<Rational> t;
+  std::size_t binding = 0;
+  for (std::size_t f = 0; f < P.facets.size(); ++f) {
+    Rational most = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      Rational v = abs(dot(P.facets[f].a, K.column(i)));
+      if (v > most) most = v;
+    }
+    Rational tf = P.facets[f].b / most;
+    if (!t || tf < *t) { t = tf; binding = f; }
+  }
+  if (!t) internal("stable with no facet");
+  if (certifies_z1 && !(r.z1.squared && *r.z1.squared == *t * *t)) internal("z1 differs from the cross-polytope radius");
+  json verts = json::array();
+  for (std::size_t i = 0; i < 2 * n; ++i)
+    verts.push_back(combination(d, Rational(i % 2 ? -*t : *t) * K.column(i / 2), false));
+  s["cross_polytope"] = json{{"certifies_z1", certifies_z1}, {"K", exact_matrix(K)}, {"t", to_string(*t)},
+                             {"vertices", verts},
+                             {"binding_facet", valid_inequality(d, P.facets[binding].a, P.facets[binding].b)}};
+  const Facet& nf = P.facets[static_cast<std::size_t>(r.nearest_facet)];
+  s["nearest_facet"] = valid_inequality(d, nf.a, nf.b);
+  if (!certifies_z1) s["z1"].erase("squared");
+  (void)model;
+  return s;
+}
+
+// z1 for non-equilibrium: s with |s|_inf <= 1 maximising min over P of
+// s.K^-1 Q, over P's generators (points: >= v; rays: >= 0).
+json z1_non_equilibrium(const WrenchData& d, const Polyhedron& P, const StabilityResult& r) {
+  const std::size_t n = static_cast<std::size_t>(d.n);
+  const RMat& K = *r.z1_factor;
+  const RMat Kinv = inverse(K);
+  Program p;
+  p.variables = n + 1;  // s, v
+  p.lower.assign(n + 1, Rational(-1));
+  p.upper.assign(n + 1, Rational(1));
+  p.lower[n] = p.upper[n] = std::nullopt;
+  p.objective = RVec(n + 1);
+  p.objective[n] = -1;
+  for (const auto& g : P.generators) {
+    RVec row(n + 1), kg = Kinv * g.w;
+    for (std::size_t i = 0; i < n; ++i) row[i] = kg[i];
+    if (g.is_point) row[n] = -1;
+    p.add_row(std::move(row), Relation::greater_equal, 0);
+  }
+  ProgramSolution sol = solve_program(p);
+  if (sol.status != ProgramStatus::optimal) internal("z1 dual program not optimal");
+  RVec sv(sol.x.begin(), sol.x.begin() + static_cast<long>(n));
+  Rational v = sol.x[n];
+  RVec a(n);  // a = -K^-T s
+  for (std::size_t c = 0; c < n; ++c)
+    for (std::size_t i = 0; i < n; ++i) a[c] -= Kinv(i, c) * sv[i];
+  return json{{"K", exact_matrix(K)},
+              {"point", combination(d, *r.nearest_point_z1, false)},
+              {"s", exact_vector(sv)},
+              {"separating", valid_inequality(d, a, -v)}};
+}
+
+json stability_section(const Model& model, const WrenchData& d, const Polyhedron& P, const StabilityResult& r) {
+  const std::size_t n = static_cast<std::size_t>(d.n);
+  json s;
+  s["verdict"] = to_string(r.verdict);
+  switch (r.verdict) {
+    case Verdict::infeasible: {
+      const ForceControlledPart* part = nullptr;
+      for (const auto& fc : d.force_controlled)
+        if (fc.contact == r.infeasible_contact) part = &fc;
+      if (!part) internal("infeasible contact is not force-controlled");
+      const std::size_t joints = part->A.rows;
+      Program p;  // min tau.y s.t. A^T y >= 0, -1 <= y <= 1
+      p.variables = joints;
+      p.lower.assign(joints, Rational(-1));
+      p.upper.assign(joints, Rational(1));
+      p.objective = part->tau;
+      for (std::size_t e = 0; e < part->A.cols; ++e) p.add_row(part->A.column(e), Relation::greater_equal, 0);
+      ProgramSolution sol = solve_program(p);
+      if (sol.status != ProgramStatus::optimal || sol.value >= 0) internal("no Farkas vector for the infeasible contact");
+      s["contact"] = r.infeasible_contact;
+      s["contact_name"] = model.contacts[static_cast<std::size_t>(r.infeasible_contact)].name;
+      s["farkas_y"] = exact_vector(sol.x);
+      return s;
+    }
+    case Verdict::stable:
+      s["z"] = claim(r.z, "upper");
+      s["z1"] = claim(r.z1, nullptr);
+      return stable_proof(model, d, P, r, s);
+    case Verdict::unstable_equilibrium: {
+      s["z"] = claim(r.z, nullptr);
+      s["z1"] = claim(r.z1, nullptr);
+      s["origin"] = combination(d, RVec(n), false);
+      json sup = json::array();
+      if (r.nearest_facet >= 0) {
+        const Facet& f = P.facets[static_cast<std::size_t>(r.nearest_facet)];
+        sup.push_back(valid_inequality(d, f.a, f.b));
+      } else {
+        const RVec& a = P.equations.front().a;
+        sup.push_back(valid_inequality(d, a, 0));
+        sup.push_back(valid_inequality(d, Rational(-1) * a, 0));
+      }
+      s["supporting"] = sup;
+      return s;
+    }
+    case Verdict::non_equilibrium: {
+      s["z"] = claim(r.z, nullptr);
+      s["z1"] = claim(r.z1, nullptr);
+      const RVec& q = *r.nearest_point;
+      RVec mq = inverse(model.inertia) * q;
+      s["nearest_point"] = combination(d, q, false);
+      s["separating"] = valid_inequality(d, Rational(-1) * mq, -dot(q, mq));
+      if (r.z1_factor && r.nearest_point_z1 && r.z1.squared) s["z1_proof"] = z1_non_equilibrium(d, P, r);
+      else s["z1"].erase("squared");
+      return s;
+    }
+  }
+  internal("unknown verdict");
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "cannot read the case file to embed it in the certificate");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+json make_certificate(const Model& model, const Analysis& a, const std::string& case_text) {
+  json c;
   c["format"] = "wrenchcert-certificate";
   c["format_version"] = 1;
   c["tool_version"] = version();
-  c["case_source"] = model.source;
-  nlohmann::json ij;
-  ij["verdict"] = to_string(a.internal_force.verdict);
-  if (a.internal_force.verdict == InternalForceVerdict::may) ij["k"] = exact_vector(a.internal_force.k);
-  else ij["y"] = exact_vector(a.internal_force.y);
+  c["case"] = json{{"source", model.source}, {"sha256", sha256_hex(case_text)}, {"text", case_text}};
+  const InternalForceResult& f = a.internal_force;
+  json ij;
+  ij["verdict"] = to_string(f.verdict);
+  if (f.verdict == InternalForceVerdict::may) {
+    ij["k"] = exact_vector(f.k);
+    json by = json::array();  // for people; the checker ignores it
+    for (const auto& cf : f.forces) {
+      json e{{"contact", cf.contact}, {"k", exact_vector(cf.k)}, {"force", exact_vector(cf.force)}};
+      if (cf.contact >= 0) e["name"] = model.contacts[static_cast<std::size_t>(cf.contact)].name;
+      by.push_back(e);
+    }
+    ij["by_contact"] = by;
+  } else {
+    ij["y"] = exact_vector(f.y);
+  }
   c["internal_force"] = ij;
+  if (a.stability && a.polyhedron) c["stability"] = stability_section(model, a.data, *a.polyhedron, *a.stability);
+
+  // Never hand out a certificate that the independent checker refuses.
+  CertificateCheck chk = check_certificate(parse_json_exact(c.dump(), "certificate"), "certificate");
+  if (!chk.ok) internal("self-check failed at " + chk.failed_claim + ": " + chk.message);
   return c;
+}
+
+json make_certificate(const Model& model, const Analysis& analysis) {
+  return make_certificate(model, analysis, read_file(model.source));
 }
 
 void write_certificate_file(const std::string& path, const Model& model, const Analysis& analysis) {

@@ -1,0 +1,430 @@
+// Certificate checker: rational arithmetic only (docs/certificates.md).
+//
+// Structure: small readers (malformed input -> InputError), one `require`
+// (a claim that does not hold -> Failed), and one checker per kind of proof:
+// membership (a point of P), ray (a direction of P's recession cone),
+// valid inequality (a.Q <= b on all of P).  The verdict checks combine them.
+#include "wrenchcert/certificate_check.h"
+
+#include "wrenchcert/case_io.h"
+
+#include <array>
+#include <cstdint>
+#include <fstream>
+#include <sstream>
+
+namespace wrenchcert {
+
+// ---------------------------------------------------------------- SHA-256
+std::string sha256_hex(const std::string& data) {
+  static const std::uint32_t k[64] = {
+      0x428a2f98, 0x71374491, 0xb5c0fbcf, 0xe9b5dba5, 0x3956c25b, 0x59f111f1, 0x923f82a4, 0xab1c5ed5,
+      0xd807aa98, 0x12835b01, 0x243185be, 0x550c7dc3, 0x72be5d74, 0x80deb1fe, 0x9bdc06a7, 0xc19bf174,
+      0xe49b69c1, 0xefbe4786, 0x0fc19dc6, 0x240ca1cc, 0x2de92c6f, 0x4a7484aa, 0x5cb0a9dc, 0x76f988da,
+      0x983e5152, 0xa831c66d, 0xb00327c8, 0xbf597fc7, 0xc6e00bf3, 0xd5a79147, 0x06ca6351, 0x14292967,
+      0x27b70a85, 0x2e1b2138, 0x4d2c6dfc, 0x53380d13, 0x650a7354, 0x766a0abb, 0x81c2c92e, 0x92722c85,
+      0xa2bfe8a1, 0xa81a664b, 0xc24b8b70, 0xc76c51a3, 0xd192e819, 0xd6990624, 0xf40e3585, 0x106aa070,
+      0x19a4c116, 0x1e376c08, 0x2748774c, 0x34b0bcb5, 0x391c0cb3, 0x4ed8aa4a, 0x5b9cca4f, 0x682e6ff3,
+      0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208, 0x90befffa, 0xa4506ceb, 0xbef9a3f7, 0xc67178f2};
+  std::uint32_t h[8] = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
+                        0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
+  std::string msg = data;
+  const std::uint64_t bits = static_cast<std::uint64_t>(data.size()) * 8;
+  msg.push_back(static_cast<char>(0x80));
+  while (msg.size() % 64 != 56) msg.push_back('\0');
+  for (int i = 7; i >= 0; --i) msg.push_back(static_cast<char>((bits >> (8 * i)) & 0xff));
+  auto rotr = [](std::uint32_t x, int n) { return (x >> n) | (x << (32 - n)); };
+  for (std::size_t off = 0; off < msg.size(); off += 64) {
+    std::uint32_t w[64];
+    for (int i = 0; i < 16; ++i) {
+      w[i] = 0;
+      for (int b = 0; b < 4; ++b) w[i] = (w[i] << 8) | static_cast<unsigned char>(msg[off + 4 * i + b]);
+    }
+    for (int i = 16; i < 64; ++i) {
+      std::uint32_t s0 = rotr(w[i - 15], 7) ^ rotr(w[i - 15], 18) ^ (w[i - 15] >> 3);
+      std::uint32_t s1 = rotr(w[i - 2], 17) ^ rotr(w[i - 2], 19) ^ (w[i - 2] >> 10);
+      w[i] = w[i - 16] + s0 + w[i - 7] + s1;
+    }
+    std::uint32_t a = h[0], b = h[1], c = h[2], d = h[3], e = h[4], f = h[5], g = h[6], hh = h[7];
+    for (int i = 0; i < 64; ++i) {
+      std::uint32_t t1 = hh + (rotr(e, 6) ^ rotr(e, 11) ^ rotr(e, 25)) + ((e & f) ^ (~e & g)) + k[i] + w[i];
+      std::uint32_t t2 = (rotr(a, 2) ^ rotr(a, 13) ^ rotr(a, 22)) + ((a & b) ^ (a & c) ^ (b & c));
+      hh = g; g = f; f = e; e = d + t1; d = c; c = b; b = a; a = t1 + t2;
+    }
+    h[0] += a; h[1] += b; h[2] += c; h[3] += d; h[4] += e; h[5] += f; h[6] += g; h[7] += hh;
+  }
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  for (std::uint32_t x : h)
+    for (int i = 28; i >= 0; i -= 4) out.push_back(hex[(x >> i) & 0xf]);
+  return out;
+}
+
+namespace {
+
+using json = nlohmann::json;
+
+// A claim that does not hold: where (JSON pointer) and why.
+struct Failed {
+  std::string claim, message;
+};
+
+void require(bool condition, const std::string& claim, const std::string& message) {
+  if (!condition) throw Failed{claim, message};
+}
+
+std::string str(const Rational& q) { return to_string(q); }
+
+// ---------------------------------------------------------------- readers
+struct Reader {
+  const std::string& source;
+
+  const json& at(const json& node, const std::string& key, const std::string& path) const {
+    if (!node.is_object() || !node.contains(key)) throw InputError(source, path, "expected a field \"" + key + "\"");
+    return node[key];
+  }
+  std::string text(const json& node, const std::string& path) const {
+    if (!node.is_string()) throw InputError(source, path, "expected a string");
+    return node.get<std::string>();
+  }
+  Rational number(const json& node, const std::string& path) const { return read_rational(node, source, path); }
+  RVec vec(const json& node, const std::string& path) const {
+    if (!node.is_array()) throw InputError(source, path, "expected an array of numbers");
+    RVec v;
+    for (std::size_t i = 0; i < node.size(); ++i) v.push_back(number(node[i], path + "/" + std::to_string(i)));
+    return v;
+  }
+  std::vector<RVec> vecs(const json& node, const std::string& path) const {
+    if (!node.is_array()) throw InputError(source, path, "expected an array of arrays of numbers");
+    std::vector<RVec> v;
+    for (std::size_t i = 0; i < node.size(); ++i) v.push_back(vec(node[i], path + "/" + std::to_string(i)));
+    return v;
+  }
+  const json& array(const json& node, const std::string& path) const {
+    if (!node.is_array()) throw InputError(source, path, "expected an array");
+    return node;
+  }
+};
+
+void require_length(const RVec& v, std::size_t n, const std::string& claim, const std::string& what) {
+  require(v.size() == n, claim, what + " has " + std::to_string(v.size()) + " entries, expected " + std::to_string(n));
+}
+
+void require_nonnegative(const RVec& v, const std::string& claim, const std::string& what) {
+  for (std::size_t i = 0; i < v.size(); ++i)
+    require(v[i] >= 0, claim, what + "[" + std::to_string(i) + "] = " + str(v[i]) + " is negative");
+}
+
+RVec transpose_times(const RMat& m, const RVec& x) {  // m^T x
+  RVec out(m.cols);
+  for (std::size_t r = 0; r < m.rows; ++r)
+    for (std::size_t c = 0; c < m.cols; ++c) out[c] += m(r, c) * x[r];
+  return out;
+}
+
+std::string show(const RVec& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + str(v[i]);
+  return s + "]";
+}
+
+struct Checker {
+  Reader rd;
+  Model model;
+  WrenchData data;
+  std::vector<std::string> verified;
+
+  std::size_t n() const { return static_cast<std::size_t>(data.n); }
+
+  // {point, k, k_parts}: k >= 0 (one per free column), k_j >= 0 with
+  // A_j k_j = tau_j (0 if homogeneous), point = q_known + W k + sum GC_j k_j
+  // (without q_known if homogeneous).  Returns the point.
+  RVec combination(const json& node, const std::string& path, bool homogeneous, const char* point_key) {
+    RVec point = rd.vec(rd.at(node, point_key, path), path + "/" + point_key);
+    RVec k = rd.vec(rd.at(node, "k", path), path + "/k");
+    std::vector<RVec> parts = rd.vecs(rd.at(node, "k_parts", path), path + "/k_parts");
+    require_length(point, n(), path, point_key);
+    require_length(k, data.free.size(), path, "k (one per free column)");
+    require(parts.size() == data.force_controlled.size(), path,
+            "k_parts has " + std::to_string(parts.size()) + " entries, expected one per force-controlled contact (" +
+                std::to_string(data.force_controlled.size()) + ")");
+    require_nonnegative(k, path + "/k", "k");
+    RVec sum = homogeneous ? RVec(n()) : data.q_known;
+    for (std::size_t i = 0; i < k.size(); ++i) sum = sum + k[i] * data.free[i].wrench;
+    for (std::size_t j = 0; j < parts.size(); ++j) {
+      const ForceControlledPart& fc = data.force_controlled[j];
+      const std::string pj = path + "/k_parts/" + std::to_string(j);
+      require_length(parts[j], fc.A.cols, pj, "k_parts[" + std::to_string(j) + "]");
+      require_nonnegative(parts[j], pj, "k_parts[" + std::to_string(j) + "]");
+      RVec target = homogeneous ? RVec(fc.A.rows) : fc.tau;
+      require(fc.A * parts[j] == target, pj, "A_j k_j = " + show(fc.A * parts[j]) + " differs from " + show(target));
+      sum = sum + fc.GC * parts[j];
+    }
+    require(sum == point, path, std::string("the combination gives ") + show(sum) + ", not the stated " + point_key + " " + show(point));
+    return point;
+  }
+  RVec membership(const json& node, const std::string& path) { return combination(node, path, false, "point"); }
+  RVec ray(const json& node, const std::string& path) { return combination(node, path, true, "direction"); }
+
+  // {a, b, y}: a.r <= 0 for every free column r; GC_j^T a <= A_j^T y_j;
+  // a.q_known + sum tau_j.y_j <= b.  Then a.Q <= b for every Q in P.
+  std::pair<RVec, Rational> valid_inequality(const json& node, const std::string& path) {
+    RVec a = rd.vec(rd.at(node, "a", path), path + "/a");
+    Rational b = rd.number(rd.at(node, "b", path), path + "/b");
+    std::vector<RVec> y = rd.vecs(rd.at(node, "y", path), path + "/y");
+    require_length(a, n(), path, "a");
+    require(y.size() == data.force_controlled.size(), path,
+            "y has " + std::to_string(y.size()) + " entries, expected one per force-controlled contact");
+    for (std::size_t i = 0; i < data.free.size(); ++i)
+      require(dot(a, data.free[i].wrench) <= 0, path + "/a",
+              "a . r = " + str(dot(a, data.free[i].wrench)) + " > 0 for free column " + std::to_string(i));
+    Rational bound = dot(a, data.q_known);
+    for (std::size_t j = 0; j < y.size(); ++j) {
+      const ForceControlledPart& fc = data.force_controlled[j];
+      const std::string pj = path + "/y/" + std::to_string(j);
+      require_length(y[j], fc.A.rows, pj, "y[" + std::to_string(j) + "]");
+      RVec lhs = transpose_times(fc.GC, a), rhs = transpose_times(fc.A, y[j]);
+      for (std::size_t e = 0; e < lhs.size(); ++e)
+        require(lhs[e] <= rhs[e], pj, "(GC_j^T a)[" + std::to_string(e) + "] = " + str(lhs[e]) + " exceeds (A_j^T y_j)[" +
+                                          std::to_string(e) + "] = " + str(rhs[e]));
+      bound += dot(fc.tau, y[j]);
+    }
+    require(bound <= b, path + "/b", "a . q_known + sum tau_j . y_j = " + str(bound) + " exceeds b = " + str(b));
+    return {a, b};
+  }
+
+  // K: n x n; checked against M when it must be the inertia factor.
+  RMat factor(const json& node, const std::string& path, bool must_factor_inertia) {
+    std::vector<RVec> rows = rd.vecs(node, path);
+    require(rows.size() == n(), path, "K must have n rows");
+    RMat K(n(), n());
+    for (std::size_t r = 0; r < n(); ++r) {
+      require_length(rows[r], n(), path, "a row of K");
+      for (std::size_t c = 0; c < n(); ++c) K(r, c) = rows[r][c];
+    }
+    require(determinant(K) != 0, path, "K is singular");
+    if (must_factor_inertia) {
+      require(K.transposed() * K == model.inertia, path, "K^T K differs from the inertia M");
+      if (model.inertia_factor) require(K == *model.inertia_factor, path, "K differs from the case's inertia_factor");
+    }
+    return K;
+  }
+
+  void internal_force(const json& node) {
+    const std::string path = "/internal_force";
+    std::string verdict = rd.text(rd.at(node, "verdict", path), path + "/verdict");
+    const std::size_t m = data.w0.size();
+    if (verdict == "may") {
+      RVec k = rd.vec(rd.at(node, "k", path), path + "/k");
+      require_length(k, m, path + "/k", "k (one per W0 column)");
+      require_nonnegative(k, path + "/k", "k");
+      RVec sum(n());
+      for (std::size_t j = 0; j < m; ++j) sum = sum + k[j] * data.w0[j].wrench;
+      require(!is_zero(k), path + "/k", "k is zero");
+      require(is_zero(sum), path + "/k", "W0 k = " + show(sum) + " is not zero");
+      verified.push_back("internal force may be generated: k >= 0, k != 0, W0 k = 0 (" + std::to_string(m) + " columns)");
+    } else if (verdict == "never") {
+      RVec y = rd.vec(rd.at(node, "y", path), path + "/y");
+      require_length(y, n(), path + "/y", "y");
+      for (std::size_t j = 0; j < m; ++j)
+        require(dot(y, data.w0[j].wrench) > 0, path + "/y",
+                "y . w = " + str(dot(y, data.w0[j].wrench)) + " <= 0 for W0 column " + std::to_string(j));
+      verified.push_back("internal force never generated: y . w > 0 for all " + std::to_string(m) + " W0 columns (Gordan)");
+    } else {
+      throw InputError(rd.source, path + "/verdict", "expected \"may\" or \"never\"");
+    }
+  }
+
+  // The claim block {"sign", "squared"?, "infinite"?, "bound"?}.
+  struct Claim {
+    int sign = 0;
+    bool infinite = false;
+    std::optional<Rational> squared;
+    std::string bound;
+  };
+  Claim claim(const json& node, const std::string& path) {
+    Claim c;
+    Rational sg = rd.number(rd.at(node, "sign", path), path + "/sign");
+    if (sg != 0 && sg != 1 && sg != -1) throw InputError(rd.source, path + "/sign", "expected -1, 0 or 1");
+    c.sign = sgn(sg);
+    if (node.contains("infinite")) {
+      if (!node["infinite"].is_boolean()) throw InputError(rd.source, path + "/infinite", "expected true or false");
+      c.infinite = node["infinite"].get<bool>();
+    }
+    if (node.contains("squared")) c.squared = rd.number(node["squared"], path + "/squared");
+    if (node.contains("bound")) c.bound = rd.text(node["bound"], path + "/bound");
+    return c;
+  }
+
+  void stable(const json& s, const Claim& z, const Claim& z1) {
+    const std::string p = "/stability";
+    require(z.sign == 1 && z1.sign == 1, p + "/z/sign", "verdict stable needs z and z1 signs +1");
+    if (z.infinite) {  // P = R^n: a point of P and every +-e_i in the recession cone
+      require(z1.infinite, p + "/z1/infinite", "z infinite but z1 not");
+      membership(rd.at(s, "point", p), p + "/point");
+      const json& dirs = rd.array(rd.at(s, "directions", p), p + "/directions");
+      require(dirs.size() == 2 * n(), p + "/directions", "expected 2n directions (+e_1, -e_1, +e_2, ...)");
+      for (std::size_t i = 0; i < 2 * n(); ++i) {
+        RVec e(n());
+        e[i / 2] = i % 2 ? -1 : 1;
+        const std::string pi = p + "/directions/" + std::to_string(i);
+        require(ray(dirs[i], pi) == e, pi, "direction is not " + show(e));
+      }
+      verified.push_back("P is all of wrench space: a point of P and +-e_i for every i in its recession cone; z = z1 = +inf");
+      return;
+    }
+    require(!z1.infinite, p + "/z1/infinite", "z finite but z1 infinite");
+    // The origin is interior: the cross-polytope conv{+-t l_i} (l_i = K e_i, K nonsingular, t > 0) lies in P.
+    const std::string pc = p + "/cross_polytope";
+    const json& cp = rd.at(s, "cross_polytope", p);
+    const json& cz1 = rd.at(cp, "certifies_z1", pc);
+    if (!cz1.is_boolean()) throw InputError(rd.source, pc + "/certifies_z1", "expected true or false");
+    const bool certifies_z1 = cz1.get<bool>();
+    RMat K = factor(rd.at(cp, "K", pc), pc + "/K", certifies_z1);
+    Rational t = rd.number(rd.at(cp, "t", pc), pc + "/t");
+    require(t > 0, pc + "/t", "t must be positive");
+    const json& verts = rd.array(rd.at(cp, "vertices", pc), pc + "/vertices");
+    require(verts.size() == 2 * n(), pc + "/vertices", "expected 2n vertices (+t l_1, -t l_1, +t l_2, ...)");
+    for (std::size_t i = 0; i < 2 * n(); ++i) {
+      RVec v = Rational(i % 2 ? -t : t) * K.column(i / 2);
+      const std::string pi = pc + "/vertices/" + std::to_string(i);
+      require(membership(verts[i], pi) == v, pi, "vertex is not " + show(v));
+    }
+    // z1 <= t: some vertex of the cross-polytope of any t' > t leaves this valid inequality.
+    auto [a1, b1] = valid_inequality(rd.at(cp, "binding_facet", pc), pc + "/binding_facet");
+    Rational most = 0;
+    for (std::size_t i = 0; i < n(); ++i) {
+      Rational v = dot(a1, K.column(i));
+      if (abs(v) > most) most = abs(v);
+    }
+    require(most > 0 && b1 == t * most, pc + "/binding_facet", "b differs from t * max_i |a . l_i|");
+    if (certifies_z1) {
+      require(z1.squared && *z1.squared == t * t, p + "/z1/squared", "z1^2 differs from t^2 = " + str(t * t));
+      verified.push_back("stable: z1 = " + str(t) + " exactly (2n cross-polytope vertices in P, binding facet valid)");
+    } else {
+      require(!z1.squared, p + "/z1/squared", "z1^2 is claimed but the cross-polytope does not use the inertia factor");
+      verified.push_back("stable: the origin is interior (cross-polytope of radius " + str(t) + " in P); z1 not certified");
+    }
+    // z <= b / sqrt(a^T M a) for one valid inequality with b > 0.
+    auto [a, b] = valid_inequality(rd.at(s, "nearest_facet", p), p + "/nearest_facet");
+    require(b > 0, p + "/nearest_facet/b", "b must be positive");
+    require(z.bound == "upper", p + "/z/bound", "only an upper bound on z is certified (\"bound\": \"upper\")");
+    Rational zz = b * b / dot(a, model.inertia * a);
+    require(z.squared && *z.squared == zz, p + "/z/squared", "z^2 differs from b^2/(a^T M a) = " + str(zz));
+    verified.push_back("stable: z^2 <= " + str(zz) + " (valid inequality of the nearest facet)");
+  }
+
+  void unstable(const json& s, const Claim& z, const Claim& z1) {
+    const std::string p = "/stability";
+    require(z.sign == 0 && z1.sign == 0 && z.squared == Rational(0) && z1.squared == Rational(0), p + "/z",
+            "unstable equilibrium needs z = z1 = 0");
+    require(is_zero(membership(rd.at(s, "origin", p), p + "/origin")), p + "/origin/point", "expected the origin");
+    const json& sup = rd.array(rd.at(s, "supporting", p), p + "/supporting");
+    require(!sup.empty(), p + "/supporting", "expected at least one supporting inequality");
+    for (std::size_t i = 0; i < sup.size(); ++i) {
+      const std::string pi = p + "/supporting/" + std::to_string(i);
+      auto [a, b] = valid_inequality(sup[i], pi);
+      require(!is_zero(a) && b == 0, pi, "a supporting inequality needs a != 0 and b = 0");
+    }
+    verified.push_back("unstable equilibrium: the origin is in P and on a valid inequality a.Q <= 0; z = z1 = 0");
+  }
+
+  void non_equilibrium(const json& s, const Claim& z, const Claim& z1) {
+    const std::string p = "/stability";
+    require(z.sign == -1 && z1.sign == -1, p + "/z/sign", "non-equilibrium needs z and z1 signs -1");
+    RVec q = membership(rd.at(s, "nearest_point", p), p + "/nearest_point");
+    RVec mq = inverse(model.inertia) * q;
+    Rational c = dot(q, mq);
+    auto [a, b] = valid_inequality(rd.at(s, "separating", p), p + "/separating");
+    require(a == Rational(-1) * mq && b == -c, p + "/separating", "expected a = -M^-1 Q*, b = -Q*^T M^-1 Q*");
+    require(c > 0, p + "/nearest_point", "Q* = 0 is not outside");
+    require(z.squared && *z.squared == c, p + "/z/squared", "z^2 differs from Q*^T M^-1 Q* = " + str(c));
+    verified.push_back("non-equilibrium: z = -sqrt(" + str(c) + ") exactly (nearest point in P, separating inequality)");
+    if (!s.contains("z1_proof")) {
+      require(!z1.squared, p + "/z1/squared", "z1^2 is claimed without a z1_proof");
+      return;
+    }
+    const std::string pz = p + "/z1_proof";
+    const json& zp = s["z1_proof"];
+    RMat Kinv = inverse(factor(rd.at(zp, "K", pz), pz + "/K", true));
+    RVec q1 = membership(rd.at(zp, "point", pz), pz + "/point");
+    Rational v = 0;
+    for (const auto& x : Kinv * q1) v += abs(x);
+    RVec sv = rd.vec(rd.at(zp, "s", pz), pz + "/s");
+    require_length(sv, n(), pz + "/s", "s");
+    for (const auto& x : sv) require(abs(x) <= 1, pz + "/s", "|s_i| > 1");
+    auto [a1, b1] = valid_inequality(rd.at(zp, "separating", pz), pz + "/separating");
+    require(a1 == Rational(-1) * transpose_times(Kinv, sv) && b1 == -v, pz + "/separating",
+            "expected a = -K^-T s, b = -|K^-1 Q1|_1");
+    require(z1.squared && *z1.squared == v * v, p + "/z1/squared", "z1^2 differs from |K^-1 Q1|_1^2 = " + str(v * v));
+    verified.push_back("non-equilibrium: z1 = -" + str(v) + " exactly (point in P, dual |s|_inf <= 1)");
+  }
+
+  void infeasible(const json& s) {
+    const std::string p = "/stability";
+    Rational ci = rd.number(rd.at(s, "contact", p), p + "/contact");
+    const ForceControlledPart* part = nullptr;
+    for (const auto& fc : data.force_controlled)
+      if (Rational(fc.contact) == ci) part = &fc;
+    require(part != nullptr, p + "/contact", "not a force-controlled contact");
+    RVec y = rd.vec(rd.at(s, "farkas_y", p), p + "/farkas_y");
+    require_length(y, part->A.rows, p + "/farkas_y", "farkas_y");
+    RVec aty = transpose_times(part->A, y);
+    require_nonnegative(aty, p + "/farkas_y", "A_j^T y");
+    require(dot(part->tau, y) < 0, p + "/farkas_y", "tau_j . y = " + str(dot(part->tau, y)) + " is not negative");
+    verified.push_back("infeasible: contact " + model.contacts[static_cast<std::size_t>(part->contact)].name +
+                       " cannot realise its torques (Farkas: A^T y >= 0, tau . y < 0)");
+  }
+
+  void stability(const json& s) {
+    const std::string p = "/stability";
+    std::string verdict = rd.text(rd.at(s, "verdict", p), p + "/verdict");
+    if (verdict == "infeasible") return infeasible(s);
+    Claim z = claim(rd.at(s, "z", p), p + "/z"), z1 = claim(rd.at(s, "z1", p), p + "/z1");
+    if (verdict == "stable") return stable(s, z, z1);
+    require(!z.infinite && !z1.infinite, p + "/z", "only a stable verdict has an infinite measure");
+    if (verdict == "unstable_equilibrium") return unstable(s, z, z1);
+    if (verdict == "non_equilibrium") return non_equilibrium(s, z, z1);
+    throw InputError(rd.source, p + "/verdict", "expected stable, unstable_equilibrium, non_equilibrium or infeasible");
+  }
+};
+
+}  // namespace
+
+CertificateCheck check_certificate(const json& cert, const std::string& source) {
+  Reader rd{source};
+  if (!cert.is_object() || rd.text(rd.at(cert, "format", ""), "/format") != "wrenchcert-certificate")
+    throw InputError(source, "/format", "expected \"wrenchcert-certificate\"");
+  if (rd.number(rd.at(cert, "format_version", ""), "/format_version") != 1)
+    throw InputError(source, "/format_version", "expected format version 1");
+  const json& cs = rd.at(cert, "case", "");
+  const std::string text = rd.text(rd.at(cs, "text", "/case"), "/case/text");
+  const std::string hash = rd.text(rd.at(cs, "sha256", "/case"), "/case/sha256");
+  CertificateCheck out;
+  try {
+    require(sha256_hex(text) == hash, "/case/sha256", "the SHA-256 of the embedded case text is " + sha256_hex(text));
+    Checker ck{rd, parse_case(text, source + "#/case/text"), {}, {}};
+    ck.data = wrench_data(ck.model);
+    ck.verified.push_back("case \"" + ck.model.name + "\": SHA-256 " + hash.substr(0, 16) + "... matches the embedded text");
+    ck.internal_force(rd.at(cert, "internal_force", ""));
+    if (ck.data.has_stability) ck.stability(rd.at(cert, "stability", ""));
+    else require(!cert.contains("stability"), "/stability", "the case has no stability data (matrix mode without W)");
+    out.ok = true;
+    out.verified = std::move(ck.verified);
+  } catch (const Failed& f) {
+    out.ok = false;
+    out.failed_claim = f.claim;
+    out.message = f.message;
+  }
+  return out;
+}
+
+CertificateCheck check_certificate_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "cannot read the certificate file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return check_certificate(parse_json_exact(ss.str(), path), path);
+}
+
+}  // namespace wrenchcert

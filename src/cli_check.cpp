@@ -1,0 +1,42 @@
+// `wrenchcert check CERT.json`: verify a certificate with rational arithmetic
+// only (certificate_check.h).  Exit 0 if every claim holds, 4 otherwise,
+// 2 for a malformed certificate.
+#include "cli.h"
+#include "wrenchcert/certificate_check.h"
+
+#include <iostream>
+
+namespace wrenchcert::cli {
+namespace {
+
+struct CheckArgs {
+  std::string certificate;
+  bool quiet = false;
+} check_args;
+
+int run_check() {
+  CertificateCheck r = check_certificate_file(check_args.certificate);
+  if (!r.ok) {
+    std::cerr << "wrenchcert: certificate " << check_args.certificate << " does NOT hold\n"
+              << "  failed claim: " << r.failed_claim << "\n  " << r.message << "\n";
+    return code(ExitCode::check_failed);
+  }
+  if (!check_args.quiet) {
+    std::cout << "certificate " << check_args.certificate << " holds (checked with exact rational arithmetic):\n";
+    for (const auto& line : r.verified) std::cout << "  ok  " << line << "\n";
+  }
+  return code(ExitCode::ok);
+}
+
+WRENCHCERT_COMMAND(Command{
+    "check", 20,
+    [](CLI::App& app, Common&) {
+      CLI::App* sub = app.add_subcommand("check", "verify a certificate written by `analyze --certificate` (docs/certificates.md)");
+      sub->add_option("CERT", check_args.certificate, "certificate file (JSON)")->required();
+      sub->add_flag("--quiet", check_args.quiet, "print nothing when the certificate holds");
+      return sub;
+    },
+    run_check});
+
+}  // namespace
+}  // namespace wrenchcert::cli

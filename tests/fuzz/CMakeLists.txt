@@ -1,0 +1,15 @@
+# libFuzzer harnesses (docs/robustness.md#fuzzing).  libFuzzer ships with
+# clang only; with another compiler this directory builds nothing.
+# For coverage-guided fuzzing configure the whole tree with
+#   CXX=clang++ CMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined"
+# as tests/fuzz/run_smoke.sh does.
+if(CMAKE_CXX_COMPILER_ID MATCHES Clang)
+  foreach(harness fuzz_parse_case fuzz_analyze)
+    add_executable(${harness} ${harness}.cpp)
+    target_link_libraries(${harness} PRIVATE wrenchcert::wrenchcert)
+    target_compile_options(${harness} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(${harness} PRIVATE -fsanitize=fuzzer,address,undefined)
+  endforeach()
+else()
+  message(STATUS "wrenchcert: fuzz harnesses (tests/fuzz) need clang (libFuzzer); skipped with ${CMAKE_CXX_COMPILER_ID}")
+endif()
