@@ -7,6 +7,9 @@
 #include <CGAL/gmpxx.h>
 #include <CGAL/Epeck_d.h>
 #include <CGAL/Triangulation.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/convex_hull_3.h>
 
 #include <algorithm>
 #include <functional>
@@ -25,6 +28,9 @@ using TCell = CGAL::Triangulation_full_cell<Kernel>;
 using TDS = CGAL::Triangulation_data_structure<CGAL::Dynamic_dimension_tag, TVertex, TCell>;
 using Triangulation = CGAL::Triangulation<Kernel, TDS>;
 using KPoint = Kernel::Point_d;
+// Exact predicates and constructions in 3-D, for planar tasks' hulls.
+using Epeck3 = CGAL::Exact_predicates_exact_constructions_kernel;
+using Mesh3 = CGAL::Surface_mesh<Epeck3::Point_3>;
 
 KPoint to_point(const RVec& x) {
   std::vector<Kernel::FT> c;
@@ -85,6 +91,113 @@ struct ComplementProjector {
     return v - (b.transposed() * coeff);
   }
 };
+
+
+// Boundary facets of the convex hull of full-dimensional points in R^h
+// (h >= 1), by an exact dD triangulation: the finite faces of the infinite
+// cells are the boundary simplices; neighbours whose opposite vertex is
+// coplanar (exact orientation) belong to the same facet.  Returns, per
+// facet, the point indices of one boundary simplex (h affinely independent
+// points spanning the facet).
+std::vector<std::vector<std::size_t>> facet_simplices_dd(const std::vector<RVec>& pts, int h) {
+  Triangulation tri(h);
+  std::unordered_map<const void*, std::size_t> index_of;  // first point at each vertex
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    auto vh = tri.insert(to_point(pts[i]));
+    index_of.emplace(static_cast<const void*>(&*vh), i);
+  }
+  if (tri.current_dimension() != h) invariant_failed("slice is not full-dimensional");
+  std::map<const void*, std::size_t> id;
+  std::vector<Triangulation::Full_cell_handle> cells;
+  for (auto it = tri.full_cells_begin(); it != tri.full_cells_end(); ++it)
+    if (tri.is_infinite(it)) {
+      id[static_cast<const void*>(&*it)] = cells.size();
+      cells.push_back(it);
+    }
+  std::vector<std::size_t> parent(cells.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](std::size_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  auto orientation = tri.geom_traits().orientation_d_object();
+  for (std::size_t ci = 0; ci < cells.size(); ++ci) {
+    auto ch = cells[ci];
+    int inf_index = -1;
+    std::vector<KPoint> simplex;
+    for (int j = 0; j <= h; ++j) {
+      if (tri.is_infinite(ch->vertex(j))) inf_index = j;
+      else simplex.push_back(ch->vertex(j)->point());
+    }
+    for (int j = 0; j <= h; ++j) {
+      if (j == inf_index) continue;
+      auto nb = ch->neighbor(j);
+      std::size_t ni = id.at(static_cast<const void*>(&*nb));
+      if (find(ni) == find(ci)) continue;
+      auto q = nb->vertex(ch->mirror_index(j));
+      if (tri.is_infinite(q)) invariant_failed("neighbouring hull cell opposite vertex is infinite");
+      std::vector<KPoint> pts4 = simplex;
+      pts4.push_back(q->point());
+      if (orientation(pts4.begin(), pts4.end()) == CGAL::ZERO) parent[find(ni)] = find(ci);
+    }
+  }
+  std::vector<std::vector<std::size_t>> out;
+  for (std::size_t ci = 0; ci < cells.size(); ++ci) {
+    if (find(ci) != ci) continue;
+    std::vector<std::size_t> simplex;
+    for (int j = 0; j <= h; ++j)
+      if (!tri.is_infinite(cells[ci]->vertex(j))) simplex.push_back(index_of.at(static_cast<const void*>(&*cells[ci]->vertex(j))));
+    out.push_back(std::move(simplex));
+  }
+  return out;
+}
+
+// The same for h = 3 with CGAL's 3-D convex hull (planar tasks): the hull is
+// a triangulated surface; adjacent triangles whose fourth point is coplanar
+// (exact orientation) belong to the same facet.
+std::vector<std::vector<std::size_t>> facet_simplices_hull3(const std::vector<RVec>& pts) {
+  using P3 = Epeck3::Point_3;
+  std::vector<P3> points;
+  std::map<P3, std::size_t> index_of;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    P3 p(Epeck3::FT(pts[i][0]), Epeck3::FT(pts[i][1]), Epeck3::FT(pts[i][2]));
+    if (index_of.emplace(p, i).second) points.push_back(p);
+  }
+  Mesh3 mesh;
+  CGAL::convex_hull_3(points.begin(), points.end(), mesh);
+  if (mesh.number_of_faces() < 4) invariant_failed("3-D slice hull is not a polytope");
+  std::vector<Mesh3::Face_index> faces(mesh.faces().begin(), mesh.faces().end());
+  std::map<Mesh3::Face_index, std::size_t> fid;
+  for (std::size_t i = 0; i < faces.size(); ++i) fid[faces[i]] = i;
+  std::vector<std::size_t> parent(faces.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](std::size_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    auto h0 = mesh.halfedge(faces[i]);
+    const P3& a = mesh.point(mesh.target(h0));
+    const P3& b = mesh.point(mesh.target(mesh.next(h0)));
+    const P3& c = mesh.point(mesh.target(mesh.next(mesh.next(h0))));
+    for (auto he : CGAL::halfedges_around_face(h0, mesh)) {
+      auto opp = mesh.opposite(he);
+      auto g = mesh.face(opp);
+      std::size_t gi = fid.at(g);
+      if (find(gi) == find(i)) continue;
+      const P3& d = mesh.point(mesh.target(mesh.next(opp)));  // the vertex of g off the shared edge
+      if (CGAL::orientation(a, b, c, d) == CGAL::COPLANAR) parent[find(gi)] = find(i);
+    }
+  }
+  std::vector<std::vector<std::size_t>> out;
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    if (find(i) != i) continue;
+    std::vector<std::size_t> tri;
+    for (auto v : CGAL::vertices_around_face(mesh.halfedge(faces[i]), mesh)) tri.push_back(index_of.at(mesh.point(v)));
+    out.push_back(std::move(tri));
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -318,65 +431,25 @@ Polyhedron build_polyhedron(const WrenchData& data, const HullOptions& options) 
   while (c[drop] == 0) ++drop;
 
   const int h = static_cast<int>(dq) - 1;  // dimension of the slice
-  Triangulation tri(h);
-  std::unordered_map<const void*, std::size_t> generator_of;  // first generator at each vertex
+  std::vector<RVec> slice;
+  slice.reserve(active.size());
   for (auto i : active) {
     Rational scale = 1 / dot(c, coords[i]);
     RVec x;
     x.reserve(static_cast<std::size_t>(h));
     for (std::size_t k = 0; k < dq; ++k)
       if (k != drop) x.push_back(coords[i][k] * scale);
-    auto vh = tri.insert(to_point(x));
-    generator_of.emplace(static_cast<const void*>(&*vh), i);
+    slice.push_back(std::move(x));
   }
-  if (tri.current_dimension() != h) invariant_failed("slice is not full-dimensional");
-
-  // Boundary simplices = finite faces of infinite cells; merge coplanar neighbours.
-  std::map<const void*, std::size_t> id;
-  std::vector<Triangulation::Full_cell_handle> cells;
-  for (auto it = tri.full_cells_begin(); it != tri.full_cells_end(); ++it)
-    if (tri.is_infinite(it)) {
-      id[static_cast<const void*>(&*it)] = cells.size();
-      cells.push_back(it);
-    }
-  std::vector<std::size_t> parent(cells.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  std::function<std::size_t(std::size_t)> find = [&](std::size_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  auto orientation = tri.geom_traits().orientation_d_object();
-  for (std::size_t ci = 0; ci < cells.size(); ++ci) {
-    auto ch = cells[ci];
-    int inf_index = -1;
-    std::vector<KPoint> simplex;
-    for (int j = 0; j <= h; ++j) {
-      if (tri.is_infinite(ch->vertex(j))) inf_index = j;
-      else simplex.push_back(ch->vertex(j)->point());
-    }
-    for (int j = 0; j <= h; ++j) {
-      if (j == inf_index) continue;
-      auto nb = ch->neighbor(j);
-      std::size_t ni = id.at(static_cast<const void*>(&*nb));
-      if (find(ni) == find(ci)) continue;
-      auto q = nb->vertex(ch->mirror_index(j));
-      if (tri.is_infinite(q)) invariant_failed("neighbouring hull cell opposite vertex is infinite");
-      std::vector<KPoint> pts = simplex;
-      pts.push_back(q->point());
-      if (orientation(pts.begin(), pts.end()) == CGAL::ZERO) parent[find(ni)] = find(ci);
-    }
-  }
+  const bool use_hull3 = h == 3 && options.method != HullMethod::triangulation_dd;
+  std::vector<std::vector<std::size_t>> facet_simplices =
+      use_hull3 ? facet_simplices_hull3(slice) : facet_simplices_dd(slice, h);
+  P.construction += use_hull3 ? " (CGAL convex_hull_3, Epeck)" : " (CGAL dD Triangulation, Epeck_d)";
 
   // One exact hyperplane per merged facet.
-  std::map<std::size_t, std::size_t> seen_group;
-  for (std::size_t ci = 0; ci < cells.size(); ++ci) {
-    std::size_t root = find(ci);
-    if (seen_group.count(root)) continue;
-    seen_group[root] = ci;
-    auto ch = cells[root];
+  for (const auto& simplex : facet_simplices) {
     std::vector<RVec> rows;
-    for (int j = 0; j <= h; ++j)
-      if (!tri.is_infinite(ch->vertex(j))) rows.push_back(hom[generator_of.at(static_cast<const void*>(&*ch->vertex(j)))]);
+    for (auto v : simplex) rows.push_back(hom[active[v]]);
     for (const auto& l : lin_basis) rows.push_back(l);
     for (const auto& e : s_perp) rows.push_back(e);
     RMat m = RMat::from_columns(rows, N).transposed();

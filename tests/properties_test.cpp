@@ -248,3 +248,27 @@ TEST(Properties, CircumscribedNeverSmallerThanInscribed) {
     EXPECT_GE(kb.v, ka.v) << j.dump();
   }
 }
+
+TEST(Properties, Hull3AndDdTriangulationAgreeOnPlanarTasks) {
+  // Two independent CGAL routes to the facets of a planar task's P
+  // (convex_hull_3 on the 3-D slice vs the dD triangulation) must agree exactly.
+  std::mt19937 rng(4242);
+  int compared = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    auto cs = random_planar(rng);
+    Model m = parse_case(planar_case(cs, nullptr, 1).dump(), "<hull cross-check>");
+    WrenchData d = wrench_data(m);
+    HullOptions dd;
+    dd.method = HullMethod::triangulation_dd;
+    Polyhedron a = build_polyhedron(d), b = build_polyhedron(d, dd);
+    ASSERT_EQ(a.empty, b.empty);
+    ASSERT_EQ(a.facets.size(), b.facets.size()) << planar_case(cs, nullptr, 1).dump();
+    for (std::size_t i = 0; i < a.facets.size(); ++i) {
+      EXPECT_EQ(a.facets[i].a, b.facets[i].a);
+      EXPECT_EQ(a.facets[i].b, b.facets[i].b);
+      EXPECT_EQ(a.facets[i].tight, b.facets[i].tight);
+    }
+    compared += a.construction.find("convex_hull_3") != std::string::npos;
+  }
+  EXPECT_GT(compared, 50);  // the 3-D route was really exercised
+}

@@ -42,7 +42,14 @@ struct Equation {
   Rational b;
 };
 
+/// Which CGAL hull computes the sliced cone's facets.
+enum class HullMethod {
+  automatic,        ///< convex_hull_3 when the slice is 3-D (planar tasks), dD triangulation otherwise
+  triangulation_dd  ///< always CGAL::Triangulation (dD); used to cross-check the 3-D route
+};
+
 struct HullOptions {
+  HullMethod method = HullMethod::automatic;
   /// Check every facet against every generator exactly (an invariant; cheap).
   bool verify_facets = true;
 };

@@ -83,8 +83,11 @@ Mat inverse(const Mat& A) {
     for (int j = 0; j < n; ++j) Ai[i][j] = A[i][j];
     Ai[i][n + i] = 1;
   }
-  const std::vector<int> piv = rref(Ai, n);
-  if (static_cast<int>(piv.size()) != n) throw std::invalid_argument("oracle: singular matrix");
+  // eliminate over all 2n columns so the right block is transformed too;
+  // A non-singular <=> the pivots are exactly the first n columns.
+  const std::vector<int> piv = rref(Ai, 2 * n);
+  if (static_cast<int>(piv.size()) < n || piv[n - 1] != n - 1)
+    throw std::invalid_argument("oracle: singular matrix");
   Mat R(n, Vec(n));
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) R[i][j] = Ai[i][n + j];

@@ -1,0 +1,71 @@
+// Reference answers for other projects' test fixtures (docs/crosscheck.md):
+// `certify` writes exact reference files, `verify-fixtures` checks a user's
+// expected values against the exact analysis.
+#pragma once
+
+#include "wrenchcert/analyze.h"
+#include "wrenchcert/case_io.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace wrenchcert {
+
+/// FNV-1a, 64 bit (offset basis 0xcbf29ce484222325, prime 0x100000001b3),
+/// over the bytes of `bytes`.
+std::uint64_t fnv1a64(std::string_view bytes);
+/// The same as 16 lower-case hex digits.
+std::string fnv1a64_hex(std::string_view bytes);
+
+/// The reference file of one case: exact values (rational strings), signs,
+/// verdicts, decimals, facet count, the internal-force certificate
+/// (make_certificate), tool version and the case file's content hash.
+/// `case_bytes` are the exact bytes of the case file.
+nlohmann::json reference_json(const Model& model, const Analysis& analysis, const std::string& case_bytes);
+
+/// The quantities a fixture may name.
+enum class FixtureQuantity { z, z_squared, z1, z1_squared, stability_verdict, internal_force_verdict, facets };
+const char* to_string(FixtureQuantity q);
+
+/// One expected answer.
+struct Fixture {
+  std::string case_text;   ///< the "case" field as written
+  std::string case_path;   ///< resolved (relative to the fixtures file's directory)
+  FixtureQuantity quantity = FixtureQuantity::z;
+  std::string value_text;  ///< the value as written ("0.186", "4489/129200", "stable", "inf")
+  std::optional<Rational> value;      ///< numeric quantities (absent for "inf" and verdicts)
+  bool value_infinite = false;        ///< "inf" / "+inf" / "infinity"
+  std::optional<Rational> tolerance;  ///< >= 0; absent: compare exactly
+  std::string where;       ///< JSON pointer ("/fixtures/3") or "line 4" (CSV)
+};
+
+/// Read a fixtures file: JSON {"fixtures": [{"case", "quantity", "value",
+/// "tolerance"?}]} or, when the name ends in .csv, CSV with the header
+/// case,quantity,value[,tolerance].  Throws InputError (file, JSON path or
+/// "line N/column") on anything malformed, e.g. an unknown quantity, a
+/// verdict with a tolerance, a negative tolerance.
+std::vector<Fixture> load_fixtures(const std::string& path);
+
+struct FixtureOutcome {
+  Fixture fixture;
+  bool pass = false;
+  std::string reference;          ///< exact reference value ("4489/129200", "-sqrt(1/5)", "stable", "inf")
+  std::string reference_decimal;  ///< decimal rounded from it ("" for verdicts)
+  std::string reason;             ///< why it passed or failed
+};
+
+/// Compare one fixture with an analysis of its case, exactly.
+FixtureOutcome check_fixture(const Fixture& f, const Model& model, const Analysis& analysis);
+
+/// Check every fixture (each case is loaded and analysed once).  Throws
+/// InputError if a case file is invalid.
+std::vector<FixtureOutcome> verify_fixtures(const std::vector<Fixture>& fixtures, const InputLimits& limits = {});
+
+nlohmann::json to_json(const FixtureOutcome& o);
+
+}  // namespace wrenchcert

@@ -1,0 +1,122 @@
+// `wrenchcert certify CASE... --out DIR` and `wrenchcert verify-fixtures FILE`
+// (docs/crosscheck.md): exact reference answers for other projects' fixtures.
+#include "cli.h"
+#include "wrenchcert/analyze.h"
+#include "wrenchcert/fixtures.h"
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace wrenchcert::cli {
+namespace {
+
+struct CertifyArgs {
+  std::vector<std::string> cases;
+  std::string out;
+  Common* common = nullptr;
+} certify_args;
+
+struct VerifyArgs {
+  std::string fixtures;
+  bool json = false;
+  Common* common = nullptr;
+} verify_args;
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "a readable case file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+int run_certify() {
+  // Everything is computed before the first file is written.
+  std::vector<std::pair<std::string, std::string>> files;  // path, content
+  std::set<std::string> stems;
+  for (const auto& p : certify_args.cases) {
+    Model m = load_case(p, certify_args.common->limits);
+    std::string bytes = read_bytes(p);
+    Analysis a = analyze(m);
+    std::string stem = fs::path(p).stem().string();
+    if (!stems.insert(stem).second)
+      throw InputError(p, "", "case files with distinct names (two cases would write " + stem + ".reference.json)");
+    files.emplace_back((fs::path(certify_args.out) / (stem + ".reference.json")).string(),
+                       reference_json(m, a, bytes).dump(2) + "\n");
+  }
+  std::error_code ec;
+  fs::create_directories(certify_args.out, ec);
+  if (ec) throw InputError(certify_args.out, "", "a directory that can be created (" + ec.message() + ")");
+  for (const auto& [path, text] : files) {
+    std::ofstream out(path, std::ios::binary);
+    if (!out) throw InputError(path, "", "a writable reference file");
+    out << text;
+    if (!out) throw InputError(path, "", "a writable reference file");
+    std::cout << "wrote " << path << "\n";
+  }
+  return code(ExitCode::ok);
+}
+
+int run_verify() {
+  std::vector<Fixture> fixtures = load_fixtures(verify_args.fixtures);
+  std::vector<FixtureOutcome> outcomes = verify_fixtures(fixtures, verify_args.common->limits);
+  std::size_t failed = 0;
+  std::ostringstream o;
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& r : outcomes) {
+    failed += !r.pass;
+    if (verify_args.json) {
+      list.push_back(to_json(r));
+      continue;
+    }
+    o << (r.pass ? "PASS " : "FAIL ") << r.fixture.where << "  " << r.fixture.case_text << "  "
+      << to_string(r.fixture.quantity) << ": expected " << r.fixture.value_text;
+    if (r.fixture.tolerance) o << " +- " << to_string(*r.fixture.tolerance);
+    o << ", reference " << r.reference;
+    if (!r.reference_decimal.empty() && r.reference_decimal != r.reference) o << " (" << r.reference_decimal << ")";
+    o << "  -- " << r.reason << "\n";
+  }
+  if (verify_args.json) {
+    nlohmann::json j;
+    j["fixtures"] = list;
+    j["passed"] = outcomes.size() - failed;
+    j["failed"] = failed;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    o << outcomes.size() << " fixture(s): " << outcomes.size() - failed << " passed, " << failed << " failed\n";
+    std::cout << o.str();
+  }
+  return code(failed ? ExitCode::mismatch : ExitCode::ok);
+}
+
+WRENCHCERT_COMMAND(Command{
+    "certify", 50,
+    [](CLI::App& app, Common& common) {
+      certify_args.common = &common;
+      CLI::App* sub = app.add_subcommand("certify", "write exact reference answers (DIR/<case>.reference.json)");
+      sub->add_option("CASE", certify_args.cases, "case files (JSON, docs/case-format.md)")->required();
+      sub->add_option("--out", certify_args.out, "output directory (created if missing)")->required();
+      common.add_limit_options(sub);
+      return sub;
+    },
+    run_certify});
+
+WRENCHCERT_COMMAND(Command{
+    "verify-fixtures", 51,
+    [](CLI::App& app, Common& common) {
+      verify_args.common = &common;
+      CLI::App* sub = app.add_subcommand("verify-fixtures", "check a test suite's expected answers against the exact analysis");
+      sub->add_option("FIXTURES", verify_args.fixtures, "fixtures file (JSON, or CSV case,quantity,value,tolerance)")->required();
+      sub->add_flag("--json", verify_args.json, "print JSON instead of text");
+      common.add_limit_options(sub);
+      return sub;
+    },
+    run_verify});
+
+}  // namespace
+}  // namespace wrenchcert::cli

@@ -1,0 +1,431 @@
+#include "wrenchcert/fixtures.h"
+
+#include "wrenchcert/certificate.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace wrenchcert {
+
+std::uint64_t fnv1a64(std::string_view bytes) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 0x100000001b3ull;
+  }
+  return h;
+}
+
+std::string fnv1a64_hex(std::string_view bytes) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a64(bytes)));
+  return buf;
+}
+
+const char* to_string(FixtureQuantity q) {
+  switch (q) {
+    case FixtureQuantity::z: return "z";
+    case FixtureQuantity::z_squared: return "z_squared";
+    case FixtureQuantity::z1: return "z1";
+    case FixtureQuantity::z1_squared: return "z1_squared";
+    case FixtureQuantity::stability_verdict: return "stability.verdict";
+    case FixtureQuantity::internal_force_verdict: return "internal_force.verdict";
+    case FixtureQuantity::facets: return "facets";
+  }
+  return "?";
+}
+
+namespace {
+
+const char* kQuantities = "one of z, z_squared, z1, z1_squared, stability.verdict, internal_force.verdict, facets";
+
+std::optional<FixtureQuantity> parse_quantity(const std::string& s) {
+  for (auto q : {FixtureQuantity::z, FixtureQuantity::z_squared, FixtureQuantity::z1, FixtureQuantity::z1_squared,
+                 FixtureQuantity::stability_verdict, FixtureQuantity::internal_force_verdict, FixtureQuantity::facets})
+    if (s == to_string(q)) return q;
+  return std::nullopt;
+}
+
+bool is_verdict_quantity(FixtureQuantity q) {
+  return q == FixtureQuantity::stability_verdict || q == FixtureQuantity::internal_force_verdict;
+}
+
+const std::vector<std::string>& allowed_verdicts(FixtureQuantity q) {
+  static const std::vector<std::string> st{"stable", "unstable_equilibrium", "non_equilibrium", "infeasible"};
+  static const std::vector<std::string> in{"never", "may"};
+  return q == FixtureQuantity::stability_verdict ? st : in;
+}
+
+std::string lower(std::string s) {
+  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+bool is_inf_text(const std::string& s) {
+  std::string l = lower(s);
+  return l == "inf" || l == "+inf" || l == "infinity" || l == "+infinity";
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "a readable fixtures file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  if (text.size() > (16u << 20)) throw InputError(path, "", "a fixtures file of at most 16 MiB");
+  return text;
+}
+
+std::string resolve(const std::string& fixtures_path, const std::string& case_text) {
+  fs::path p(case_text);
+  if (p.is_absolute()) return p.string();
+  return (fs::path(fixtures_path).parent_path() / p).lexically_normal().string();
+}
+
+// Fill value/tolerance of f from their texts; errors name `file` and `where`.
+void finish_fixture(Fixture& f, const std::string& file, const std::string& value_where,
+                    const std::optional<std::string>& tol_text, const std::string& tol_where) {
+  if (is_verdict_quantity(f.quantity)) {
+    const auto& ok = allowed_verdicts(f.quantity);
+    if (std::find(ok.begin(), ok.end(), f.value_text) == ok.end()) {
+      std::string list;
+      for (const auto& v : ok) list += (list.empty() ? "" : ", ") + v;
+      throw InputError(file, value_where, std::string("a ") + to_string(f.quantity) + " value: one of " + list);
+    }
+    if (tol_text) throw InputError(file, tol_where, "no tolerance for a verdict (verdicts compare exactly)");
+    return;
+  }
+  if (is_inf_text(f.value_text)) {
+    if (f.quantity == FixtureQuantity::facets) throw InputError(file, value_where, "a facet count (integer >= 0)");
+    f.value_infinite = true;
+  } else {
+    f.value = parse_rational(f.value_text, 1000);
+    if (!f.value) throw InputError(file, value_where, "a number (integer, decimal \"0.25\", fraction \"1/3\") or \"inf\"");
+    if (f.quantity == FixtureQuantity::facets && (f.value->get_den() != 1 || *f.value < 0))
+      throw InputError(file, value_where, "a facet count (integer >= 0)");
+  }
+  if (tol_text) {
+    f.tolerance = parse_rational(*tol_text, 1000);
+    if (!f.tolerance || *f.tolerance < 0) throw InputError(file, tol_where, "a tolerance >= 0 (a number)");
+  }
+}
+
+std::string node_text(const nlohmann::json& node, const std::string& file, const std::string& where,
+                      const char* expected) {
+  if (node.is_string()) return node.get<std::string>();
+  if (node.is_number_integer() || node.is_number_unsigned()) return node.dump();
+  throw InputError(file, where, expected);
+}
+
+std::vector<Fixture> load_json(const std::string& path, const std::string& text) {
+  nlohmann::json doc = parse_json_exact(text, path);
+  if (!doc.is_object()) throw InputError(path, "", "a JSON object {\"fixtures\": [...]}");
+  for (auto it = doc.begin(); it != doc.end(); ++it)
+    if (it.key() != "fixtures" && it.key() != "comment" && it.key() != "name")
+      throw InputError(path, "/" + it.key(), "no such key (allowed: fixtures, name, comment)");
+  if (!doc.contains("fixtures") || !doc["fixtures"].is_array())
+    throw InputError(path, "/fixtures", "an array of fixtures");
+  std::vector<Fixture> out;
+  const auto& arr = doc["fixtures"];
+  for (std::size_t i = 0; i < arr.size(); ++i) {
+    const std::string at = "/fixtures/" + std::to_string(i);
+    const auto& e = arr[i];
+    if (!e.is_object()) throw InputError(path, at, "an object {case, quantity, value, tolerance?}");
+    for (auto it = e.begin(); it != e.end(); ++it)
+      if (it.key() != "case" && it.key() != "quantity" && it.key() != "value" && it.key() != "tolerance" &&
+          it.key() != "comment")
+        throw InputError(path, at + "/" + it.key(), "no such key (allowed: case, quantity, value, tolerance, comment)");
+    Fixture f;
+    f.where = at;
+    if (!e.contains("case") || !e["case"].is_string() || e["case"].get<std::string>().empty())
+      throw InputError(path, at + "/case", "the case file path (a string, relative to the fixtures file)");
+    f.case_text = e["case"].get<std::string>();
+    f.case_path = resolve(path, f.case_text);
+    if (!e.contains("quantity") || !e["quantity"].is_string()) throw InputError(path, at + "/quantity", kQuantities);
+    auto q = parse_quantity(e["quantity"].get<std::string>());
+    if (!q) throw InputError(path, at + "/quantity", kQuantities);
+    f.quantity = *q;
+    if (!e.contains("value")) throw InputError(path, at + "/value", "the expected value");
+    f.value_text = node_text(e["value"], path, at + "/value", "a number, a numeric string or a verdict string");
+    std::optional<std::string> tol;
+    if (e.contains("tolerance") && !e["tolerance"].is_null())
+      tol = node_text(e["tolerance"], path, at + "/tolerance", "a tolerance >= 0 (a number)");
+    finish_fixture(f, path, at + "/value", tol, at + "/tolerance");
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
+std::string trim(const std::string& s) {
+  std::size_t a = 0, b = s.size();
+  while (a < b && std::isspace(static_cast<unsigned char>(s[a]))) ++a;
+  while (b > a && std::isspace(static_cast<unsigned char>(s[b - 1]))) --b;
+  std::string t = s.substr(a, b - a);
+  if (t.size() >= 2 && t.front() == '"' && t.back() == '"') t = t.substr(1, t.size() - 2);
+  return t;
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::istringstream ss(line);
+  while (std::getline(ss, cell, ',')) cells.push_back(trim(cell));
+  if (!line.empty() && line.back() == ',') cells.push_back("");
+  return cells;
+}
+
+// CSV: header case,quantity,value[,tolerance] (any order); '#' lines and blank lines skipped.
+std::vector<Fixture> load_csv(const std::string& path, const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  std::size_t lineno = 0;
+  std::map<std::string, std::size_t> col;
+  std::vector<Fixture> out;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (trim(line).empty() || trim(line)[0] == '#') continue;
+    auto cells = split(line);
+    const std::string at = "line " + std::to_string(lineno);
+    if (col.empty()) {
+      for (std::size_t i = 0; i < cells.size(); ++i) {
+        if (cells[i] != "case" && cells[i] != "quantity" && cells[i] != "value" && cells[i] != "tolerance")
+          throw InputError(path, at, "the header case,quantity,value[,tolerance] (unknown column \"" + cells[i] + "\")");
+        col[cells[i]] = i;
+      }
+      for (const char* need : {"case", "quantity", "value"})
+        if (!col.count(need)) throw InputError(path, at, std::string("the header case,quantity,value[,tolerance] (missing ") + need + ")");
+      continue;
+    }
+    if (cells.size() > col.size() || cells.size() < 3)
+      throw InputError(path, at, std::to_string(col.size()) + " comma-separated cells");
+    cells.resize(col.size());
+    auto cell = [&](const char* name) { return cells[col.at(name)]; };
+    Fixture f;
+    f.where = at;
+    f.case_text = cell("case");
+    if (f.case_text.empty()) throw InputError(path, at + ", column case", "the case file path");
+    f.case_path = resolve(path, f.case_text);
+    auto q = parse_quantity(cell("quantity"));
+    if (!q) throw InputError(path, at + ", column quantity", kQuantities);
+    f.quantity = *q;
+    f.value_text = cell("value");
+    std::optional<std::string> tol;
+    if (col.count("tolerance") && !cell("tolerance").empty()) tol = cell("tolerance");
+    finish_fixture(f, path, at + ", column value", tol, at + ", column tolerance");
+    out.push_back(std::move(f));
+  }
+  if (col.empty()) throw InputError(path, "line 1", "the header case,quantity,value[,tolerance]");
+  return out;
+}
+
+// Compare s*sqrt(q) (q >= 0) with the rational r exactly: -1, 0, +1.
+int cmp_signed_sqrt(int s, const Rational& q, const Rational& r) {
+  if (s == 0) return -sgn(r);
+  if (s > 0) return sgn(r) < 0 ? 1 : sgn(Rational(q - r * r));
+  return sgn(r) >= 0 ? -1 : sgn(Rational(r * r - q));
+}
+
+std::string measure_exact_text(const SignedMeasure& m) {
+  if (m.infinite) return "inf";
+  if (m.value) return to_string(*m.value);
+  if (m.squared) return std::string(m.sign < 0 ? "-" : "") + "sqrt(" + to_string(*m.squared) + ")";
+  return "unavailable";
+}
+
+void compare_measure(FixtureOutcome& o, const SignedMeasure& m, bool squared) {
+  const Fixture& f = o.fixture;
+  if (m.infinite) {
+    o.reference = "inf";
+    o.reference_decimal = "inf";
+    o.pass = f.value_infinite;
+    o.reason = o.pass ? "both +inf" : "the reference is +inf (P is all of wrench space)";
+    return;
+  }
+  if (!m.squared) {
+    o.reference = "unavailable";
+    o.pass = false;
+    o.reason = "no exact reference value: " + m.note;
+    return;
+  }
+  if (squared) {
+    o.reference = to_string(*m.squared);
+    o.reference_decimal = to_decimal(*m.squared);
+  } else {
+    o.reference = measure_exact_text(m);
+    o.reference_decimal = m.decimal(17);
+  }
+  if (f.value_infinite) {
+    o.pass = false;
+    o.reason = "expected +inf, the reference is finite";
+    return;
+  }
+  const Rational& v = *f.value;
+  if (!f.tolerance) {
+    if (squared) o.pass = v == *m.squared;
+    else o.pass = sgn(v) == m.sign && v * v == *m.squared;
+    o.reason = o.pass ? "equal exactly" : (!squared && !m.value ? "not equal: the reference is irrational (give a tolerance)"
+                                                                 : "not equal exactly");
+    return;
+  }
+  const Rational lo = v - *f.tolerance, hi = v + *f.tolerance;
+  if (squared) o.pass = lo <= *m.squared && *m.squared <= hi;
+  else o.pass = cmp_signed_sqrt(m.sign, *m.squared, lo) >= 0 && cmp_signed_sqrt(m.sign, *m.squared, hi) <= 0;
+  o.reason = std::string(o.pass ? "" : "not ") + "within tolerance " + to_string(*f.tolerance) + " (|reference - value| " +
+             (o.pass ? "<=" : ">") + " tolerance, decided exactly)";
+}
+
+}  // namespace
+
+std::vector<Fixture> load_fixtures(const std::string& path) {
+  std::string text = read_file(path);
+  std::string ext = lower(fs::path(path).extension().string());
+  return ext == ".csv" ? load_csv(path, text) : load_json(path, text);
+}
+
+FixtureOutcome check_fixture(const Fixture& f, const Model& model, const Analysis& a) {
+  FixtureOutcome o;
+  o.fixture = f;
+  switch (f.quantity) {
+    case FixtureQuantity::internal_force_verdict:
+      o.reference = to_string(a.internal_force.verdict);
+      o.pass = o.reference == f.value_text;
+      o.reason = o.pass ? "same verdict" : "different verdict";
+      return o;
+    case FixtureQuantity::facets:
+      if (!a.polyhedron) {
+        o.reference = "none";
+        o.reason = "the case has no polyhedron P (matrix mode without W)";
+        return o;
+      }
+      {
+        Rational nf(static_cast<long>(a.polyhedron->facets.size()));
+        o.reference = to_string(nf);
+        o.pass = f.value && (f.tolerance ? abs(nf - *f.value) <= *f.tolerance : nf == *f.value);
+        o.reason = o.pass ? "same facet count" : "different facet count";
+      }
+      return o;
+    default: break;
+  }
+  if (!a.stability) {
+    o.reference = "none";
+    o.reason = "the case has no stability analysis (matrix mode without W)";
+    return o;
+  }
+  const StabilityResult& s = *a.stability;
+  if (f.quantity == FixtureQuantity::stability_verdict) {
+    o.reference = to_string(s.verdict);
+    o.pass = o.reference == f.value_text;
+    o.reason = o.pass ? "same verdict" : "different verdict";
+    return o;
+  }
+  if (s.verdict == Verdict::infeasible) {
+    o.reference = "infeasible";
+    o.reason = "P is empty (verdict infeasible, contact " +
+               (s.infeasible_contact >= 0 ? model.contacts[static_cast<std::size_t>(s.infeasible_contact)].name : "?") +
+               "): no measure";
+    return o;
+  }
+  const bool sq = f.quantity == FixtureQuantity::z_squared || f.quantity == FixtureQuantity::z1_squared;
+  const bool is_z = f.quantity == FixtureQuantity::z || f.quantity == FixtureQuantity::z_squared;
+  compare_measure(o, is_z ? s.z : s.z1, sq);
+  return o;
+}
+
+std::vector<FixtureOutcome> verify_fixtures(const std::vector<Fixture>& fixtures, const InputLimits& limits) {
+  std::map<std::string, std::pair<Model, Analysis>> cache;
+  for (const auto& f : fixtures)
+    if (!cache.count(f.case_path)) {
+      Model m = load_case(f.case_path, limits);
+      Analysis a = analyze(m);
+      cache.emplace(f.case_path, std::make_pair(std::move(m), std::move(a)));
+    }
+  std::vector<FixtureOutcome> out;
+  for (const auto& f : fixtures) {
+    const auto& [m, a] = cache.at(f.case_path);
+    out.push_back(check_fixture(f, m, a));
+  }
+  return out;
+}
+
+nlohmann::json to_json(const FixtureOutcome& o) {
+  nlohmann::json j;
+  j["where"] = o.fixture.where;
+  j["case"] = o.fixture.case_text;
+  j["quantity"] = to_string(o.fixture.quantity);
+  j["value"] = o.fixture.value_text;
+  j["tolerance"] = o.fixture.tolerance ? nlohmann::json(to_string(*o.fixture.tolerance)) : nlohmann::json(nullptr);
+  j["pass"] = o.pass;
+  j["reference"] = o.reference;
+  j["reference_decimal"] = o.reference_decimal;
+  j["reason"] = o.reason;
+  return j;
+}
+
+namespace {
+nlohmann::json measure_ref(const SignedMeasure& m) {
+  nlohmann::json j;
+  j["sign"] = m.sign;
+  if (m.infinite) {
+    j["exact"] = "inf";
+    j["squared"] = "inf";
+    j["decimal"] = "inf";
+  } else {
+    j["exact"] = measure_exact_text(m);
+    j["squared"] = m.squared ? nlohmann::json(to_string(*m.squared)) : nlohmann::json(nullptr);
+    j["decimal"] = m.squared ? nlohmann::json(m.decimal(17)) : nlohmann::json(nullptr);
+  }
+  j["note"] = m.note;
+  return j;
+}
+}  // namespace
+
+nlohmann::json reference_json(const Model& model, const Analysis& a, const std::string& case_bytes) {
+  nlohmann::json j;
+  j["format"] = "wrenchcert-reference";
+  j["format_version"] = 1;
+  j["tool_version"] = version();
+  j["case"] = model.source;
+  j["case_name"] = model.name;
+  j["case_hash"] = {{"algorithm", "fnv1a-64"}, {"hex", fnv1a64_hex(case_bytes)}, {"bytes", case_bytes.size()}};
+  nlohmann::json q;  // flat map keyed like fixture quantities
+  if (a.stability) {
+    const StabilityResult& s = *a.stability;
+    q["stability.verdict"] = to_string(s.verdict);
+    nlohmann::json st;
+    st["verdict"] = to_string(s.verdict);
+    if (s.verdict != Verdict::infeasible) {
+      st["z"] = measure_ref(s.z);
+      st["z1"] = measure_ref(s.z1);
+      q["z"] = measure_exact_text(s.z);
+      q["z_squared"] = s.z.infinite ? nlohmann::json("inf") : s.z.squared ? nlohmann::json(to_string(*s.z.squared)) : nlohmann::json(nullptr);
+      q["z1"] = measure_exact_text(s.z1);
+      q["z1_squared"] = s.z1.infinite ? nlohmann::json("inf") : s.z1.squared ? nlohmann::json(to_string(*s.z1.squared)) : nlohmann::json(nullptr);
+    } else if (s.infeasible_contact >= 0) {
+      st["infeasible_contact"] = model.contacts[static_cast<std::size_t>(s.infeasible_contact)].name;
+    }
+    j["stability"] = st;
+  } else {
+    j["stability"] = nullptr;
+  }
+  if (a.polyhedron) {
+    j["facets"] = a.polyhedron->facets.size();
+    q["facets"] = a.polyhedron->facets.size();
+  } else {
+    j["facets"] = nullptr;
+  }
+  j["internal_force"] = {{"verdict", to_string(a.internal_force.verdict)}};
+  q["internal_force.verdict"] = to_string(a.internal_force.verdict);
+  j["quantities"] = q;
+  j["certificate"] = make_certificate(model, a, case_bytes);
+  return j;
+}
+
+}  // namespace wrenchcert
