@@ -238,11 +238,11 @@ void read_matrix_mode(const Reader& root, Model& m) {
   std::size_t rows = w0.array_size();
   if (rows == 0 || rows > 64) w0.fail("expected a matrix with 1 to 64 rows (one per wrench component)");
   m.matrix_W0 = w0.matrix(rows, 0);
-  if (m.matrix_W0.cols > root.limits().max_matrix_columns) w0.fail("too many columns (--max-generators)");
+  if (m.matrix_W0.cols > root.limits().max_generators) w0.fail("more than " + std::to_string(root.limits().max_generators) + " columns (--max-generators)");
   m.wrench_dim = static_cast<int>(rows);
   if (mx.has("W")) {
     m.matrix_W = mx.at("W").matrix(rows, 0);
-    if (m.matrix_W->cols > root.limits().max_matrix_columns) mx.at("W").fail("too many columns (--max-generators)");
+    if (m.matrix_W->cols > root.limits().max_generators) mx.at("W").fail("more than " + std::to_string(root.limits().max_generators) + " columns (--max-generators)");
   }
   RVec q(rows);
   if (mx.has("Q_known")) q = mx.at("Q_known").vector(rows);
@@ -257,9 +257,87 @@ void read_matrix_mode(const Reader& root, Model& m) {
 
 }  // namespace
 
+namespace {
+
+// JSON number token grammar (RFC 8259): -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?
+bool is_json_number(std::string_view t) {
+  std::size_t i = 0;
+  auto digits = [&] {
+    std::size_t s = i;
+    while (i < t.size() && t[i] >= '0' && t[i] <= '9') ++i;
+    return i > s;
+  };
+  if (i < t.size() && t[i] == '-') ++i;
+  if (i < t.size() && t[i] == '0') ++i;
+  else if (!digits()) return false;
+  if (i < t.size() && t[i] == '.') {
+    ++i;
+    if (!digits()) return false;
+  }
+  if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+    ++i;
+    if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+    if (!digits()) return false;
+  }
+  return i == t.size();
+}
+
+// Quote every well-formed number literal in a value position, so that the
+// JSON library hands its exact text to us and never converts it to a double
+// (which would also refuse literals beyond the double range, such as 1e400).
+// Strings, keys and malformed tokens are left untouched for the parser to
+// judge, so the transformation accepts exactly the same documents.
+std::string quote_number_literals(const std::string& text) {
+  std::string out;
+  out.reserve(text.size() + text.size() / 8);
+  std::vector<char> stack;  // '{' or '['
+  bool expect_key = false;
+  for (std::size_t i = 0; i < text.size();) {
+    char ch = text[i];
+    if (ch == '"') {  // copy a string verbatim, honouring escapes
+      std::size_t j = i + 1;
+      while (j < text.size() && text[j] != '"') j += text[j] == '\\' ? 2 : 1;
+      j = std::min(j + 1, text.size());
+      out.append(text, i, j - i);
+      i = j;
+      expect_key = false;
+      continue;
+    }
+    if (ch == '-' || (ch >= '0' && ch <= '9')) {
+      std::size_t j = i;
+      while (j < text.size() && (std::isdigit(static_cast<unsigned char>(text[j])) || text[j] == '-' || text[j] == '+' ||
+                                 text[j] == '.' || text[j] == 'e' || text[j] == 'E'))
+        ++j;
+      std::string_view tok(text.data() + i, j - i);
+      if (!expect_key && is_json_number(tok)) {
+        out += '"';
+        out.append(tok);
+        out += '"';
+      } else {
+        out.append(tok);
+      }
+      i = j;
+      continue;
+    }
+    if (ch == ' ' || ch == '\t' || ch == '\n' || ch == '\r') {
+      out += ch;
+      ++i;
+      continue;
+    }
+    if (ch == '{' || ch == '[') stack.push_back(ch);
+    if ((ch == '}' || ch == ']') && !stack.empty()) stack.pop_back();
+    expect_key = (ch == '{') || (ch == ',' && !stack.empty() && stack.back() == '{');
+    out += ch;
+    ++i;
+  }
+  return out;
+}
+
+}  // namespace
+
 nlohmann::json parse_json_exact(const std::string& text, const std::string& source) {
   ExactDomBuilder b(source);
-  bool ok = json::sax_parse(text, &b, json::input_format_t::json, /*strict=*/true);
+  bool ok = json::sax_parse(quote_number_literals(text), &b, json::input_format_t::json, /*strict=*/true);
   if (!ok || !b.error.empty()) throw InputError(source, "", b.error.empty() ? "malformed JSON" : b.error);
   return b.root;
 }

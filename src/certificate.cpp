@@ -9,6 +9,7 @@
 #include "wrenchcert/report.h"
 
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -288,7 +289,14 @@ json make_certificate(const Model& model, const Analysis& a, const std::string& 
   if (a.stability && a.polyhedron) c["stability"] = stability_section(model, a.data, *a.polyhedron, *a.stability);
 
   // Never hand out a certificate that the independent checker refuses.
-  CertificateCheck chk = check_certificate(parse_json_exact(c.dump(), "certificate"), "certificate");
+  // The case was accepted already, so its re-parse here is not limited.
+  InputLimits unlimited;
+  unlimited.max_file_bytes = unlimited.max_contacts = unlimited.max_generators =
+      std::numeric_limits<std::size_t>::max() / 32;
+  unlimited.max_number_digits = std::numeric_limits<std::size_t>::max() / 32;
+  unlimited.max_joints = std::numeric_limits<std::size_t>::max() / 32;
+  unlimited.max_edges = std::numeric_limits<int>::max() / 32;
+  CertificateCheck chk = check_certificate(parse_json_exact(c.dump(), "certificate"), "certificate", unlimited);
   if (!chk.ok) internal("self-check failed at " + chk.failed_claim + ": " + chk.message);
   return c;
 }

@@ -8,7 +8,7 @@
 
 #include "wrenchcert/case_io.h"
 
-#include <array>
+#include <algorithm>
 #include <cstdint>
 #include <fstream>
 #include <sstream>
@@ -78,6 +78,7 @@ std::string str(const Rational& q) { return to_string(q); }
 // ---------------------------------------------------------------- readers
 struct Reader {
   const std::string& source;
+  InputLimits number_limits;  ///< for the certificate's own numbers
 
   const json& at(const json& node, const std::string& key, const std::string& path) const {
     if (!node.is_object() || !node.contains(key)) throw InputError(source, path, "expected a field \"" + key + "\"");
@@ -87,7 +88,9 @@ struct Reader {
     if (!node.is_string()) throw InputError(source, path, "expected a string");
     return node.get<std::string>();
   }
-  Rational number(const json& node, const std::string& path) const { return read_rational(node, source, path); }
+  Rational number(const json& node, const std::string& path) const {
+    return read_rational(node, source, path, number_limits);
+  }
   RVec vec(const json& node, const std::string& path) const {
     if (!node.is_array()) throw InputError(source, path, "expected an array of numbers");
     RVec v;
@@ -391,8 +394,9 @@ struct Checker {
 
 }  // namespace
 
-CertificateCheck check_certificate(const json& cert, const std::string& source) {
-  Reader rd{source};
+CertificateCheck check_certificate(const json& cert, const std::string& source, const InputLimits& limits) {
+  Reader rd{source, limits};
+  rd.number_limits.max_number_digits = std::max<std::size_t>(100000, limits.max_number_digits);
   if (!cert.is_object() || rd.text(rd.at(cert, "format", ""), "/format") != "wrenchcert-certificate")
     throw InputError(source, "/format", "expected \"wrenchcert-certificate\"");
   if (rd.number(rd.at(cert, "format_version", ""), "/format_version") != 1)
@@ -403,7 +407,7 @@ CertificateCheck check_certificate(const json& cert, const std::string& source) 
   CertificateCheck out;
   try {
     require(sha256_hex(text) == hash, "/case/sha256", "the SHA-256 of the embedded case text is " + sha256_hex(text));
-    Checker ck{rd, parse_case(text, source + "#/case/text"), {}, {}};
+    Checker ck{rd, parse_case(text, source + "#/case/text", limits), {}, {}};
     ck.data = wrench_data(ck.model);
     ck.verified.push_back("case \"" + ck.model.name + "\": SHA-256 " + hash.substr(0, 16) + "... matches the embedded text");
     ck.internal_force(rd.at(cert, "internal_force", ""));
@@ -419,12 +423,15 @@ CertificateCheck check_certificate(const json& cert, const std::string& source) 
   return out;
 }
 
-CertificateCheck check_certificate_file(const std::string& path) {
+CertificateCheck check_certificate_file(const std::string& path, const InputLimits& limits) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot read the certificate file");
   std::stringstream ss;
   ss << in.rdbuf();
-  return check_certificate(parse_json_exact(ss.str(), path), path);
+  const std::string text = ss.str();
+  if (text.size() / 16 > limits.max_file_bytes)
+    throw InputError(path, "", "certificate is larger than 16 * --max-file-bytes");
+  return check_certificate(parse_json_exact(text, path), path, limits);
 }
 
 }  // namespace wrenchcert

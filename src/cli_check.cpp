@@ -12,10 +12,11 @@ namespace {
 struct CheckArgs {
   std::string certificate;
   bool quiet = false;
+  Common* common = nullptr;
 } check_args;
 
 int run_check() {
-  CertificateCheck r = check_certificate_file(check_args.certificate);
+  CertificateCheck r = check_certificate_file(check_args.certificate, check_args.common->limits);
   if (!r.ok) {
     std::cerr << "wrenchcert: certificate " << check_args.certificate << " does NOT hold\n"
               << "  failed claim: " << r.failed_claim << "\n  " << r.message << "\n";
@@ -30,10 +31,12 @@ int run_check() {
 
 WRENCHCERT_COMMAND(Command{
     "check", 20,
-    [](CLI::App& app, Common&) {
+    [](CLI::App& app, Common& common) {
+      check_args.common = &common;
       CLI::App* sub = app.add_subcommand("check", "verify a certificate written by `analyze --certificate` (docs/certificates.md)");
       sub->add_option("CERT", check_args.certificate, "certificate file (JSON)")->required();
       sub->add_flag("--quiet", check_args.quiet, "print nothing when the certificate holds");
+      common.add_limit_options(sub);
       return sub;
     },
     run_check});

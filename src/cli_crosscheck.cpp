@@ -5,6 +5,7 @@
 #include "wrenchcert/crosscheck.h"
 
 #include <iostream>
+#include <sstream>
 
 namespace wrenchcert::cli {
 namespace {
@@ -34,13 +35,16 @@ int run_crosscheck() {
   }
   if (args.json) out = list.dump(2) + "\n";
   else {
+    std::ostringstream t;
+    t << args.tolerance;
+    const std::string tol_text = t.str();
     std::size_t borderline = 0, mismatched = 0;
     for (const auto& r : results) {
       borderline += r.borderline();
       mismatched += !r.agree();
     }
     out += std::to_string(results.size()) + " case(s), " + std::to_string(mismatched) + " mismatch(es), " +
-           std::to_string(borderline) + " borderline (tolerance " + std::to_string(args.tolerance) + ")\n";
+           std::to_string(borderline) + " borderline (tolerance " + tol_text + ")\n";
   }
   std::cout << out;
   return code(all ? ExitCode::ok : ExitCode::mismatch);

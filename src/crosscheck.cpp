@@ -9,13 +9,16 @@ namespace wrenchcert {
 
 namespace {
 
-// Sign class of a z1 result: -1 (no equilibrium / P empty), 0, +1, 2 (= +inf).
+// Sign class of a z1 result: -1 (infeasible: no equilibrium / P empty), 0, +1, 2 (= +inf), -2 (optimal < 0).
 int float_class(const FloatLpResult& f, bool& known) {
   known = true;
   switch (f.status) {
     case FloatStatus::infeasible: return -1;
     case FloatStatus::unbounded: return 2;
-    case FloatStatus::optimal: return f.value > 0 ? 1 : (f.value < 0 ? -1 : 0);
+    // A negative optimum (GLPK accepted a point within its feasibility
+    // tolerance) is its own class: "feasible" contradicts z1 < 0 and the
+    // negative value contradicts z1 >= 0.
+    case FloatStatus::optimal: return f.value > 0 ? 1 : (f.value < 0 ? -2 : 0);
     case FloatStatus::failed: break;
   }
   known = false;
@@ -65,12 +68,13 @@ CrosscheckResult crosscheck(const Model& model, const Analysis& a, const Crossch
       if (*r.exact_double != 0) r.rel_error = *r.abs_error / std::fabs(*r.exact_double);
     }
     const bool close = (r.abs_error && *r.abs_error <= tol) || (r.rel_error && *r.rel_error <= tol);
-    switch (exact_class) {
-      case 2: r.z1_agree = f.status == FloatStatus::unbounded; break;
-      case -1: r.z1_agree = f.status == FloatStatus::infeasible; break;
-      default:  // 0 or +1: the float LP must be optimal with a close value
-        r.z1_agree = f.status == FloatStatus::optimal && (r.exact_double ? close : fc == exact_class);
-    }
+    // Within tolerance: same status class, or an optimal float value close
+    // to a known exact value (GLPK may accept a point of P within its own
+    // feasibility tolerance and return a slightly negative optimum).
+    if (exact_class == 2) r.z1_agree = f.status == FloatStatus::unbounded;
+    else if (s.verdict == Verdict::infeasible) r.z1_agree = f.status == FloatStatus::infeasible;
+    else if (f.status == FloatStatus::optimal) r.z1_agree = r.exact_double ? close : fc == exact_class;
+    else r.z1_agree = f.status == FloatStatus::infeasible && exact_class == -1;
     bool near_zero = false;
     if (f.status == FloatStatus::optimal && std::fabs(f.value) <= tol) {
       near_zero = true;
@@ -147,6 +151,7 @@ nlohmann::json to_json(const CrosscheckResult& r) {
   in["margin"] = r.internal_margin;
   in["gordan_margin"] = r.margins.gordan.status == FloatStatus::optimal ? nlohmann::json(r.margins.gordan.value) : nlohmann::json(to_string(r.margins.gordan.status));
   in["hull_depth"] = r.margins.depth.status == FloatStatus::optimal ? nlohmann::json(r.margins.depth.value) : nlohmann::json(to_string(r.margins.depth.status));
+  in["span_dimension"] = r.margins.span_dimension;
   in["agree"] = r.internal_agree;
   in["borderline"] = r.internal_borderline;
   j["internal_force"] = in;

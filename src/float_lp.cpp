@@ -2,6 +2,7 @@
 
 #include "wrenchcert/stability.h"
 
+#include <Eigen/Dense>
 #include <glpk.h>
 
 #include <cmath>
@@ -269,7 +270,29 @@ FloatInternalMargins float_internal_margins(const FloatWrenchData& d, const Floa
     if (cols.empty()) lp.bound_col(t, -1.0, 1.0);  // no column: "never" trivially
     m.gordan = lp.solve(options);
   }
-  {  // Depth: max r, sigma r e_i = sum_j lambda_{b j} w_j, sum_j lambda_{b j} = 1.
+  {  // Depth within span{w_j}: coordinates in an orthonormal basis of the span
+     // (column-pivoted QR, relative rank threshold 1e-9), then
+     // max r, sigma r e_i = sum_j lambda_{b j} c_j, sum_j lambda_{b j} = 1.
+    std::vector<std::vector<double>> cc;
+    int dim = 0;
+    if (!cols.empty()) {
+      Eigen::MatrixXd Wm(n, static_cast<int>(cols.size()));
+      for (std::size_t j = 0; j < cols.size(); ++j)
+        for (int i = 0; i < n; ++i) Wm(i, static_cast<int>(j)) = cols[j][static_cast<std::size_t>(i)];
+      Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(Wm);
+      qr.setThreshold(1e-9);
+      dim = static_cast<int>(qr.rank());
+      Eigen::MatrixXd Q = qr.householderQ();
+      Eigen::MatrixXd C = Q.leftCols(dim).transpose() * Wm;
+      for (std::size_t j = 0; j < cols.size(); ++j) {
+        std::vector<double> c(static_cast<std::size_t>(dim));
+        for (int i = 0; i < dim; ++i) c[static_cast<std::size_t>(i)] = C(i, static_cast<int>(j));
+        cc.push_back(std::move(c));
+      }
+    }
+    m.span_dimension = dim;
+    const int n = dim;
+    const auto& cols = cc;
     LpBuilder lp;
     const int rc = lp.add_col(true, 1.0);
     for (int b = 0; b < 2 * n; ++b) {

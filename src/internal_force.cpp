@@ -19,7 +19,8 @@ InternalForceResult judge_internal_force(const Model& model, const WrenchData& d
   // Method 1, exact LPs.  Gordan's alternative: exactly one of
   //   (a) W0 k = 0, 1^T k = 1, k >= 0      (internal force may be generated)
   //   (b) W0^T y >= 1, y free              (never)
-  // is feasible; solving both is itself a check.
+  // is feasible.  (a) is solved first; when it is infeasible, (b) must be
+  // feasible and its y is the proof.  Either solution is re-verified below.
   RVec k;
   bool a_feasible = false;
   if (m > 0) {
@@ -37,7 +38,26 @@ InternalForceResult judge_internal_force(const Model& model, const WrenchData& d
   }
   RVec y;
   bool b_feasible = false;
-  {
+  // The y-LP is needed for the certificate of "never"; when (a) is feasible
+  // it is still solved if the hull disagrees (below), to report both sides.
+  if (!a_feasible && m > 0) {
+    // Cheap candidate first: the sum of the columns scaled to unit 1-norm
+    // separates them whenever they lie well inside a half-space.  It is
+    // accepted only if it verifies exactly; otherwise the y-LP decides.
+    RVec cand(n);
+    for (const auto& c : r.columns) {
+      Rational l1 = 0;
+      for (const auto& x : c.wrench) l1 += abs(x);
+      if (l1 != 0) cand = cand + (1 / l1) * c.wrench;
+    }
+    bool separates = true;
+    for (const auto& c : r.columns) separates = separates && dot(cand, c.wrench) > 0;
+    if (separates) {
+      b_feasible = true;
+      y = primitive_integer(cand);
+    }
+  }
+  if (!a_feasible && !b_feasible) {
     Program pb;
     pb.variables = n;
     pb.lower.assign(n, std::nullopt);
@@ -52,8 +72,8 @@ InternalForceResult judge_internal_force(const Model& model, const WrenchData& d
       if (b_feasible) y = sb.x;
     }
   }
-  if (a_feasible == b_feasible)
-    throw std::logic_error("wrenchcert internal error: Gordan alternative violated (both or neither LP feasible)");
+  if (!a_feasible && !b_feasible)
+    throw std::logic_error("wrenchcert internal error: Gordan alternative violated (neither LP feasible)");
   r.lp_may = a_feasible;
 
   // Method 2, CGAL: is the origin in the convex hull of the columns?

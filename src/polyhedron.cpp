@@ -304,7 +304,28 @@ Polyhedron build_polyhedron(const WrenchData& data, const HullOptions& options) 
   std::vector<bool> in_lineality(G, false);
   std::vector<RVec> lin_basis;  // in R^N (t = 0)
   const std::size_t R = rays.size(), first_ray = points.size();
+  // Fast path: if c = sum of the rays scaled to unit 1-norm has c.r > 0 for
+  // every ray (checked exactly), the recession cone is pointed, there is no
+  // lineality, and (c, 1 - min_p c.p) is a slicing functional: both LPs are
+  // skipped.  Otherwise the LPs decide.
+  std::optional<RVec> c_hat;
   if (R > 0) {
+    RVec cx(n);
+    for (const auto& r : rays) {
+      Rational l1 = 0;
+      for (const auto& x : r.w) l1 += abs(x);
+      cx = cx + (1 / l1) * r.w;
+    }
+    bool pointed = true;
+    for (const auto& r : rays) pointed = pointed && dot(cx, r.w) > 0;
+    if (pointed) {
+      Rational lowest = dot(cx, points.front().w);
+      for (const auto& p : points) lowest = std::min(lowest, Rational(dot(cx, p.w)));
+      cx.push_back(1 - lowest);
+      c_hat = std::move(cx);
+    }
+  }
+  if (R > 0 && !c_hat) {
     Program lp;
     lp.variables = 2 * R;
     for (std::size_t comp = 0; comp < n; ++comp) {
@@ -416,6 +437,10 @@ Polyhedron build_polyhedron(const WrenchData& data, const HullOptions& options) 
     for (auto i : active) t_only = t_only && P.generators[i].is_point;
     if (t_only && t_pos < dq) {
       c[t_pos] = 1;  // points keep t = 1 through the projection
+    } else if (c_hat) {
+      // No lineality: g = sum_k g[chart[k]] row_k(rref) for g in the span, so
+      // c_hat . g = sum_k g[chart[k]] (c_hat . row_k).
+      for (std::size_t k = 0; k < dq; ++k) c[k] = dot(*c_hat, chart_m.row(k));
     } else {
       Program lp;
       lp.variables = dq;

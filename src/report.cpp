@@ -149,8 +149,16 @@ json to_json(const Model& model, const Analysis& a, const ReportOptions& options
     sj["weakest_direction"] = wd;
     sj["weakest_direction_exact"] = exact_vector(s.weakest_direction);
     sj["weakest_direction_z1"] = exact_vector(s.weakest_direction_z1);
-    if (s.nearest_facet >= 0) sj["nearest_facet"] = s.nearest_facet;
-    if (s.nearest_facet_z1 >= 0) sj["nearest_facet_z1"] = s.nearest_facet_z1;
+    if (s.nearest_facet >= 0 && a.polyhedron) {
+      json nf = facet_json(model, *a.polyhedron, a.polyhedron->facets[static_cast<std::size_t>(s.nearest_facet)]);
+      nf["index"] = s.nearest_facet;
+      sj["nearest_facet"] = nf;
+    }
+    if (s.nearest_facet_z1 >= 0 && a.polyhedron) {
+      json nf = facet_json(model, *a.polyhedron, a.polyhedron->facets[static_cast<std::size_t>(s.nearest_facet_z1)]);
+      nf["index"] = s.nearest_facet_z1;
+      sj["nearest_facet_z1"] = nf;
+    }
     if (s.nearest_point) sj["nearest_point"] = exact_vector(*s.nearest_point);
     if (s.nearest_point_z1) sj["nearest_point_z1"] = exact_vector(*s.nearest_point_z1);
     json motion = json::array();

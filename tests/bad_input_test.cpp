@@ -82,8 +82,10 @@ TEST(ResourceLimits, NumberJustWithinDigitLimitIsAccepted) {
   InputLimits lim;
   lim.max_number_digits = 50;
   std::string d50(50, '3');
-  EXPECT_NO_THROW(parse_case(planar_with(", \"center_of_mass\": [\"0." + d50 + "\", 0]"), kFile, lim));
-  expect_refused(planar_with(", \"center_of_mass\": [\"0." + d50 + "3\", 0]"), "/object/center_of_mass/0",
+  EXPECT_NO_THROW(parse_case(planar_with(", \"center_of_mass\": [\"" + d50 + "\", 0]"), kFile, lim));
+  // One digit more: refused, and the message must say which limit (not just
+  // "expected a number").
+  expect_refused(planar_with(", \"center_of_mass\": [\"" + d50 + "3\", 0]"), "/object/center_of_mass/0",
                  {"--max-digits"}, lim);
 }
 

@@ -57,6 +57,13 @@ struct Rng {
   const T& pick(const std::vector<T>& v) { return v[static_cast<std::size_t>(range(0, static_cast<long>(v.size()) - 1))]; }
 };
 
+// mpq_class(n, d) is not canonicalised by GMP; every fraction goes through here.
+Rational frac(long n, long d) {
+  Rational q(n, d);
+  q.canonicalize();
+  return q;
+}
+
 json jnum(const Rational& q) { return json(to_string(q)); }
 json jvec(const RVec& v) {
   json a = json::array();
@@ -139,7 +146,7 @@ json to_case_json(const GenCase& c) {
 }
 
 const std::vector<Rational>& mus() {
-  static const std::vector<Rational> m{Rational(0), Rational(1, 4), Rational(1, 2), Rational(1)};
+  static const std::vector<Rational> m{Rational(0), frac(1, 4), frac(1, 2), Rational(1)};
   return m;
 }
 
@@ -150,7 +157,7 @@ GenCase random_planar(Rng& r) {
   c.d = 2;
   // Small integer grid (lots of collinear / coplanar generators), sometimes halves.
   const bool halves = r.chance(25);
-  auto coord = [&]() { return halves ? Rational(r.range(-4, 4), 2) : Rational(r.range(-2, 2)); };
+  auto coord = [&]() { return halves ? frac(r.range(-4, 4), 2) : Rational(r.range(-2, 2)); };
   c.com = r.chance(70) ? ivec({0, 0}) : RVec{coord(), coord()};
   c.ref = r.chance(80) ? c.com : RVec{coord(), coord()};
   c.weight = r.pick(std::vector<Rational>{Rational(0), Rational(1), Rational(1), Rational(2)});
@@ -170,10 +177,10 @@ GenCase random_planar(Rng& r) {
     if (ct.kind == "force_controlled") {
       RVec t{-ct.n[1], ct.n[0]};
       if (r.chance(75)) {  // inside (or on the boundary of) the cone: a e1 + b e2, a, b >= 0
-        Rational a(r.range(0, 4), 4), b(r.range(0, 4), 4);
+        Rational a = frac(r.range(0, 4), 4), b = frac(r.range(0, 4), 4);
         ct.force = (a + b) * ct.n + ((a - b) * ct.mu) * t;
       } else {
-        ct.force = {Rational(r.range(-2, 2), 2), Rational(r.range(-2, 2), 2)};
+        ct.force = {frac(r.range(-2, 2), 2), frac(r.range(-2, 2), 2)};
       }
     }
     c.contacts.push_back(ct);
@@ -338,8 +345,8 @@ GenCase random_spatial(Rng& r) {
     ct.kind = k < 7 ? "environment" : k < 8 ? "position_controlled" : "force_controlled";
     if (ct.kind == "force_controlled") {
       // Along the normal (always inside), or a random small force.
-      if (r.chance(60)) ct.force = Rational(r.range(0, 2), 2) * ct.n;
-      else ct.force = {Rational(r.range(-1, 1), 2), Rational(r.range(-1, 1), 2), Rational(r.range(-1, 1), 2)};
+      if (r.chance(60)) ct.force = frac(r.range(0, 2), 2) * ct.n;
+      else ct.force = {frac(r.range(-1, 1), 2), frac(r.range(-1, 1), 2), frac(r.range(-1, 1), 2)};
     }
     c.contacts.push_back(ct);
   }

@@ -63,3 +63,20 @@ TEST(ExactSqrt, OnlyRationalSquares) {
   EXPECT_FALSE(wrenchcert::exact_sqrt(Rational(2)).has_value());
   EXPECT_FALSE(wrenchcert::exact_sqrt(Rational(-4)).has_value());
 }
+
+#include "wrenchcert/case_io.h"
+
+TEST(ExactJson, NumberLiteralsKeepTheirText) {
+  auto j = wrenchcert::parse_json_exact(R"({"a": 0.1, "b": [1e400, -2.5E-3, 12345678901234567890123], "c": "0.1", "d": 7})", "t");
+  EXPECT_EQ(*parse_rational(j["a"].get<std::string>()), Rational(1, 10));
+  EXPECT_EQ(j["b"][0].get<std::string>(), "1e400");  // beyond the double range, still exact
+  EXPECT_EQ(*parse_rational(j["b"][1].get<std::string>()), Rational(-1, 400));
+  EXPECT_EQ(j["b"][2].get<std::string>(), "12345678901234567890123");
+  EXPECT_EQ(j["c"].get<std::string>(), "0.1");
+}
+
+TEST(ExactJson, InvalidDocumentsStayInvalid) {
+  for (const char* bad : {R"({ 1: 2})", R"({"a": 01})", R"({"a": 1.})", R"({"a": NaN})", R"({"a": -Infinity})",
+                          R"({"a": 1, })", R"([1 2])", R"({"a": 1} x)", R"({"a": 1, "a": 2})", ""})
+    EXPECT_THROW(wrenchcert::parse_json_exact(bad, "t"), wrenchcert::InputError) << bad;
+}

@@ -31,7 +31,6 @@ struct InputLimits {
   std::size_t max_contacts = 256;
   int max_edges = 64;                         ///< pyramid edges per contact
   std::size_t max_generators = 1024;          ///< columns of W in total
-  std::size_t max_matrix_columns = 1024;
   std::size_t max_joints = 16;
 };
 

@@ -78,12 +78,16 @@ FloatLpResult float_internal_force(const FloatWrenchData& data, const FloatLpOpt
 /// unit infinity norm (zero columns dropped).
 ///  * gordan: max t s.t. y . w_j >= t for all j, -1 <= y <= 1.  > 0 proves
 ///    "never" in floating point; its size is the margin.  0 for "may".
-///  * depth: max r s.t. +-r e_i in conv{w_j} for every axis i; infeasible
-///    (reported as -1) when 0 is outside the hull ("never"), 0 when the
-///    origin is on the hull's boundary (threshold or lower-dimensional
-///    "may"), > 0 for a robust "may".
+///  * depth: max r s.t. +-r b_i in conv{w_j} for an orthonormal basis b_i
+///    of span{w_j} (so a "may" whose columns span only a subspace -- a
+///    spatial two-finger pinch cannot load torsion about its axis -- is not
+///    called fragile for that reason alone).  Infeasible when 0 is outside
+///    the hull ("never"), 0 when the origin is on the relative boundary of
+///    the hull (e.g. mu exactly at a force-closure threshold), > 0 for a
+///    "may" that survives small changes of the columns within their span.
 struct FloatInternalMargins {
   FloatLpResult gordan, depth;
+  int span_dimension = 0;  ///< numerical rank of the unit columns (threshold 1e-9)
 };
 FloatInternalMargins float_internal_margins(const FloatWrenchData& data, const FloatLpOptions& options = {});
 

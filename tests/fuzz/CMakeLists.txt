@@ -4,9 +4,12 @@
 #   CXX=clang++ CMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined"
 # as tests/fuzz/run_smoke.sh does.
 if(CMAKE_CXX_COMPILER_ID MATCHES Clang)
+  # The parser harness needs only the CGAL-free core (fast to build).
+  add_executable(fuzz_parse_case fuzz_parse_case.cpp)
+  target_link_libraries(fuzz_parse_case PRIVATE wrenchcert_model)
+  add_executable(fuzz_analyze fuzz_analyze.cpp)
+  target_link_libraries(fuzz_analyze PRIVATE wrenchcert::wrenchcert)
   foreach(harness fuzz_parse_case fuzz_analyze)
-    add_executable(${harness} ${harness}.cpp)
-    target_link_libraries(${harness} PRIVATE wrenchcert::wrenchcert)
     target_compile_options(${harness} PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_options(${harness} PRIVATE -fsanitize=fuzzer,address,undefined)
   endforeach()

@@ -393,6 +393,8 @@ HRep brute_force_hrep(const std::vector<Vec>& points, const std::vector<Vec>& ra
 // cddlib H-representation
 // ======================================================================
 namespace {
+constexpr long kCddCanonicalizeMaxRows = 40;
+
 void cdd_init_once() {
   static std::once_flag flag;
   std::call_once(flag, [] { dd_set_global_constants(); });
@@ -421,39 +423,73 @@ HRep cdd_hrep(const std::vector<Vec>& points, const std::vector<Vec>& rays, int 
     throw std::runtime_error("oracle: dd_DDMatrix2Poly failed");
   }
   dd_MatrixPtr H = dd_CopyInequalities(poly);
-  dd_rowset impl_lin = nullptr, redset = nullptr;
-  dd_rowindex newpos = nullptr;
-  // Removes redundant rows and turns implicit equations into linearity rows.
-  dd_boolean ok = dd_MatrixCanonicalize(&H, &impl_lin, &redset, &newpos, &err);
-  if (!ok || err != dd_NoError) {
+  // dd_MatrixCanonicalize (implicit linearities + redundancy removal) solves
+  // one exact LP per row over all rows; in GMP mode that takes minutes for a
+  // few hundred rows (e.g. 16 random points in R^6).  So we call it only for
+  // small outputs, where it also serves as a cross-check, and in all cases
+  // classify the rows exactly ourselves below (no LP needed: we have the
+  // generators).
+  if (H->rowsize <= kCddCanonicalizeMaxRows) {
+    dd_rowset impl_lin = nullptr, redset = nullptr;
+    dd_rowindex newpos = nullptr;
+    const dd_boolean ok = dd_MatrixCanonicalize(&H, &impl_lin, &redset, &newpos, &err);
     if (impl_lin) set_free(impl_lin);
     if (redset) set_free(redset);
     free(newpos);
-    dd_FreeMatrix(H);
-    dd_FreePolyhedra(poly);
-    dd_FreeMatrix(V);
-    throw std::runtime_error("oracle: dd_MatrixCanonicalize failed");
+    if (!ok || err != dd_NoError) {
+      dd_FreeMatrix(H);
+      dd_FreePolyhedra(poly);
+      dd_FreeMatrix(V);
+      throw std::runtime_error("oracle: dd_MatrixCanonicalize failed");
+    }
   }
   // cdd's H row [b, A] means b + A x >= 0, i.e. (-A).x <= b; rows in
-  // linset (1-based) are equations.
-  HRep raw;
+  // linset (1-based) are equations (an equation row stands for both signs).
+  std::vector<Halfspace> rows;
+  std::vector<bool> is_lin;
   for (long i = 0; i < H->rowsize; ++i) {
     Halfspace h;
     h.b = Q(H->matrix[i][0]);
     h.a.resize(n);
     for (int j = 0; j < n; ++j) h.a[j] = -Q(H->matrix[i][j + 1]);
-    if (set_member(i + 1, H->linset))
-      raw.equations.push_back(h);
-    else
-      raw.facets.push_back(h);
+    rows.push_back(h);
+    is_lin.push_back(set_member(i + 1, H->linset) != 0);
   }
-  set_free(impl_lin);
-  set_free(redset);
-  free(newpos);
   dd_FreeMatrix(H);
   dd_FreePolyhedra(poly);
   dd_FreeMatrix(V);
-  return canonicalize(raw, n);
+
+  // Exact classification of every row against the generators:
+  //  * it must be valid (a.p <= b, a.r <= 0; equality for linearity rows);
+  //  * tight on every generator -> equation of the affine hull;
+  //  * tight set containing a point with homogenised rank d -> facet;
+  //  * anything else (redundant row, cdd's "1 >= 0" face at infinity) dropped.
+  const Mat G = homogenise(points, rays);
+  const int np = static_cast<int>(points.size());
+  const int d = affine_dim(points, rays, n);
+  HRep raw;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const Halfspace& h = rows[i];
+    Mat tight;
+    bool tight_point = false;
+    for (int g = 0; g < static_cast<int>(G.size()); ++g) {
+      const Vec x(G[g].begin(), G[g].begin() + n);
+      const Q v = dot(h.a, x) - (g < np ? h.b : Q(0));
+      if (sgn(v) > 0 || (is_lin[i] && sgn(v) != 0))
+        throw std::logic_error("oracle: cdd returned an invalid inequality");
+      if (sgn(v) == 0) {
+        tight.push_back(G[g]);
+        tight_point = tight_point || g < np;
+      }
+    }
+    if (tight.size() == G.size())
+      raw.equations.push_back(h);
+    else if (tight_point && rank(tight, n + 1) == d)
+      raw.facets.push_back(h);
+  }
+  HRep out = canonicalize(raw, n);
+  if (out.dim != d) throw std::logic_error("oracle: cdd_hrep dimension mismatch");
+  return out;
 }
 
 // ======================================================================

@@ -508,28 +508,51 @@ TEST(OracleRandom, BruteForceEqualsCddAndMeasuresAgree) {
               interior, boundary, lowdim, unbounded_lin);
 }
 
-TEST(OracleCdd, LargerInputR6) {
-  // ~100 generators in R^6 through cdd: every generator satisfies the H-rep,
-  // every facet is tight on >= 5 affinely independent generators... here we
-  // just check containment and that each facet is tight somewhere.
+TEST(OracleCdd, R6AgainstBruteForceAndLarger) {
+  // 12 generators in R^6 (brute force feasible: C(12,6) subsets): a random
+  // polytope, and a grasp-like translated pointed cone (rays with last
+  // coordinate 4, like friction-pyramid edges).
   Rng r(777);
-  std::vector<Vec> pts, rays;
-  for (int i = 0; i < 90; ++i) pts.push_back(r.vec(6, -5, 5));
-  for (int i = 0; i < 10; ++i) rays.push_back(r.vec(6, -1, 1));
-  pts.push_back(Vec(6, Q(0)));
-  const HRep h = oracle::cdd_hrep(pts, {}, 6);
+  for (int rep = 0; rep < 3; ++rep) {
+    SCOPED_TRACE("rep=" + std::to_string(rep));
+    std::vector<Vec> pts, rays;
+    for (int i = 0; i < 12; ++i) pts.push_back(r.vec(6, -3, 3));
+    EXPECT_EQ(oracle::brute_force_hrep(pts, {}, 6), oracle::cdd_hrep(pts, {}, 6));
+    for (int i = 0; i < 11; ++i) {
+      Vec v = r.vec(6, -3, 3);
+      v[5] = 4;
+      rays.push_back(v);
+    }
+    const std::vector<Vec> apex{r.vec(6, -2, 2)};
+    const HRep h = oracle::cdd_hrep(apex, rays, 6);
+    EXPECT_EQ(oracle::brute_force_hrep(apex, rays, 6), h);
+    const Mat Id = [] {
+      Mat M(6, Vec(6, Q(0)));
+      for (int i = 0; i < 6; ++i) M[i][i] = 1;
+      return M;
+    }();
+    EXPECT_EQ(oracle::z_measure(h, Id), oracle::z_measure_gen(h, apex, rays, Id));
+    EXPECT_EQ(oracle::z1_measure_gen(h, apex, rays, Vec(6, Q(1))),
+              oracle::z1_measure(h, Vec(6, Q(1))));
+  }
+  // ~50 generators in R^6 through cdd (a few hundred facets): every
+  // generator satisfies the H-rep, and each facet is tight on >= 6 of them.
+  std::vector<Vec> pts{Vec(6, Q(0))}, rays;
+  for (int i = 0; i < 50; ++i) {
+    Vec v = r.vec(6, -3, 3);
+    v[5] = 8;
+    rays.push_back(v);
+  }
+  const HRep h = oracle::cdd_hrep(pts, rays, 6);
   EXPECT_EQ(h.dim, 6);
   EXPECT_GT(h.facets.size(), 6u);
-  for (const Vec& p : pts) EXPECT_TRUE(oracle::contains(h, p));
   for (const Halfspace& f : h.facets) {
+    EXPECT_EQ(f.b, 0);  // a cone with apex at the origin
     int tight = 0;
-    for (const Vec& p : pts) tight += (oracle::la::dot(f.a, p) == f.b);
-    EXPECT_GE(tight, 6);  // a facet of a 6-polytope has >= 6 vertices
-  }
-  const HRep hr = oracle::cdd_hrep({pts[0]}, rays, 6);  // a translated cone (spans? check dim)
-  for (const Vec& ray : rays) {
-    Vec x = pts[0];
-    for (int i = 0; i < 6; ++i) x[i] += 1000 * ray[i];
-    EXPECT_TRUE(oracle::contains(hr, x));
+    for (const Vec& ray : rays) {
+      EXPECT_LE(oracle::la::dot(f.a, ray), 0);
+      tight += (oracle::la::dot(f.a, ray) == 0);
+    }
+    EXPECT_GE(tight, 5);  // a facet of a pointed 6-cone contains >= 5 rays
   }
 }

@@ -1,0 +1,156 @@
+#include "families.h"
+
+#include "wrenchcert/rational.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <numeric>
+#include <random>
+
+namespace wrenchcert_bench {
+
+using wrenchcert::Rational;
+using nlohmann::json;
+
+namespace {
+
+json num(const Rational& q) {
+  if (q.get_den() == 1 && q.get_num().fits_slong_p()) return json(q.get_num().get_si());
+  return json(wrenchcert::to_string(q));
+}
+
+// mu in [1/4, 11/24], cycling with the contact index (no double involved).
+Rational mu_of(int i) { return Rational(1, 4) + Rational(i % 6, 24); }
+
+// Planar: an object resting in a cradle.  Its lower boundary is the polygon
+// chain (-1,0) (-1/2,-1/2) (0,-3/4) (1/2,-1/2) (1,0); contacts sit on it at
+// x_i = -1 + 2(3i+1)/(3N) (never at a corner), inward normals point up.
+// Normals are at most 45 degrees from vertical and mu <= 11/24, so every
+// friction edge pushes upwards: the cone of contact wrenches is pointed and
+// P = Q_known + cone(W) has facets (contacts all round would give P = R^3).
+std::string planar_case(const FamilySpec& f) {
+  const std::array<Rational, 5> vx{Rational(-1), Rational(-1, 2), Rational(0), Rational(1, 2), Rational(1)};
+  const std::array<Rational, 5> vy{Rational(0), Rational(-1, 2), Rational(-3, 4), Rational(-1, 2), Rational(0)};
+  json contacts = json::array();
+  for (int i = 0; i < f.contacts; ++i) {
+    Rational x = Rational(-1) + Rational(2 * (3 * i + 1), 3 * f.contacts);
+    int seg = 0;
+    while (seg < 3 && x > vx[static_cast<std::size_t>(seg) + 1]) ++seg;
+    const std::size_t s = static_cast<std::size_t>(seg);
+    Rational dx = vx[s + 1] - vx[s], dy = vy[s + 1] - vy[s];
+    Rational y = vy[s] + (x - vx[s]) * dy / dx;
+    Rational nx = -dy * 4, ny = dx * 4;  // inward (upward), integer
+    contacts.push_back({{"name", "c" + std::to_string(i)},
+                        {"kind", "environment"},
+                        {"position", {num(x), num(y)}},
+                        {"normal", {num(nx), num(ny)}},
+                        {"mu", num(mu_of(i))}});
+  }
+  json doc = {{"name", f.name},
+              {"description", "benchmark family (bench/families.cpp): planar cradle"},
+              {"dimension", 2},
+              {"object",
+               {{"center_of_mass", {num(Rational(1, 10)), 0}}, {"weight", 1}, {"gravity_direction", {0, -1}}}},
+              {"friction", {{"edges", 2}}},
+              {"contacts", contacts}};
+  return doc.dump();
+}
+
+struct Quad { long a, b, c, d; };
+
+// Primitive Pythagorean quadruples a^2 + b^2 + c^2 = d^2 with c/d >= 3/5
+// (directions within 53 degrees of +z), d <= 25, in a fixed order.
+std::vector<Quad> upward_quadruples() {
+  std::vector<Quad> out;
+  for (long d = 1; d <= 25; ++d)
+    for (long a = -d; a <= d; ++a)
+      for (long b = -d; b <= d; ++b) {
+        long c2 = d * d - a * a - b * b;
+        if (c2 <= 0) continue;
+        long c = 0;
+        while ((c + 1) * (c + 1) <= c2) ++c;
+        if (c * c != c2 || 5 * c < 3 * d) continue;
+        if (std::gcd(std::gcd(std::labs(a), std::labs(b)), std::gcd(c, d)) != 1) continue;
+        out.push_back({a, b, c, d});
+      }
+  return out;
+}
+
+// Spatial: a ball of radius 1 (centre at the origin) resting in a bowl.
+// Contact i is at p = -n_i on the sphere with inward unit normal
+// n_i = (a, b, c)/d from a Pythagorean quadruple, so |n| is rational and the
+// friction pyramid is exact (pyramid.h).  The quadruples are drawn without
+// replacement by a Fisher-Yates shuffle driven by std::mt19937 (seed 2024;
+// its output sequence is fixed by the standard).  Normals within 53 degrees
+// of vertical and mu <= 11/24 keep the wrench cone pointed.
+std::string spatial_case(const FamilySpec& f) {
+  std::vector<Quad> q = upward_quadruples();
+  std::mt19937 rng(2024u);
+  for (std::size_t i = q.size() - 1; i > 0; --i) {
+    std::size_t j = static_cast<std::size_t>(rng() % (i + 1));
+    std::swap(q[i], q[j]);
+  }
+  json contacts = json::array();
+  for (int i = 0; i < f.contacts; ++i) {
+    const Quad& u = q[static_cast<std::size_t>(i)];
+    json c = {{"name", "c" + std::to_string(i)},
+              {"kind", "environment"},
+              {"position", {num(Rational(-u.a, u.d)), num(Rational(-u.b, u.d)), num(Rational(-u.c, u.d))}},
+              {"normal", {u.a, u.b, u.c}},
+              {"mu", num(mu_of(i))}};
+    if (i < f.force_controlled) {
+      c["kind"] = "force_controlled";
+      if (f.force_mode == ForceMode::normal_joint) {
+        // tau = n . f = d * (normal force); normal force 1/4.
+        c["jacobian"] = {{u.a}, {u.b}, {u.c}};
+        c["torque"] = {num(Rational(u.d, 4))};
+      } else {
+        // f = (1/4) n_hat: on the pyramid's axis, strictly inside it.
+        c["force"] = {num(Rational(u.a, 4 * u.d)), num(Rational(u.b, 4 * u.d)), num(Rational(u.c, 4 * u.d))};
+      }
+    }
+    contacts.push_back(std::move(c));
+  }
+  json doc = {{"name", f.name},
+              {"description", "benchmark family (bench/families.cpp): ball in a bowl"},
+              {"dimension", 3},
+              {"object",
+               {{"center_of_mass", {num(Rational(1, 10)), num(Rational(-1, 20)), 0}},
+                {"reference_point", {0, 0, 0}},
+                {"weight", 1},
+                {"gravity_direction", {0, 0, -1}}}},
+              {"friction", {{"edges", f.edges}, {"pyramid", "inscribed"}}},
+              {"contacts", contacts}};
+  return doc.dump();
+}
+
+}  // namespace
+
+std::vector<FamilySpec> all_families() {
+  std::vector<FamilySpec> out;
+  for (int n : {2, 4, 8, 16, 32, 64})
+    out.push_back({"planar_" + std::to_string(n), "planar cradle", 2, n, 2, 0, ForceMode::normal_joint});
+  const std::vector<std::pair<int, int>> sizes{{4, 4}, {8, 4}, {12, 4}, {6, 8}, {12, 8}, {16, 8}, {32, 8}};
+  for (int fc : {0, 1, 2})
+    for (auto [n, s] : sizes) {
+      std::string name = "spatial_" + std::to_string(n) + "x" + std::to_string(s);
+      std::string group = "spatial bowl";
+      if (fc > 0) {
+        name += "_fc" + std::to_string(fc);
+        group += ", " + std::to_string(fc) + " force-controlled";
+      }
+      out.push_back({name, group, 3, n, s, fc, ForceMode::normal_joint});
+    }
+  // The "force" shorthand: each force-controlled share is a single point.
+  for (auto [n, s] : std::vector<std::pair<int, int>>{{12, 8}, {16, 8}})
+    out.push_back({"spatial_" + std::to_string(n) + "x" + std::to_string(s) + "_ff2", "spatial bowl, 2 commanded forces",
+                   3, n, s, 2, ForceMode::full_force});
+  return out;
+}
+
+std::string case_json(const FamilySpec& f) { return f.dimension == 2 ? planar_case(f) : spatial_case(f); }
+
+}  // namespace wrenchcert_bench

@@ -1,0 +1,80 @@
+// The floating-point fast path (float_lp.h) on cases whose answers are known
+// from the spec (§5) and docs/derivations.md; double results are compared
+// with those exact values within a stated tolerance.
+#include "wrenchcert/float_lp.h"
+
+#include "wrenchcert/case_io.h"
+
+#include <gtest/gtest.h>
+
+using namespace wrenchcert;
+
+namespace {
+
+FloatWrenchData load(const std::string& rel) {
+  Model m = load_case(std::string(WRENCHCERT_SOURCE_DIR) + "/cases/" + rel);
+  return to_float(m, wrench_data(m));
+}
+
+TEST(FloatLp, SeedForceControlledZ1) {
+  FloatWrenchData d = load("seed/seed_force_controlled.json");
+  FloatLpResult r = float_z1(d);
+  ASSERT_EQ(r.status, FloatStatus::optimal) << r.note;
+  EXPECT_NEAR(r.value, 67.0 / 340.0, 1e-12);  // spec §5: z1 = 67/340
+  // 2n = 6 blocks; each: n = 3 wrench rows + 2 torque rows (force shorthand
+  // J = I); columns: z' + 6 * (4 floor/wall edges + 2 robot edges).
+  EXPECT_EQ(r.rows, 6 * (3 + 2));
+  EXPECT_EQ(r.columns, 1 + 6 * (4 + 2));
+}
+
+TEST(FloatLp, SeedInternalForce) {
+  // spec §5: force-controlled robot -> never (LP optimum 0); position-controlled -> may (unbounded).
+  FloatLpResult never = float_internal_force(load("seed/seed_force_controlled.json"));
+  ASSERT_EQ(never.status, FloatStatus::optimal);
+  EXPECT_EQ(never.value, 0.0);
+  EXPECT_EQ(float_internal_force(load("seed/seed_position_controlled.json")).status, FloatStatus::unbounded);
+}
+
+TEST(FloatLp, OriginOutsideIsInfeasible) {
+  // docs/derivations.md: planar_frictionless_slope is non_equilibrium.
+  EXPECT_EQ(float_z1(load("planar_frictionless_slope.json")).status, FloatStatus::infeasible);
+  // P empty (the pusher cannot pull): infeasible as well.
+  EXPECT_EQ(float_z1(load("planar_pusher_commanded_to_pull_infeasible.json")).status, FloatStatus::infeasible);
+}
+
+TEST(FloatLp, WholeSpaceIsUnbounded) {
+  // docs/derivations.md: planar_pinch_force_closure has P = R^3.
+  EXPECT_EQ(float_z1(load("planar_pinch_force_closure.json")).status, FloatStatus::unbounded);
+}
+
+TEST(FloatLp, InertiaFactorUsed) {
+  // planar_box_on_floor_heavy_rotation_inertia: z1 = 1/2 (docs/derivations.md) with K = diag(sqrt M_ii).
+  FloatLpResult r = float_z1(load("planar_box_on_floor_heavy_rotation_inertia.json"));
+  ASSERT_EQ(r.status, FloatStatus::optimal);
+  EXPECT_NEAR(r.value, 0.5, 1e-12);
+}
+
+TEST(FloatLp, Margins) {
+  // Seed force-controlled W0 (floor + wall edges): y = (1,1,0)/... proves never; margin > 0.
+  FloatInternalMargins m = float_internal_margins(load("seed/seed_force_controlled.json"));
+  ASSERT_EQ(m.gordan.status, FloatStatus::optimal);
+  EXPECT_GT(m.gordan.value, 0.1);
+  EXPECT_EQ(m.depth.status, FloatStatus::infeasible);
+  // planar_pinch_force_closure: W0 positively spans R^3, so the origin is deep inside the hull.
+  FloatInternalMargins p = float_internal_margins(load("planar_pinch_force_closure.json"));
+  EXPECT_EQ(p.span_dimension, 3);
+  ASSERT_EQ(p.depth.status, FloatStatus::optimal);
+  EXPECT_GT(p.depth.value, 0.1);
+}
+
+TEST(FloatLp, OverflowIsReportedNotSolved) {
+  Model m = parse_case(R"({"dimension": 2, "object": {"center_of_mass": [0,0], "weight": 1, "gravity_direction": [0,-1]},
+    "friction": {"mu": 1, "edges": 2},
+    "contacts": [{"name": "floor", "kind": "environment", "position": [0, "-1e400"], "normal": [0, 1]}]})",
+                       "overflow");
+  FloatWrenchData d = to_float(m, wrench_data(m));
+  EXPECT_FALSE(d.finite);
+  EXPECT_EQ(float_z1(d).status, FloatStatus::failed);
+}
+
+}  // namespace
