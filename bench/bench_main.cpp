@@ -107,7 +107,7 @@ long run_once(const Prepared& p, Method m) {
     }
     case Method::full: {
       wc::Analysis a = wc::analyze(p.model);
-      nlohmann::json cert = wc::make_certificate(p.model, a);
+      nlohmann::json cert = wc::make_certificate(p.model, a, p.json);
       return static_cast<long>(a.polyhedron->facets.size() + cert.size());
     }
     case Method::hull: {

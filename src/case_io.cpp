@@ -23,7 +23,14 @@ class ExactDomBuilder : public nlohmann::json_sax<json> {
  public:
   explicit ExactDomBuilder(std::string source) : source_(std::move(source)) {}
   json root;
-  std::string error;
+  std::string error, error_path;
+
+  // JSON pointer of the container being filled (for messages).
+  std::string here() const {
+    std::string p;
+    for (const auto& step : path_) p += step;
+    return p;
+  }
 
   bool null() override { return put(json(nullptr)); }
   bool boolean(bool v) override { return put(json(v)); }
@@ -33,25 +40,33 @@ class ExactDomBuilder : public nlohmann::json_sax<json> {
   bool string(string_t& s) override { return put(json(s)); }
   bool binary(binary_t&) override { return fail("binary values are not JSON"); }
   bool start_object(std::size_t) override {
+    std::string step = next_step();
     if (!put(json::object())) return false;
+    path_.push_back(step);
     stack_.push_back(last_);
     keys_.emplace_back();
     return true;
   }
   bool key(string_t& k) override {
-    if (!keys_.back().insert(k).second) return fail("duplicate key \"" + k + "\"");
+    if (!keys_.back().insert(k).second) {
+      error_path = here() + "/" + k;
+      return fail("duplicate key \"" + k + "\" (each field may appear once)");
+    }
     key_ = k;
     return true;
   }
-  bool end_object() override { stack_.pop_back(); keys_.pop_back(); return true; }
+  bool end_object() override { stack_.pop_back(); keys_.pop_back(); path_.pop_back(); return true; }
   bool start_array(std::size_t) override {
+    std::string step = next_step();
     if (!put(json::array())) return false;
+    path_.push_back(step);
     stack_.push_back(last_);
     keys_.emplace_back();
     return true;
   }
-  bool end_array() override { stack_.pop_back(); keys_.pop_back(); return true; }
+  bool end_array() override { stack_.pop_back(); keys_.pop_back(); path_.pop_back(); return true; }
   bool parse_error(std::size_t pos, const std::string&, const nlohmann::detail::exception& ex) override {
+    error_path = here();
     std::ostringstream os;
     os << "malformed JSON near byte " << pos << " (" << ex.what() << ")";
     return fail(os.str());
@@ -74,7 +89,14 @@ class ExactDomBuilder : public nlohmann::json_sax<json> {
     }
     return true;
   }
+  // The pointer step of the next value: "/key" in an object, "/index" in an array.
+  std::string next_step() const {
+    if (stack_.empty()) return "";
+    const json* parent = stack_.back();
+    return parent->is_object() ? "/" + key_ : "/" + std::to_string(parent->size());
+  }
   std::string source_;
+  std::vector<std::string> path_;
   std::vector<json*> stack_;
   std::vector<std::set<std::string>> keys_;
   json* last_ = nullptr;
@@ -282,7 +304,8 @@ bool is_json_number(std::string_view t) {
   return i == t.size();
 }
 
-// Quote every well-formed number literal in a value position, so that the
+// Quote every well-formed non-integer (or huge) number literal in a value
+// position, so that the
 // JSON library hands its exact text to us and never converts it to a double
 // (which would also refuse literals beyond the double range, such as 1e400).
 // Strings, keys and malformed tokens are left untouched for the parser to
@@ -309,7 +332,10 @@ std::string quote_number_literals(const std::string& text) {
                                  text[j] == '.' || text[j] == 'e' || text[j] == 'E'))
         ++j;
       std::string_view tok(text.data() + i, j - i);
-      if (!expect_key && is_json_number(tok)) {
+      // Integers that surely fit 64 bits stay JSON integers (read exactly by
+      // the library); every other literal becomes a string of its text.
+      bool small_integer = tok.find_first_of(".eE") == std::string_view::npos && tok.size() <= 18;
+      if (!expect_key && !small_integer && is_json_number(tok)) {
         out += '"';
         out.append(tok);
         out += '"';
@@ -338,7 +364,7 @@ std::string quote_number_literals(const std::string& text) {
 nlohmann::json parse_json_exact(const std::string& text, const std::string& source) {
   ExactDomBuilder b(source);
   bool ok = json::sax_parse(quote_number_literals(text), &b, json::input_format_t::json, /*strict=*/true);
-  if (!ok || !b.error.empty()) throw InputError(source, "", b.error.empty() ? "malformed JSON" : b.error);
+  if (!ok || !b.error.empty()) throw InputError(source, b.error_path, b.error.empty() ? "malformed JSON" : b.error);
   return b.root;
 }
 
