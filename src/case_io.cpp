@@ -104,6 +104,10 @@ class ExactDomBuilder : public nlohmann::json_sax<json> {
 };
 
 std::string show(const json& v) {
+  // Containers are described, not dumped: dump() recurses, and hostile
+  // input may nest 10^5 levels deep.
+  if (v.is_array()) return "an array of " + std::to_string(v.size()) + " entries";
+  if (v.is_object()) return "an object with " + std::to_string(v.size()) + " fields";
   std::string s = v.dump();
   if (s.size() > 60) s = s.substr(0, 57) + "...";
   return s;
@@ -145,6 +149,8 @@ class Reader {
   }
   Rational number() const { return read_rational(node_, source_, path_, limits_); }
   long integer(long lo, long hi) const {
+    std::string expected = "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    if (!node_.is_number() && !node_.is_string()) fail(expected + ", got " + show(node_));
     Rational q = number();
     if (q.get_den() != 1 || q < lo || q > hi)
       fail("expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + show(node_));
@@ -179,6 +185,14 @@ class Reader {
   const std::string& source_;
   const InputLimits& limits_;
 };
+
+int read_edges(const Reader& r, const InputLimits& limits) {
+  long e = r.integer(1, 1L << 30);
+  if (e > limits.max_edges)
+    r.fail("a pyramid of " + std::to_string(e) + " edges exceeds the limit of " + std::to_string(limits.max_edges) +
+           " edges per contact (--max-edges)");
+  return static_cast<int>(e);
+}
 
 RMat read_inertia(const Reader& r, std::size_t n) {
   RMat m = r.matrix(n, n);
@@ -242,7 +256,7 @@ Contact read_contact(const Reader& c, int d, const Rational& default_mu, int def
   } else {
     ct.mu = c.has("mu") ? c.at("mu").number() : default_mu;
     if (ct.mu < 0) (c.has("mu") ? c.at("mu") : c).fail("expected a friction coefficient mu >= 0");
-    ct.edges = c.has("edges") ? static_cast<int>(c.at("edges").integer(1, limits.max_edges)) : default_edges;
+    ct.edges = c.has("edges") ? read_edges(c.at("edges"), limits) : default_edges;
     if (d == 2 && ct.edges != 2) (c.has("edges") ? c.at("edges") : c).fail("planar friction cones have exactly 2 edges");
     if (d == 3 && ct.edges < 3) (c.has("edges") ? c.at("edges") : c).fail("spatial friction pyramids need at least 3 edges");
     PyramidEdges pe = friction_pyramid(ct.normal, ct.mu, ct.edges, fit);
@@ -376,8 +390,30 @@ Rational read_rational(const json& node, const std::string& source, const std::s
   }
   if (!node.is_string()) throw InputError(source, path, std::string(what) + ", got " + show(node));
   const std::string& s = node.get_ref<const std::string&>();
-  if (s.size() > 2 * limits.max_number_digits + 16)
-    throw InputError(source, path, "number has more than " + std::to_string(limits.max_number_digits) + " digits (--max-digits)");
+  // Resource limits first, so the message names the limit rather than the syntax.
+  // Digits are counted per part of a fraction, as parse_rational bounds them.
+  std::size_t digits = 0, part_digits = 0, exp_start = std::string::npos;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    char ch = s[i];
+    if (ch == 'e' || ch == 'E') exp_start = i + 1;
+    else if (ch == '/') exp_start = std::string::npos, part_digits = 0;
+    else if (ch >= '0' && ch <= '9' && exp_start == std::string::npos) digits = std::max(digits, ++part_digits);
+    else if (ch >= '0' && ch <= '9' && exp_start != std::string::npos) {
+      // exponent digits: bound the exponent's magnitude, not its length
+      std::size_t j = i;
+      while (j < s.size() && s[j] >= '0' && s[j] <= '9') ++j;
+      std::string e = s.substr(i, j - i);
+      while (e.size() > 1 && e[0] == '0') e.erase(0, 1);
+      if (e.size() > 9 || std::stoul(e) > limits.max_number_digits)
+        throw InputError(source, path, "number's exponent " + s.substr(exp_start, j - exp_start).substr(0, 20) +
+                                           " exceeds the limit of " + std::to_string(limits.max_number_digits) +
+                                           " (--max-digits)");
+      i = j - 1;
+    }
+  }
+  if (digits > limits.max_number_digits)
+    throw InputError(source, path, "number has " + std::to_string(digits) + " digits, more than the limit of " +
+                                       std::to_string(limits.max_number_digits) + " (--max-digits)");
   auto q = parse_rational(s, limits.max_number_digits);
   if (!q) throw InputError(source, path, std::string(what) + ", got \"" + s.substr(0, 40) + "\"");
   return *q;
@@ -445,7 +481,7 @@ Model parse_case(const std::string& text, const std::string& source, const Input
     f.expect_object({"mu", "edges", "pyramid"});
     if (f.has("mu")) mu = f.at("mu").number();
     if (mu < 0) f.at("mu").fail("expected a friction coefficient mu >= 0");
-    if (f.has("edges")) edges = static_cast<int>(f.at("edges").integer(1, limits.max_edges));
+    if (f.has("edges")) edges = read_edges(f.at("edges"), limits);
     if (d == 2 && edges != 2) f.at("edges").fail("planar friction cones have exactly 2 edges");
     if (d == 3 && edges < 3) f.at("edges").fail("spatial friction pyramids need at least 3 edges");
     if (f.has("pyramid")) {

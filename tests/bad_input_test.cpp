@@ -213,10 +213,12 @@ TEST(BadInput, MalformedNumbers) {
 }
 
 TEST(BadInput, JsonNaNAndInfinityLiteralsAreInvalidJson) {
-  // NaN / Infinity are not JSON: a syntax error, reported with its byte offset.
+  // NaN / Infinity are not JSON: a syntax error, reported with its byte offset
+  // and the JSON pointer of the array it occurs in.
   for (const char* lit : {"NaN", "Infinity", "-Infinity", "nan"}) {
     SCOPED_TRACE(lit);
-    expect_refused(planar_with(", \"center_of_mass\": [" + std::string(lit) + ", 0]"), "", {"malformed JSON", "byte"});
+    expect_refused(planar_with(", \"center_of_mass\": [" + std::string(lit) + ", 0]"), "/object/center_of_mass",
+                   {"malformed JSON", "byte"});
   }
 }
 

@@ -213,6 +213,32 @@ TEST(CertificateTamper, FarkasVectorBroken) {
   expect_refused(c, "/stability/farkas_y", "Farkas vector negated");
 }
 
+TEST(CertificateTamper, NonEquilibriumDistanceChanged) {
+  json c = certificate_of(case_path("planar_wall_no_support.json"));
+  ASSERT_EQ(c["stability"]["verdict"], "non_equilibrium");
+  json z = c["stability"]["z"];
+  c["stability"]["z"]["squared"] = to_string(q(z["squared"]) * Rational(99, 100));
+  expect_refused(c, "/stability/z/squared", "z^2 shrunk");
+  c["stability"]["z"] = z;
+  json& b = c["stability"]["separating"]["b"];
+  b = to_string(q(b) + Rational(1, 1000));  // a weaker inequality no longer matches Q*
+  expect_refused(c, "/stability/separating", "separating offset changed");
+}
+
+TEST(CertificateTamper, UnstableSupportingOffsetChanged) {
+  json c = certificate_of(case_path("planar_box_tipping_limit.json"));
+  ASSERT_EQ(c["stability"]["verdict"], "unstable_equilibrium");
+  c["stability"]["supporting"][0]["b"] = "1";  // valid, but not through the origin
+  expect_refused(c, "/stability/supporting/0", "supporting b = 1");
+}
+
+TEST(CertificateTamper, WholeSpaceDirectionDropped) {
+  json c = certificate_of(case_path("planar_pinch_force_closure.json"));
+  ASSERT_TRUE(c["stability"]["z"].value("infinite", false));
+  c["stability"]["directions"].erase(c["stability"]["directions"].size() - 1);
+  expect_refused(c, "/stability/directions", "one direction missing");
+}
+
 TEST(CertificateTamper, MalformedIsInputError) {
   json c = certificate_of(case_path("seed/seed_force_controlled.json"));
   json missing = c;

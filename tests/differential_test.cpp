@@ -335,6 +335,31 @@ GenCase random_spatial(Rng& r) {
   static const std::vector<RVec> normals{ivec({0, 0, 1}), ivec({0, 0, -1}), ivec({1, 0, 0}),  ivec({-1, 0, 0}),
                                          ivec({0, 1, 0}), ivec({0, -1, 0}), ivec({3, 4, 0}),  ivec({0, -3, 4}),
                                          ivec({1, 2, 2}), ivec({-2, 1, 2}), ivec({2, 3, 6}), ivec({0, 0, 2})};
+  if (r.chance(25)) {
+    // A table: 3 floor contacts with friction (full-dimensional P, often
+    // stable), sometimes a force-controlled side push.
+    c.weight = 1;
+    c.mu = r.pick(std::vector<Rational>{frac(1, 4), frac(1, 2), Rational(1)});
+    c.edges = 4;
+    for (int i = 0; i < 3; ++i) {
+      GenContact ct;
+      ct.kind = "environment";
+      ct.p = {Rational(r.range(-1, 1)), Rational(r.range(-1, 1)), Rational(-1)};
+      ct.n = ivec({0, 0, 1});
+      ct.mu = c.mu;
+      c.contacts.push_back(ct);
+    }
+    if (r.chance(40)) {
+      GenContact ct;
+      ct.kind = "force_controlled";
+      ct.p = {Rational(-1), Rational(r.range(-1, 1)), frac(r.range(-2, 2), 2)};
+      ct.n = ivec({1, 0, 0});
+      ct.mu = c.mu;
+      ct.force = {frac(r.range(0, 2), 4), Rational(0), Rational(0)};
+      c.contacts.push_back(ct);
+    }
+    return c;
+  }
   int m = static_cast<int>(r.range(1, 3));
   for (int i = 0; i < m; ++i) {
     GenContact ct;

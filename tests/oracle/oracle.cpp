@@ -492,6 +492,73 @@ HRep cdd_hrep(const std::vector<Vec>& points, const std::vector<Vec>& rays, int 
   return out;
 }
 
+
+VRep cdd_vrep(const HRep& h, int n) {
+  if (h.empty) throw std::invalid_argument("oracle: P is empty");
+  cdd_init_once();
+  // H rows [b, -a] (b - a.x >= 0); equations go to linset.  A trivial row
+  // 1 >= 0 is added so the matrix is never empty (P = R^n).
+  const long m = static_cast<long>(h.facets.size() + h.equations.size()) + 1;
+  dd_MatrixPtr A = dd_CreateMatrix(m, n + 1);
+  A->representation = dd_Inequality;
+  A->numbtype = dd_Rational;
+  long i = 0;
+  auto put = [&](const Halfspace& f) {
+    dd_set(A->matrix[i][0], f.b.get_mpq_t());
+    for (int j = 0; j < n; ++j) {
+      Q v = -f.a[j];
+      dd_set(A->matrix[i][j + 1], v.get_mpq_t());
+    }
+    ++i;
+  };
+  for (const auto& e : h.equations) {
+    set_addelem(A->linset, i + 1);
+    put(e);
+  }
+  for (const auto& f : h.facets) put(f);
+  Halfspace one{Vec(n, Q(0)), Q(1)};
+  put(one);
+  dd_ErrorType err = dd_NoError;
+  dd_PolyhedraPtr poly = dd_DDMatrix2Poly(A, &err);
+  if (err != dd_NoError || poly == nullptr) {
+    dd_FreeMatrix(A);
+    throw std::runtime_error("oracle: dd_DDMatrix2Poly (H->V) failed");
+  }
+  dd_MatrixPtr Vm = dd_CopyGenerators(poly);
+  VRep out;
+  for (long r = 0; r < Vm->rowsize; ++r) {
+    const Q t(Vm->matrix[r][0]);
+    Vec x(n);
+    for (int j = 0; j < n; ++j) x[j] = Q(Vm->matrix[r][j + 1]);
+    const bool line = set_member(r + 1, Vm->linset) != 0;
+    if (sgn(t) != 0) {  // a point (normalise in case cdd did not)
+      if (line) throw std::logic_error("oracle: cdd returned a point as a line");
+      for (Q& v : x) v /= t;
+      out.points.push_back(x);
+    } else {
+      out.rays.push_back(x);
+      if (line) {  // a line = two opposite rays
+        for (Q& v : x) v = -v;
+        out.rays.push_back(x);
+      }
+    }
+  }
+  dd_FreeMatrix(Vm);
+  dd_FreePolyhedra(poly);
+  dd_FreeMatrix(A);
+  // exact sanity check: every generator must satisfy h
+  for (const Vec& p : out.points)
+    if (!contains(h, p)) throw std::logic_error("oracle: cdd_vrep point outside P");
+  for (const Vec& r : out.rays) {
+    for (const auto& e : h.equations)
+      if (sgn(dot(e.a, r)) != 0) throw std::logic_error("oracle: cdd_vrep ray leaves aff(P)");
+    for (const auto& f : h.facets)
+      if (sgn(dot(f.a, r)) > 0) throw std::logic_error("oracle: cdd_vrep ray leaves P");
+  }
+  if (out.points.empty()) throw std::logic_error("oracle: cdd_vrep found no point");
+  return out;
+}
+
 // ======================================================================
 // Measures
 // ======================================================================
@@ -591,7 +658,7 @@ void check_square(const Mat& M, size_t n) {
 
 }  // namespace
 
-Measure z_measure(const HRep& h, const Mat& M) {
+Measure z_measure_facets(const HRep& h, const Mat& M) {
   const Where w = locate_origin(h);
   if (w == Where::Everything) return inf_measure();
   if (w == Where::Boundary) return zero_measure();
@@ -706,7 +773,7 @@ Measure z_measure_gen(const HRep& h, const std::vector<Vec>& points, const std::
   return Measure{-1, *best, false};
 }
 
-Measure z1_measure(const HRep& h, const Vec& Mdiag) {
+Measure z1_measure_facets(const HRep& h, const Vec& Mdiag) {
   const Where w = locate_origin(h);
   if (w == Where::Everything) return inf_measure();
   if (w == Where::Boundary) return zero_measure();
@@ -840,6 +907,46 @@ std::optional<Vec> origin_convex_combination(const std::vector<Vec>& columns, in
 
 bool origin_in_convex_hull(const std::vector<Vec>& columns, int n) {
   return origin_convex_combination(columns, n).has_value();
+}
+
+// ---------------------------------------------------------------- dispatch
+namespace {
+// Number of index subsets of size <= k of N elements, saturated at cap.  It
+// only chooses between two exact algorithms; it decides no answer.
+unsigned long long subsets_upto(int N, int k, unsigned long long cap) {
+  unsigned long long total = 0, c = 1;  // c = C(N, j)
+  for (int j = 0; j <= k && j <= N; ++j) {
+    if (j > 0) {
+      // C(N,j) = C(N,j-1) * (N-j+1) / j, exact in integers
+      if (c > cap) return cap + 1;
+      c = c * static_cast<unsigned long long>(N - j + 1) / static_cast<unsigned long long>(j);
+    }
+    total += c;
+    if (total > cap) return cap + 1;
+  }
+  return total;
+}
+constexpr unsigned long long kFacetSubsetLimit = 200000;
+}  // namespace
+
+Measure z_measure(const HRep& h, const Mat& M) {
+  const Where w = locate_origin(h);
+  if (w != Where::Outside) return z_measure_facets(h, M);
+  const int F = static_cast<int>(h.facets.size());
+  if (subsets_upto(F, h.dim, kFacetSubsetLimit) <= kFacetSubsetLimit) return z_measure_facets(h, M);
+  const int n = static_cast<int>(M.size());
+  const VRep v = cdd_vrep(h, n);
+  return z_measure_gen(h, v.points, v.rays, M);
+}
+
+Measure z1_measure(const HRep& h, const Vec& Mdiag) {
+  const Where w = locate_origin(h);
+  if (w != Where::Outside) return z1_measure_facets(h, Mdiag);
+  const int n = static_cast<int>(Mdiag.size());
+  const int F = static_cast<int>(h.facets.size()) + n;  // facets and coordinate planes
+  if (subsets_upto(F, h.dim, kFacetSubsetLimit) <= kFacetSubsetLimit) return z1_measure_facets(h, Mdiag);
+  const VRep v = cdd_vrep(h, n);
+  return z1_measure_gen(h, v.points, v.rays, Mdiag);
 }
 
 }  // namespace oracle

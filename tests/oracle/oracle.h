@@ -82,6 +82,13 @@ HRep cdd_hrep(const std::vector<Vec>& points, const std::vector<Vec>& rays, int 
 // does NOT remove redundant (non-facet) inequalities.
 HRep canonicalize(const HRep& raw, int n);
 
+// Generators of an H-represented P via cddlib (H -> V, exact), each checked
+// exactly against h.  Lines come back as two opposite rays.
+struct VRep {
+  std::vector<Vec> points, rays;
+};
+VRep cdd_vrep(const HRep& h, int n);
+
 // Is x in P (exact)?
 bool contains(const HRep& h, const Vec& x);
 
@@ -108,9 +115,12 @@ std::string to_string(const Measure& m);
 //    that lie in P.  The true minimiser is in the relative interior of some
 //    face F, where it is also the minimiser over aff(F) = some A_S.
 //  Throws std::invalid_argument for an empty P.
-//  Cost: sum_{k<=d} C(#facets, k) small solves.  Fine in R^3; in R^6 with
-//  many facets prefer z_measure_gen.
+//  Cost: sum_{k<=d} C(#facets, k) small solves.  z_measure_facets always
+//  does this; z_measure does it when that count is <= 200000 (always in R^3
+//  for the intended sizes) and otherwise gets the generators with cdd_vrep
+//  and uses z_measure_gen (e.g. a 46-facet cone in R^6: ~10^7 subsets).
 Measure z_measure(const HRep& h, const Mat& M);
+Measure z_measure_facets(const HRep& h, const Mat& M);
 
 // Same value, computed differently for the outside case: by Caratheodory,
 // the minimiser lies in the relative interior of conv/cone of an
@@ -134,7 +144,10 @@ Measure z_measure_gen(const HRep& h, const std::vector<Vec>& points,
 //    coordinate planes x_i = 0 (n in total); enumerate them all, keep those
 //    in P.  (No orthant loop needed: every such vertex is such a point.)
 //  Throws std::invalid_argument for an empty P.
+//  z1_measure_facets always enumerates; z1_measure switches to cdd_vrep +
+//  z1_measure_gen when there are more than 200000 candidate subsets.
 Measure z1_measure(const HRep& h, const Vec& Mdiag);
+Measure z1_measure_facets(const HRep& h, const Vec& Mdiag);
 
 // Same value, outside case computed from generators: the minimiser can be
 // taken as the unique point of aff(T) intersect {x_i = 0, i in Z} for an

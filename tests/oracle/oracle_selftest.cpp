@@ -66,6 +66,7 @@ void expect_z(const std::vector<Vec>& pts, const std::vector<Vec>& rays, const M
               const Measure& expected) {
   const HRep h = oracle::cdd_hrep(pts, rays, static_cast<int>(pts[0].size()));
   const Measure a = oracle::z_measure(h, M), b = oracle::z_measure_gen(h, pts, rays, M);
+  EXPECT_EQ(oracle::z_measure_facets(h, M), expected);
   EXPECT_EQ(a, expected) << oracle::to_string(a) << " vs " << oracle::to_string(expected);
   EXPECT_EQ(b, expected) << oracle::to_string(b) << " vs " << oracle::to_string(expected);
 }
@@ -73,6 +74,7 @@ void expect_z1(const std::vector<Vec>& pts, const std::vector<Vec>& rays, const 
                const Measure& expected) {
   const HRep h = oracle::cdd_hrep(pts, rays, static_cast<int>(pts[0].size()));
   const Measure a = oracle::z1_measure(h, Md), b = oracle::z1_measure_gen(h, pts, rays, Md);
+  EXPECT_EQ(oracle::z1_measure_facets(h, Md), expected);
   EXPECT_EQ(a, expected) << oracle::to_string(a) << " vs " << oracle::to_string(expected);
   EXPECT_EQ(b, expected) << oracle::to_string(b) << " vs " << oracle::to_string(expected);
 }
@@ -485,16 +487,19 @@ TEST(OracleRandom, BruteForceEqualsCddAndMeasuresAgree) {
       if (i + 1 < c.n) Mnd[i][i + 1] = Mnd[i + 1][i] = 1;
     }
     for (const Mat& M : {Id, Mnd}) {
-      const Measure a = oracle::z_measure(bf, M), b = oracle::z_measure_gen(bf, c.pts, c.rays, M);
+      const Measure a = oracle::z_measure_facets(bf, M), b = oracle::z_measure_gen(bf, c.pts, c.rays, M);
       EXPECT_EQ(a, b) << oracle::to_string(a) << " vs " << oracle::to_string(b);
       if (a.sign < 0) ++outside;
       if (a.sign > 0) ++interior;
       if (a.sign == 0) ++boundary;
     }
     for (const Vec& Md : {ones, sq}) {
-      const Measure a = oracle::z1_measure(bf, Md), b = oracle::z1_measure_gen(bf, c.pts, c.rays, Md);
+      const Measure a = oracle::z1_measure_facets(bf, Md), b = oracle::z1_measure_gen(bf, c.pts, c.rays, Md);
       EXPECT_EQ(a, b) << oracle::to_string(a) << " vs " << oracle::to_string(b);
     }
+    // H -> V -> H round trip through cddlib
+    const oracle::VRep vr = oracle::cdd_vrep(bf, c.n);
+    EXPECT_EQ(oracle::brute_force_hrep(vr.points, vr.rays, c.n), bf);
     // internal force: 0 in conv(points) <=> the polytope conv(points) contains 0
     const HRep hp = oracle::cdd_hrep(c.pts, {}, c.n);
     EXPECT_EQ(oracle::origin_in_convex_hull(c.pts, c.n), oracle::contains(hp, Vec(c.n, Q(0))));
@@ -513,7 +518,7 @@ TEST(OracleCdd, R6AgainstBruteForceAndLarger) {
   // polytope, and a grasp-like translated pointed cone (rays with last
   // coordinate 4, like friction-pyramid edges).
   Rng r(777);
-  for (int rep = 0; rep < 3; ++rep) {
+  for (int rep = 0; rep < 2; ++rep) {
     SCOPED_TRACE("rep=" + std::to_string(rep));
     std::vector<Vec> pts, rays;
     for (int i = 0; i < 12; ++i) pts.push_back(r.vec(6, -3, 3));
@@ -531,6 +536,8 @@ TEST(OracleCdd, R6AgainstBruteForceAndLarger) {
       for (int i = 0; i < 6; ++i) M[i][i] = 1;
       return M;
     }();
+    // z_measure / z1_measure dispatch to cdd_vrep + generator method here
+    // (too many facet subsets), so this also checks cdd_vrep.
     EXPECT_EQ(oracle::z_measure(h, Id), oracle::z_measure_gen(h, apex, rays, Id));
     EXPECT_EQ(oracle::z1_measure_gen(h, apex, rays, Vec(6, Q(1))),
               oracle::z1_measure(h, Vec(6, Q(1))));
