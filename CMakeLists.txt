@@ -25,6 +25,9 @@ find_library(GMPXX_LIBRARY gmpxx REQUIRED)
 find_library(GMP_LIBRARY gmp REQUIRED)
 find_library(GLPK_LIBRARY glpk)
 find_path(GLPK_INCLUDE_DIR glpk.h)
+# Cairo draws the pictures (src/draw.cpp: SVG and PNG).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 # --- exact core without CGAL: numbers, model, case reader, certificate checker.
 # Kept apart so that `wrenchcert check` links no hull and no LP solver.
@@ -54,6 +57,7 @@ if(GLPK_LIBRARY)
   target_link_libraries(wrenchcert PUBLIC ${GLPK_LIBRARY})
   target_include_directories(wrenchcert PRIVATE ${GLPK_INCLUDE_DIR})
 endif()
+target_link_libraries(wrenchcert PUBLIC PkgConfig::CAIRO)
 add_library(wrenchcert::wrenchcert ALIAS wrenchcert)
 
 file(GLOB WRENCHCERT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli_*.cpp)

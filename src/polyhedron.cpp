@@ -10,6 +10,9 @@
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/convex_hull_3.h>
+#include <CGAL/Spatial_sort_traits_adapter_d.h>
+#include <CGAL/property_map.h>
+#include <CGAL/spatial_sort.h>
 
 #include <algorithm>
 #include <functional>
@@ -93,6 +96,16 @@ struct ComplementProjector {
 };
 
 
+// Indices of `pts` in Hilbert-curve order (CGAL spatial sort, exact predicates).
+std::vector<std::size_t> spatial_order(const std::vector<KPoint>& pts) {
+  std::vector<std::size_t> order(pts.size());
+  std::iota(order.begin(), order.end(), 0);
+  using Map = CGAL::Pointer_property_map<KPoint>::const_type;
+  using Traits = CGAL::Spatial_sort_traits_adapter_d<Kernel, Map>;
+  CGAL::spatial_sort(order.begin(), order.end(), Traits(CGAL::make_property_map(pts)));
+  return order;
+}
+
 // Boundary facets of the convex hull of full-dimensional points in R^h
 // (h >= 1), by an exact dD triangulation: the finite faces of the infinite
 // cells are the boundary simplices; neighbours whose opposite vertex is
@@ -102,9 +115,18 @@ struct ComplementProjector {
 std::vector<std::vector<std::size_t>> facet_simplices_dd(const std::vector<RVec>& pts, int h) {
   Triangulation tri(h);
   std::unordered_map<const void*, std::size_t> index_of;  // first point at each vertex
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    auto vh = tri.insert(to_point(pts[i]));
+  std::vector<KPoint> kp;
+  kp.reserve(pts.size());
+  for (const auto& p : pts) kp.push_back(to_point(p));
+  // Insert along a Hilbert curve, each time starting the walk from the last
+  // vertex: point location stays short (what Triangulation::insert(range)
+  // does, but we must keep the point -> generator correspondence).
+  std::vector<std::size_t> order = spatial_order(kp);
+  Triangulation::Full_cell_handle hint;
+  for (std::size_t i : order) {
+    auto vh = hint == Triangulation::Full_cell_handle() ? tri.insert(kp[i]) : tri.insert(kp[i], hint);
     index_of.emplace(static_cast<const void*>(&*vh), i);
+    hint = vh->full_cell();
   }
   if (tri.current_dimension() != h) invariant_failed("slice is not full-dimensional");
   std::map<const void*, std::size_t> id;
@@ -291,10 +313,14 @@ Polyhedron build_polyhedron(const WrenchData& data, const HullOptions& options) 
   const std::size_t G = P.generators.size();
 
   // Homogenised generators (w, 1) / (r, 0) of the cone C with P = {x : (x,1) in C}.
+  // Each is scaled to its primitive integer multiple: the cone, and every
+  // sign and tight set below, are invariant under positive scaling, and short
+  // integer coordinates keep the exact arithmetic (and CGAL's filters) fast.
   std::vector<RVec> hom(G);
   for (std::size_t i = 0; i < G; ++i) {
     hom[i] = P.generators[i].w;
     hom[i].push_back(P.generators[i].is_point ? Rational(1) : Rational(0));
+    hom[i] = primitive_integer(hom[i]);
   }
 
   // --- lineality space: rays r_i with -r_i in the cone ------------------------
@@ -308,20 +334,30 @@ Polyhedron build_polyhedron(const WrenchData& data, const HullOptions& options) 
   // every ray (checked exactly), the recession cone is pointed, there is no
   // lineality, and (c, 1 - min_p c.p) is a slicing functional: both LPs are
   // skipped.  Otherwise the LPs decide.
+  // The candidate is rounded to small integers (1024 r / |r|_1 per ray) so
+  // that the slice coordinates g / (c.g) stay short.
   std::optional<RVec> c_hat;
   if (R > 0) {
     RVec cx(n);
-    for (const auto& r : rays) {
+    for (std::size_t i = first_ray; i < G; ++i) {
       Rational l1 = 0;
-      for (const auto& x : r.w) l1 += abs(x);
-      cx = cx + (1 / l1) * r.w;
+      for (std::size_t k = 0; k < n; ++k) l1 += abs(hom[i][k]);
+      for (std::size_t k = 0; k < n; ++k) {
+        Rational v = 1024 * hom[i][k] / l1 + Rational(1, 2);
+        Integer f;
+        mpz_fdiv_q(f.get_mpz_t(), v.get_num().get_mpz_t(), v.get_den().get_mpz_t());
+        cx[k] += Rational(f);
+      }
     }
     bool pointed = true;
     for (const auto& r : rays) pointed = pointed && dot(cx, r.w) > 0;
     if (pointed) {
-      Rational lowest = dot(cx, points.front().w);
-      for (const auto& p : points) lowest = std::min(lowest, Rational(dot(cx, p.w)));
-      cx.push_back(1 - lowest);
+      // c_t: the smallest integer with c_x . w + c_t >= 1 at every point.
+      Rational need = 1 - dot(cx, points.front().w);
+      for (const auto& p : points) need = std::max(need, Rational(1 - dot(cx, p.w)));
+      Integer ct;
+      mpz_cdiv_q(ct.get_mpz_t(), need.get_num().get_mpz_t(), need.get_den().get_mpz_t());
+      cx.push_back(Rational(ct));
       c_hat = std::move(cx);
     }
   }
@@ -449,7 +485,7 @@ Polyhedron build_polyhedron(const WrenchData& data, const HullOptions& options) 
       lp.upper.assign(dq, std::nullopt);
       ProgramSolution sol = solve_program(lp);
       if (sol.status != ProgramStatus::optimal) invariant_failed("quotient cone is not pointed");
-      c = sol.x;
+      c = primitive_integer(sol.x);  // a positive multiple: still c.g > 0, shorter numbers
     }
   }
   std::size_t drop = 0;
@@ -556,7 +592,9 @@ Polyhedron build_polyhedron(const WrenchData& data, const HullOptions& options) 
 bool origin_in_convex_hull(const std::vector<RVec>& points, int n) {
   if (points.empty()) return false;
   Triangulation tri(n);
-  for (const auto& p : points) tri.insert(to_point(p));
+  std::vector<KPoint> kp;
+  for (const auto& p : points) kp.push_back(to_point(p));
+  tri.insert(kp.begin(), kp.end());  // spatially sorted by CGAL
   Triangulation::Locate_type lt;
   Triangulation::Face f(tri.maximal_dimension());
   Triangulation::Facet ft;

@@ -57,6 +57,32 @@ void dedupe(std::vector<RVec>& edges) {
   edges = std::move(out);
 }
 
+// The continued-fraction convergent of t with the smallest denominator whose
+// angle 2 atan(.) is within 1e-4 rad of 2 atan(t).  Small denominators keep
+// the pyramid's coordinates short, which keeps the exact hull fast; the
+// pyramid stays exactly inscribed, only its directions move by <= 1e-4 rad.
+// Since d(2 atan t)/dt = 2/(1+t^2) and the convergents' error shrinks
+// monotonically, |p/q - t| * 2 / (1 + t^2) <= 1e-4 is a safe exact test
+// to first order; the bound is documented as approximate ("about 1e-4").
+Rational simplest_tangent(const Rational& t) {
+  const Rational tol(1, 10000);
+  Integer h0 = 0, h1 = 1, k0 = 1, k1 = 0;  // convergents h/k
+  Rational x = t;
+  for (int iter = 0; iter < 64; ++iter) {
+    Integer a;
+    mpz_fdiv_q(a.get_mpz_t(), x.get_num().get_mpz_t(), x.get_den().get_mpz_t());
+    Integer h2 = a * h1 + h0, k2 = a * k1 + k0;
+    h0 = h1; h1 = h2; k0 = k1; k1 = k2;
+    Rational c(h1, k1);
+    c.canonicalize();
+    if (abs(c - t) * 2 / (1 + t * t) <= tol) return c;
+    Rational f = x - Rational(a);
+    if (f == 0) return c;
+    x = 1 / f;
+  }
+  return t;
+}
+
 }  // namespace
 
 std::vector<std::pair<Rational, Rational>> rational_circle_points(int count) {
@@ -77,12 +103,7 @@ std::vector<std::pair<Rational, Rational>> rational_circle_points(int count) {
       // Half-angle tangent rounded to a dyadic rational: exact point on the circle.
       Rational half = frac * pi_rational() / 4;  // (frac * pi/2) / 2
       auto [sh, ch] = sin_cos(half);
-      Rational t = sh / ch;
-      Integer scaled;
-      Rational tt = t * (Integer(1) << 24) + Rational(1, 2);
-      mpz_fdiv_q(scaled.get_mpz_t(), tt.get_num().get_mpz_t(), tt.get_den().get_mpz_t());
-      t = Rational(scaled, Integer(1) << 24);
-      t.canonicalize();
+      Rational t = simplest_tangent(sh / ch);
       c = (1 - t * t) / (1 + t * t);
       s = 2 * t / (1 + t * t);
     }
@@ -148,7 +169,7 @@ PyramidEdges friction_pyramid(const RVec& normal, const Rational& mu, int s, Pyr
     for (const auto& [c, sn] : dirs) out.edges.push_back(nhat + mu * (c * u + sn * w));
     out.construction = std::to_string(s) + "-edge pyramid " + fit_word +
                        " the exact cone: rational unit normal, Householder tangent frame, "
-                       "rational unit-circle directions within 1e-6 rad of the regular " + std::to_string(s) + "-gon";
+                       "rational unit-circle directions within about 1e-4 rad of the regular " + std::to_string(s) + "-gon";
   } else {
     // Tangent frame u = n x e_k (k: the axis least aligned with n), w = n x u;
     // edge = n + mu (c sqrt(N/A) u + s sqrt(1/A) w), with N = |n|^2, A = |u|^2.

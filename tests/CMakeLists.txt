@@ -16,6 +16,12 @@ if(TARGET wrenchcert_oracle)
   target_link_libraries(wrenchcert_tests PRIVATE wrenchcert_oracle)
   target_compile_definitions(wrenchcert_tests PRIVATE WRENCHCERT_HAVE_ORACLE=1)
 endif()
+# cddlib (exact GMP) as an independent reader of the exported .ext/.ine files.
+find_library(CDDGMP_LIBRARY cddgmp)
+if(CDDGMP_LIBRARY)
+  target_link_libraries(wrenchcert_tests PRIVATE ${CDDGMP_LIBRARY})
+  target_compile_definitions(wrenchcert_tests PRIVATE WRENCHCERT_HAVE_CDDGMP=1)
+endif()
 target_compile_definitions(wrenchcert_tests PRIVATE
   WRENCHCERT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   WRENCHCERT_CLI="$<TARGET_FILE:wrenchcert_cli>")

@@ -341,10 +341,14 @@ GenCase random_spatial(Rng& r) {
     c.weight = 1;
     c.mu = r.pick(std::vector<Rational>{frac(1, 4), frac(1, 2), Rational(1)});
     c.edges = 4;
+    // Legs (1, a), (-1, 1), (-1, -1): the centre of mass projects inside the
+    // triangle for a = 0 and onto its edge for a = +-1.
+    const long a = r.range(-1, 1);
+    const long legs[3][2] = {{1, a}, {-1, 1}, {-1, -1}};
     for (int i = 0; i < 3; ++i) {
       GenContact ct;
       ct.kind = "environment";
-      ct.p = {Rational(r.range(-1, 1)), Rational(r.range(-1, 1)), Rational(-1)};
+      ct.p = {Rational(legs[i][0]), Rational(legs[i][1]), Rational(-1)};
       ct.n = ivec({0, 0, 1});
       ct.mu = c.mu;
       c.contacts.push_back(ct);

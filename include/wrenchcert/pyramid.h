@@ -30,8 +30,10 @@ struct PyramidEdges {
 PyramidEdges friction_pyramid(const RVec& normal, const Rational& mu, int s, PyramidFit fit);
 
 /// Rational points (c, s) on the unit circle c^2 + s^2 = 1, exactly, at
-/// angles within 1e-6 rad of 2*pi*j/count, j = 0..count-1 (exact at multiples
-/// of 90°).  Deterministic: computed in rational arithmetic.
+/// angles within about 1e-4 rad of 2*pi*j/count, j = 0..count-1 (exact at
+/// multiples of 90°), with the smallest denominators that achieve it (short
+/// coordinates keep the exact hull fast).  Deterministic: computed in
+/// rational arithmetic.
 std::vector<std::pair<Rational, Rational>> rational_circle_points(int count);
 
 }  // namespace wrenchcert

@@ -18,8 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   limits.max_contacts = 6;
   limits.max_edges = 6;
   limits.max_number_digits = 30;
-  limits.max_generators = 24;
-  limits.max_matrix_columns = 16;
+  limits.max_generators = 24;  // also bounds matrix-mode columns
   limits.max_joints = 4;
   wrenchcert::Model m;
   try {

@@ -1,0 +1,42 @@
+// `wrenchcert draw CASE --out FILE.svg|.png`
+#include "cli.h"
+#include "wrenchcert/draw.h"
+
+#include <iostream>
+
+namespace wrenchcert::cli {
+namespace {
+
+struct DrawArgs {
+  std::string case_path, out;
+  int width = 960, height = 720;
+  Common* common = nullptr;
+} args;
+
+int run_draw() {
+  Model model = load_case(args.case_path, args.common->limits);
+  Analysis a = analyze(model);
+  DrawOptions o;
+  o.width = args.width;
+  o.height = args.height;
+  draw_polyhedron(model, a, args.out, o);
+  std::cout << "wrote " << args.out << "\n";
+  return code(ExitCode::ok);
+}
+
+WRENCHCERT_COMMAND(Command{
+    "draw", 50,
+    [](CLI::App& app, Common& common) {
+      args.common = &common;
+      CLI::App* sub = app.add_subcommand("draw", "draw a planar case's polyhedron of possible wrenches (SVG or PNG)");
+      sub->add_option("CASE", args.case_path, "planar case file (JSON)")->required();
+      sub->add_option("--out", args.out, "output picture, .svg or .png")->required();
+      sub->add_option("--width", args.width, "picture width")->check(CLI::Range(400, 8000))->capture_default_str();
+      sub->add_option("--height", args.height, "picture height")->check(CLI::Range(300, 8000))->capture_default_str();
+      common.add_limit_options(sub);
+      return sub;
+    },
+    run_draw});
+
+}  // namespace
+}  // namespace wrenchcert::cli
