@@ -4,6 +4,8 @@
 #include "wrenchcert/certificate.h"
 #include "wrenchcert/report.h"
 
+#include <unistd.h>
+
 #include <fstream>
 #include <iostream>
 
@@ -19,7 +21,14 @@ struct AnalyzeArgs {
 
 int run_analyze() {
   Model model = load_case(args.case_path, args.common->limits);
-  Analysis a = analyze(model);
+  AnalyzeOptions options;
+  if (isatty(STDERR_FILENO)) {
+    // Stage lines on a terminal only, overwritten in place; stdout stays clean.
+    options.progress = [](const std::string& s) {
+      std::cerr << "\r\033[K[wrenchcert] " << (s == "done" ? std::string() : s) << (s == "done" ? "\r\033[K" : "") << std::flush;
+    };
+  }
+  Analysis a = analyze(model, options);
   ReportOptions ro;
   ro.digits = args.digits;
   // Build all output first: on any error nothing partial is printed.

@@ -266,6 +266,20 @@ TEST(BadInput, DeepNestingIsRefusedNotOverflowingTheStack) {
   expect_refused("{\"dimension\": " + deep + ", \"contacts\": []}", "/dimension", {"integer"});
 }
 
+TEST(BadInput, VeryDeepNestingInAnIgnoredField) {
+  // 4 * 10^6 levels (8 MB, within the 16 MiB file limit) in "comment", a
+  // field that is never read: any recursive copy, dump or destruction of the
+  // DOM overflows the stack.  Must be accepted (the case itself is valid) or
+  // refused with an InputError (e.g. a nesting limit), never crash.
+  const std::size_t d = 4000000;
+  std::string text = "{\"comment\": " + std::string(d, '[') + std::string(d, ']') + ", \"dimension\": 2, \"contacts\": []}";
+  try {
+    parse_case(text, kFile);
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), kFile);
+  }
+}
+
 // ------------------------------------------------------------------ CLI
 
 struct CliRun {
@@ -307,7 +321,9 @@ TEST(BadInputCli, ExitCodeTwoAndEmptyStdout) {
       {"empty.json", "", "", "malformed JSON"},
       {"unknown_field.json", planar_with("", ", \"colour\": 1"), "", "/contacts/0/colour"},
       {"too_many.json", "{\"dimension\": 2, \"contacts\": [" + big_contacts + "]}", "", "--max-contacts"},
-      {"limit_flag.json", planar_with(""), "--max-digits 1", ""},  // "1/4" has 1 digit per part: accepted
+      // A limit given on the command line takes effect: the longest number in
+      // planar_with("") is "1/4" (2 digits in all); "0.25" has 3.
+      {"limit_flag.json", planar_with(""), "--max-digits 2", ""},
       {"limit_flag2.json", planar_with(", \"center_of_mass\": [\"0.25\", 0]"), "--max-digits 2", "--max-digits"},
   };
   for (const auto& b : bad) {

@@ -196,7 +196,7 @@ TEST(Degeneracy, PlanarTaskWrittenInSpace) {
                   R"({"name": "r", "kind": "environment", "position": [1, 0, -1], "normal": [0, 0, 1]}]})";
   Analysis a = run(c, "planar in space");
   ASSERT_TRUE(a.stability);
-  EXPECT_EQ(to_string(a.stability->verdict), "unstable_equilibrium");
+  EXPECT_EQ(a.stability->verdict, Verdict::unstable_equilibrium) << to_string(a.stability->verdict);
   EXPECT_EQ(a.stability->z.sign, 0);
   ASSERT_TRUE(a.stability->z.squared);
   EXPECT_EQ(*a.stability->z.squared, 0);

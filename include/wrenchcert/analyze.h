@@ -6,13 +6,18 @@
 #include "wrenchcert/polyhedron.h"
 #include "wrenchcert/stability.h"
 
+#include <functional>
 #include <optional>
+#include <string>
 
 namespace wrenchcert {
 
 struct AnalyzeOptions {
   HullOptions hull;
   StabilityOptions stability;
+  /// Called with a short description as each stage starts (e.g. to show
+  /// progress on a terminal); empty = silent.  Never affects results.
+  std::function<void(const std::string& stage)> progress;
 };
 
 struct Analysis {
