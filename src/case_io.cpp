@@ -40,6 +40,7 @@ class ExactDomBuilder : public nlohmann::json_sax<json> {
   bool string(string_t& s) override { return put(json(s)); }
   bool binary(binary_t&) override { return fail("binary values are not JSON"); }
   bool start_object(std::size_t) override {
+    if (stack_.size() >= kMaxDepth) return too_deep();
     std::string step = next_step();
     if (!put(json::object())) return false;
     path_.push_back(step);
@@ -57,6 +58,7 @@ class ExactDomBuilder : public nlohmann::json_sax<json> {
   }
   bool end_object() override { stack_.pop_back(); keys_.pop_back(); path_.pop_back(); return true; }
   bool start_array(std::size_t) override {
+    if (stack_.size() >= kMaxDepth) return too_deep();
     std::string step = next_step();
     if (!put(json::array())) return false;
     path_.push_back(step);
@@ -88,6 +90,13 @@ class ExactDomBuilder : public nlohmann::json_sax<json> {
       last_ = &parent->back();
     }
     return true;
+  }
+  // No valid case nests deeper than a few levels; refusing deep nesting up
+  // front keeps every later (recursive) use of the tree within the stack.
+  static constexpr std::size_t kMaxDepth = 64;
+  bool too_deep() {
+    error_path = here();
+    return fail("JSON nested deeper than " + std::to_string(kMaxDepth) + " levels");
   }
   // The pointer step of the next value: "/key" in an object, "/index" in an array.
   std::string next_step() const {
@@ -379,7 +388,7 @@ nlohmann::json parse_json_exact(const std::string& text, const std::string& sour
   ExactDomBuilder b(source);
   bool ok = json::sax_parse(quote_number_literals(text), &b, json::input_format_t::json, /*strict=*/true);
   if (!ok || !b.error.empty()) throw InputError(source, b.error_path, b.error.empty() ? "malformed JSON" : b.error);
-  return b.root;
+  return std::move(b.root);  // no copy: copying recurses through the tree
 }
 
 Rational read_rational(const json& node, const std::string& source, const std::string& path, const InputLimits& limits) {

@@ -182,7 +182,7 @@ std::vector<std::vector<std::size_t>> facet_simplices_hull3(const std::vector<RV
   std::vector<P3> points;
   std::map<P3, std::size_t> index_of;
   for (std::size_t i = 0; i < pts.size(); ++i) {
-    P3 p(Epeck3::FT(pts[i][0]), Epeck3::FT(pts[i][1]), Epeck3::FT(pts[i][2]));
+    P3 p{Epeck3::FT(pts[i][0]), Epeck3::FT(pts[i][1]), Epeck3::FT(pts[i][2])};
     if (index_of.emplace(p, i).second) points.push_back(p);
   }
   Mesh3 mesh;

@@ -262,8 +262,16 @@ TEST(BadInput, WrongTypes) {
 TEST(BadInput, DeepNestingIsRefusedNotOverflowingTheStack) {
   // 10^5 nested arrays where a number is expected: a recursive dump or
   // destructor would overflow the stack; the error must be an InputError.
+  // The reader refuses nesting beyond 64 levels while parsing, naming the
+  // innermost container it reached (under /dimension).
   std::string deep = std::string(100000, '[') + std::string(100000, ']');
-  expect_refused("{\"dimension\": " + deep + ", \"contacts\": []}", "/dimension", {"integer"});
+  try {
+    parse_case("{\"dimension\": " + deep + ", \"contacts\": []}", kFile);
+    ADD_FAILURE() << "deep nesting accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.json_path().rfind("/dimension/0/0", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("nested deeper than"), std::string::npos) << e.what();
+  }
 }
 
 TEST(BadInput, VeryDeepNestingInAnIgnoredField) {
