@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_support.h"
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -16,20 +18,9 @@ using namespace wrenchcert;
 
 namespace {
 
-std::vector<std::string> case_files() {
-  std::vector<std::string> out;
-  for (const auto& e : fs::recursive_directory_iterator(fs::path(WRENCHCERT_SOURCE_DIR) / "cases"))
-    if (e.is_regular_file() && e.path().extension() == ".json") out.push_back(e.path().string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-std::string read(const std::string& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using wrenchcert::testing_support::case_files;
+using wrenchcert::testing_support::case_name;
+std::string read(const std::string& p) { return wrenchcert::testing_support::read_file(p); }
 
 void expect_measure(const SignedMeasure& m, const nlohmann::json& ex, const char* sign_key, const char* sq_key,
                     const std::string& what) {
@@ -69,13 +60,6 @@ TEST_P(CaseFile, MatchesExpected) {
   }
   if (ex.contains("internal_force"))
     EXPECT_EQ(to_string(a.internal_force.verdict), ex["internal_force"]["verdict"].get<std::string>()) << path;
-}
-
-std::string case_name(const ::testing::TestParamInfo<std::string>& info) {
-  std::string rel = fs::relative(info.param, fs::path(WRENCHCERT_SOURCE_DIR) / "cases").string();
-  for (auto& ch : rel)
-    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-  return rel;
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, CaseFile, ::testing::ValuesIn(case_files()), case_name);

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_support.h"
+
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -21,12 +23,9 @@ using json = nlohmann::json;
 
 namespace {
 
-std::string read(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using wrenchcert::testing_support::case_files;
+using wrenchcert::testing_support::case_name;
+std::string read(const std::string& p) { return wrenchcert::testing_support::read_file(p); }
 
 std::string case_path(const std::string& rel) { return (fs::path(WRENCHCERT_SOURCE_DIR) / "cases" / rel).string(); }
 
@@ -37,14 +36,6 @@ json certificate_of(const std::string& path) {
 
 // Round trip through text, as a file would be.
 CertificateCheck check(const json& c) { return check_certificate(parse_json_exact(c.dump(), "test"), "test"); }
-
-std::vector<std::string> case_files() {
-  std::vector<std::string> out;
-  for (const auto& e : fs::recursive_directory_iterator(fs::path(WRENCHCERT_SOURCE_DIR) / "cases"))
-    if (e.is_regular_file() && e.path().extension() == ".json") out.push_back(e.path().string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
 
 Rational q(const json& j) { return *parse_rational(j.get<std::string>()); }
 
@@ -81,13 +72,6 @@ TEST_P(CertificateOfCase, VerifiesAndProvesTheExpectedClaims) {
     if (es[sq] == "inf") EXPECT_TRUE(s[key].value("infinite", false)) << path;
     else if (s[key].contains("squared")) EXPECT_EQ(q(s[key]["squared"]), q(es[sq])) << path << " " << key;
   }
-}
-
-std::string case_name(const ::testing::TestParamInfo<std::string>& info) {
-  std::string rel = fs::relative(info.param, fs::path(WRENCHCERT_SOURCE_DIR) / "cases").string();
-  for (auto& ch : rel)
-    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-  return rel;
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, CertificateOfCase, ::testing::ValuesIn(case_files()), case_name);

@@ -5,6 +5,8 @@
 // hull code) would show up as differences.
 #include <gtest/gtest.h>
 
+#include "test_support.h"
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -20,13 +22,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<std::string> case_files() {
-  std::vector<std::string> out;
-  for (const auto& e : fs::recursive_directory_iterator(fs::path(WRENCHCERT_SOURCE_DIR) / "cases"))
-    if (e.is_regular_file() && e.path().extension() == ".json") out.push_back(e.path().string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
+using wrenchcert::testing_support::case_files;
+using wrenchcert::testing_support::case_name;
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -61,13 +58,6 @@ TEST_P(Determinism, TwoRunsByteIdentical) {
   if (a.status == 0) {
     EXPECT_FALSE(a.out.empty());
   }
-}
-
-std::string case_name(const ::testing::TestParamInfo<std::string>& info) {
-  std::string rel = fs::relative(info.param, fs::path(WRENCHCERT_SOURCE_DIR) / "cases").string();
-  for (auto& ch : rel)
-    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-  return rel;
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, Determinism, ::testing::ValuesIn(case_files()), case_name);
