@@ -5,7 +5,9 @@
 #
 #   tests/fuzz/run_smoke.sh [BUILD_DIR] [SECONDS_PER_HARNESS]
 #
-# Defaults: /tmp/build-fuzz, 60 s.  Exit status non-zero if a harness found a
+# Defaults: /tmp/build-fuzz, 60 s.  HARNESSES (default "fuzz_parse_case
+# fuzz_analyze") selects the harnesses; CI runs the parser harness only,
+# which needs no CGAL and so builds in about a minute.  Exit status non-zero if a harness found a
 # crash; the reproducer is written to BUILD_DIR/fuzz-artifacts/.
 # Reproduce one input:  BUILD_DIR/tests/fuzz/fuzz_analyze FILE
 set -euo pipefail
@@ -21,13 +23,15 @@ flags="-O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefine
 cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=None \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_CXX_FLAGS="$flags" -DWRENCHCERT_BUILD_BENCH=OFF -DWRENCHCERT_BUILD_TESTS=ON >/dev/null
-cmake --build "$build" -j"$jobs" --target fuzz_parse_case fuzz_analyze
+harnesses=${HARNESSES:-fuzz_parse_case fuzz_analyze}
+# shellcheck disable=SC2086
+cmake --build "$build" -j"$jobs" --target $harnesses
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 status=0
 mkdir -p "$build/fuzz-artifacts"
-for h in fuzz_parse_case fuzz_analyze; do
+for h in $harnesses; do
   work="$build/fuzz-corpus/$h"  # new inputs go here, never into the source tree
   mkdir -p "$work"
   echo "== $h: ${secs} s"
