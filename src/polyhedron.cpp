@@ -532,10 +532,9 @@ Polyhedron build_polyhedron(const WrenchData& data, const HullOptions& options) 
       if (sv == 0) {
         tight.push_back(static_cast<int>(i));
         has_point = has_point || P.generators[i].is_point;
-      } else if (sv < 0) {
-        if (options.verify_facets) invariant_failed("a generator violates a computed facet");
+      } else if (sv < 0 && options.verify_facets) {
+        invariant_failed("a generator violates a computed facet");
       }
-      if (!options.verify_facets && sv != 0 && orient == 0) break;
     }
     if (!has_point) continue;  // the face at infinity (t >= 0), not a facet of P
     if (orient < 0) a = Rational(-1) * a;
