@@ -27,6 +27,9 @@ find_library(GLPK_LIBRARY glpk)
 find_path(GLPK_INCLUDE_DIR glpk.h)
 # Cairo draws the pictures (src/draw.cpp: SVG and PNG).
 find_package(PkgConfig REQUIRED)
+# qhull (reentrant) proposes candidate facets that are then verified exactly (src/filtered_hull.cpp).
+find_library(QHULL_R_LIBRARY qhull_r REQUIRED)
+find_path(QHULL_R_INCLUDE_DIR libqhull_r/libqhull_r.h REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 # --- exact core without CGAL: numbers, model, case reader, certificate checker.
@@ -43,14 +46,15 @@ target_compile_options(wrenchcert_model PRIVATE -Wall -Wextra)
 
 # --- the exact geometry: CGAL lives in polyhedron.cpp and exact_lp.cpp only.
 add_library(wrenchcert STATIC
-  src/exact_lp.cpp src/polyhedron.cpp src/stability.cpp src/internal_force.cpp
+  src/exact_lp.cpp src/polyhedron.cpp src/filtered_hull.cpp src/stability.cpp src/internal_force.cpp
   src/analyze.cpp src/report.cpp)
 foreach(optional_source certificate.cpp float_lp.cpp crosscheck.cpp fixtures.cpp sweep.cpp draw.cpp export.cpp)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${optional_source})
     target_sources(wrenchcert PRIVATE src/${optional_source})
   endif()
 endforeach()
-target_link_libraries(wrenchcert PUBLIC wrenchcert_model PRIVATE CGAL::CGAL Eigen3::Eigen)
+target_link_libraries(wrenchcert PUBLIC wrenchcert_model PRIVATE CGAL::CGAL Eigen3::Eigen ${QHULL_R_LIBRARY})
+target_include_directories(wrenchcert PRIVATE ${QHULL_R_INCLUDE_DIR})
 target_compile_definitions(wrenchcert PRIVATE CGAL_EIGEN3_ENABLED)
 target_compile_options(wrenchcert PRIVATE -Wall -Wextra)
 if(GLPK_LIBRARY)

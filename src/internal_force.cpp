@@ -19,31 +19,17 @@ InternalForceResult judge_internal_force(const Model& model, const WrenchData& d
   // Method 1, exact LPs.  Gordan's alternative: exactly one of
   //   (a) W0 k = 0, 1^T k = 1, k >= 0      (internal force may be generated)
   //   (b) W0^T y >= 1, y free              (never)
-  // is feasible.  (a) is solved first; when it is infeasible, (b) must be
-  // feasible and its y is the proof.  Either solution is re-verified below.
+  // is feasible.  A cheap exact candidate for (b) is tried first, then (a),
+  // then (b) by LP; whichever holds is re-verified below.
   RVec k;
   bool a_feasible = false;
-  if (m > 0) {
-    Program pa;
-    pa.variables = m;
-    for (std::size_t i = 0; i < n; ++i) {
-      RVec row(m);
-      for (std::size_t j = 0; j < m; ++j) row[j] = r.columns[j].wrench[i];
-      pa.add_row(std::move(row), Relation::equal, 0);
-    }
-    pa.add_row(RVec(m, Rational(1)), Relation::equal, 1);
-    ProgramSolution sa = solve_program(pa);
-    a_feasible = sa.status == ProgramStatus::optimal;
-    if (a_feasible) k = sa.x;
-  }
   RVec y;
   bool b_feasible = false;
-  // The y-LP is needed for the certificate of "never"; when (a) is feasible
-  // it is still solved if the hull disagrees (below), to report both sides.
-  if (!a_feasible && m > 0) {
-    // Cheap candidate first: the sum of the columns scaled to unit 1-norm
-    // separates them whenever they lie well inside a half-space.  It is
-    // accepted only if it verifies exactly; otherwise the y-LP decides.
+  if (m > 0) {
+    // Cheap candidate for (b) first: the sum of the columns scaled to unit
+    // 1-norm separates them whenever they lie well inside a half-space.  It
+    // is accepted only if it verifies exactly, and then (a) is infeasible by
+    // the alternative; otherwise the LPs decide.
     RVec cand(n);
     for (const auto& c : r.columns) {
       Rational l1 = 0;
@@ -56,6 +42,19 @@ InternalForceResult judge_internal_force(const Model& model, const WrenchData& d
       b_feasible = true;
       y = primitive_integer(cand);
     }
+  }
+  if (m > 0 && !b_feasible) {
+    Program pa;
+    pa.variables = m;
+    for (std::size_t i = 0; i < n; ++i) {
+      RVec row(m);
+      for (std::size_t j = 0; j < m; ++j) row[j] = r.columns[j].wrench[i];
+      pa.add_row(std::move(row), Relation::equal, 0);
+    }
+    pa.add_row(RVec(m, Rational(1)), Relation::equal, 1);
+    ProgramSolution sa = solve_program(pa);
+    a_feasible = sa.status == ProgramStatus::optimal;
+    if (a_feasible) k = sa.x;
   }
   if (!a_feasible && !b_feasible) {
     Program pb;
@@ -79,7 +78,10 @@ InternalForceResult judge_internal_force(const Model& model, const WrenchData& d
   // Method 2, CGAL: is the origin in the convex hull of the columns?
   std::vector<RVec> pts;
   for (const auto& c : r.columns) pts.push_back(c.wrench);
-  r.hull_may = origin_in_convex_hull(pts, data.n);
+  // "never": facets of cone(W0) whose normals span R^n (pointed cone) are a
+  // hull-side proof; without one, or for "may", the hull point location decides.
+  if (!r.lp_may && origin_outside_hull_by_facets(pts, y, data.n)) r.hull_may = false;
+  else r.hull_may = origin_in_convex_hull(pts, data.n);
   if (r.hull_may != r.lp_may)
     throw std::logic_error(std::string("wrenchcert internal error: internal-force methods disagree (LP: ") +
                            (r.lp_may ? "may" : "never") + ", hull: " + (r.hull_may ? "may" : "never") + ")");

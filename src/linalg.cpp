@@ -212,4 +212,73 @@ RVec primitive_integer(const RVec& v) {
   return r;
 }
 
+std::optional<RVec> integer_kernel_vector(const std::vector<RVec>& rows, std::size_t cols) {
+  std::vector<std::vector<Integer>> m;
+  m.reserve(rows.size());
+  for (const auto& r : rows) {
+    if (r.size() != cols) throw std::invalid_argument("integer_kernel_vector: row length differs from cols");
+    std::vector<Integer> row;
+    row.reserve(cols);
+    for (const auto& x : r) {
+      if (x.get_den() != 1) throw std::invalid_argument("integer_kernel_vector: non-integer entry");
+      row.push_back(x.get_num());
+    }
+    m.push_back(std::move(row));
+  }
+  // Bareiss: after step k every entry below the pivots is a (k+1)-minor, so
+  // the division by the previous pivot is exact.
+  Integer prev = 1, t;
+  std::size_t rank = 0;
+  std::vector<std::size_t> pivot_col;
+  for (std::size_t col = 0; col < cols && rank < m.size(); ++col) {
+    std::size_t p = rank;
+    while (p < m.size() && sgn(m[p][col]) == 0) ++p;
+    if (p == m.size()) continue;
+    std::swap(m[p], m[rank]);
+    const auto& pr = m[rank];
+    for (std::size_t i = rank + 1; i < m.size(); ++i) {
+      auto& ri = m[i];
+      for (std::size_t j = col + 1; j < cols; ++j) {
+        mpz_mul(t.get_mpz_t(), pr[col].get_mpz_t(), ri[j].get_mpz_t());
+        mpz_submul(t.get_mpz_t(), ri[col].get_mpz_t(), pr[j].get_mpz_t());
+        mpz_divexact(ri[j].get_mpz_t(), t.get_mpz_t(), prev.get_mpz_t());
+      }
+      ri[col] = 0;
+    }
+    prev = pr[col];
+    pivot_col.push_back(col);
+    ++rank;
+  }
+  if (cols - rank != 1) return std::nullopt;
+  std::size_t free_col = 0;
+  for (std::size_t k = 0; k < rank && pivot_col[k] == free_col; ++k) ++free_col;
+  // Back substitution with x_free = 1, kept integral by scaling the partial
+  // solution: one gcd per row instead of a canonicalisation per operation.
+  std::vector<Integer> xi(cols);
+  xi[free_col] = 1;
+  Integer g, q;
+  for (std::size_t k = rank; k-- > 0;) {
+    const std::size_t pc = pivot_col[k];
+    Integer s = 0;
+    for (std::size_t j = pc + 1; j < cols; ++j)
+      if (sgn(m[k][j]) != 0 && sgn(xi[j]) != 0) mpz_addmul(s.get_mpz_t(), m[k][j].get_mpz_t(), xi[j].get_mpz_t());
+    // m[k][pc] x_pc + s = 0: scale x by d / g, then x_pc = -s / g.
+    mpz_gcd(g.get_mpz_t(), s.get_mpz_t(), m[k][pc].get_mpz_t());
+    mpz_divexact(q.get_mpz_t(), m[k][pc].get_mpz_t(), g.get_mpz_t());
+    if (q != 1)
+      for (std::size_t j = pc + 1; j < cols; ++j)
+        if (sgn(xi[j]) != 0) xi[j] *= q;
+    mpz_divexact(xi[pc].get_mpz_t(), s.get_mpz_t(), g.get_mpz_t());
+    xi[pc] = -xi[pc];
+  }
+  RVec x(cols);
+  for (std::size_t j = 0; j < cols; ++j) x[j] = Rational(xi[j]);
+  x = primitive_integer(x);
+  std::size_t nz = 0;
+  while (x[nz] == 0) ++nz;
+  if (x[nz] < 0)
+    for (auto& v : x) v = -v;
+  return x;
+}
+
 }  // namespace wrenchcert

@@ -3,6 +3,7 @@
 #include "wrenchcert/polyhedron.h"
 
 #include "wrenchcert/exact_lp.h"
+#include "wrenchcert/filtered_hull.h"
 
 #include <CGAL/gmpxx.h>
 #include <CGAL/Epeck_d.h>
@@ -502,42 +503,43 @@ Polyhedron build_polyhedron(const WrenchData& data, const HullOptions& options) 
       if (k != drop) x.push_back(coords[i][k] * scale);
     slice.push_back(std::move(x));
   }
-  const bool use_hull3 = h == 3 && options.method != HullMethod::triangulation_dd;
-  std::vector<std::vector<std::size_t>> facet_simplices =
-      use_hull3 ? facet_simplices_hull3(slice) : facet_simplices_dd(slice, h);
-  P.construction += use_hull3 ? " (CGAL convex_hull_3, Epeck)" : " (CGAL dD Triangulation, Epeck_d)";
+  // Route 1 (fast): qhull proposes the slice's facets in floating point; each
+  // is accepted exactly, and completeness is proved (filtered_hull.h).
+  // Route 2 (fallback, or on request): an exact CGAL hull.
+  std::vector<RVec> orthogonal = lin_basis;
+  for (const auto& e : s_perp) orthogonal.push_back(primitive_integer(e));
+  const ConeFacetBuilder builder(hom, orthogonal);
+  std::vector<ConeFacet> cone_facets;
+  bool have_facets = false;
+  if (options.method == HullMethod::automatic) {
+    std::vector<RVec> active_coords;
+    for (auto i : active) active_coords.push_back(coords[i]);
+    if (auto f = filtered_cone_facets(builder, active, slice, active_coords, static_cast<int>(dq))) {
+      cone_facets = std::move(*f);
+      have_facets = true;
+      P.construction += " (qhull candidates, each facet verified exactly, completeness proved by ridge closure)";
+    }
+  }
+  if (!have_facets) {
+    const bool use_hull3 = h == 3 && options.method != HullMethod::triangulation_dd;
+    std::vector<std::vector<std::size_t>> facet_simplices =
+        use_hull3 ? facet_simplices_hull3(slice) : facet_simplices_dd(slice, h);
+    P.construction += use_hull3 ? " (CGAL convex_hull_3, Epeck)" : " (CGAL dD Triangulation, Epeck_d)";
+    for (const auto& simplex : facet_simplices) {
+      std::vector<std::size_t> on;
+      for (auto v : simplex) on.push_back(active[v]);
+      auto f = builder.facet_through(on);
+      if (!f) invariant_failed("a CGAL hull facet is not a facet (not unique, or a generator violates it)");
+      cone_facets.push_back(std::move(*f));
+    }
+  }
 
-  // One exact hyperplane per merged facet.
-  for (const auto& simplex : facet_simplices) {
-    std::vector<RVec> rows;
-    for (auto v : simplex) rows.push_back(hom[active[v]]);
-    for (const auto& l : lin_basis) rows.push_back(l);
-    for (const auto& e : s_perp) rows.push_back(e);
-    RMat m = RMat::from_columns(rows, N).transposed();
-    auto ns = null_space(m);
-    if (ns.size() != 1) invariant_failed("facet hyperplane is not unique");
-    RVec a = ns[0];
-    // Orient inward (a.g >= 0 on the cone) and collect the tight generators.
-    int orient = 0;
-    std::vector<int> tight;
-    std::vector<Rational> values(G);
-    for (std::size_t i = 0; i < G; ++i) {
-      values[i] = dot(a, hom[i]);
-      if (orient == 0) orient = sgn(values[i]);
-    }
-    if (orient == 0) invariant_failed("facet hyperplane contains every generator");
+  for (auto& cf : cone_facets) {
+    RVec& a = cf.a;
+    std::vector<int>& tight = cf.tight;
     bool has_point = false;
-    for (std::size_t i = 0; i < G; ++i) {
-      int sv = sgn(values[i]) * orient;
-      if (sv == 0) {
-        tight.push_back(static_cast<int>(i));
-        has_point = has_point || P.generators[i].is_point;
-      } else if (sv < 0 && options.verify_facets) {
-        invariant_failed("a generator violates a computed facet");
-      }
-    }
+    for (int t : tight) has_point = has_point || P.generators[static_cast<std::size_t>(t)].is_point;
     if (!has_point) continue;  // the face at infinity (t >= 0), not a facet of P
-    if (orient < 0) a = Rational(-1) * a;
     RVec ax(a.begin(), a.end() - 1);
     RVec out_a = Rational(-1) * ax;  // outward: out_a . w <= a_t
     Rational out_b = a.back();
@@ -569,17 +571,31 @@ Polyhedron build_polyhedron(const WrenchData& data, const HullOptions& options) 
 
   // Vertices (pointed P): points whose tight facet normals span the quotient.
   if (lin_basis.empty()) {
+    // A rank modulo a prime is a lower bound of the true rank: reaching n
+    // proves a vertex; only the other points need the rational rank.
+    std::vector<RVec> all_normals;
+    for (const auto& f : P.facets) all_normals.push_back(f.a);
+    for (const auto& e : P.equations) all_normals.push_back(e.a);
+    const ModVectors normals_mod(all_normals);
+    std::vector<std::vector<int>> tight_facets(points.size());
+    for (std::size_t k = 0; k < P.facets.size(); ++k)
+      for (int t : P.facets[k].tight)
+        if (static_cast<std::size_t>(t) < points.size()) tight_facets[static_cast<std::size_t>(t)].push_back(static_cast<int>(k));
     std::vector<RVec> seen;
     for (std::size_t i = 0; i < points.size(); ++i) {
-      std::vector<RVec> normals;
-      for (const auto& f : P.facets)
-        if (std::binary_search(f.tight.begin(), f.tight.end(), static_cast<int>(i))) normals.push_back(f.a);
-      for (const auto& e : P.equations) normals.push_back(e.a);
-      if (normals.empty()) {
+      std::vector<int> ids = tight_facets[i];
+      for (std::size_t e = 0; e < P.equations.size(); ++e) ids.push_back(static_cast<int>(P.facets.size() + e));
+      if (ids.empty()) {
         if (P.dimension == 0) P.vertices.push_back(static_cast<int>(i));
         continue;
       }
-      if (rank(RMat::from_columns(normals, n)) == n && std::find(seen.begin(), seen.end(), points[i].w) == seen.end()) {
+      bool spans = normals_mod.rank(ids) == static_cast<int>(n);
+      if (!spans) {
+        std::vector<RVec> normals;
+        for (int k : ids) normals.push_back(all_normals[static_cast<std::size_t>(k)]);
+        spans = rank(RMat::from_columns(normals, n)) == n;
+      }
+      if (spans && std::find(seen.begin(), seen.end(), points[i].w) == seen.end()) {
         seen.push_back(points[i].w);
         P.vertices.push_back(static_cast<int>(i));
       }
@@ -590,6 +606,31 @@ Polyhedron build_polyhedron(const WrenchData& data, const HullOptions& options) 
 
 bool origin_in_convex_hull(const std::vector<RVec>& points, int n) {
   if (points.empty()) return false;
+  // Fast route for full-dimensional hulls: the exact facets of the cone over
+  // {(p, 1)} (filtered_hull.h); 0 is in the hull iff every inward facet
+  // normal a has a.(0, 1) = a_t >= 0.
+  {
+    std::vector<RVec> hom;
+    hom.reserve(points.size());
+    for (const auto& p : points) {
+      RVec x = p;
+      x.push_back(Rational(1));
+      hom.push_back(primitive_integer(x));
+    }
+    const int N = n + 1;
+    std::vector<int> all(points.size());
+    std::iota(all.begin(), all.end(), 0);
+    if (n >= 2 && ModVectors(hom).rank(all) == N) {  // a lower bound: N proves full dimension
+      const ConeFacetBuilder builder(hom, {});
+      std::vector<std::size_t> active(points.size());
+      std::iota(active.begin(), active.end(), 0);
+      if (auto facets = filtered_cone_facets(builder, active, points, hom, N)) {
+        for (const auto& f : *facets)
+          if (f.a.back() < 0) return false;
+        return true;
+      }
+    }
+  }
   Triangulation tri(n);
   std::vector<KPoint> kp;
   for (const auto& p : points) kp.push_back(to_point(p));
@@ -599,6 +640,40 @@ bool origin_in_convex_hull(const std::vector<RVec>& points, int n) {
   Triangulation::Facet ft;
   tri.locate(to_point(RVec(static_cast<std::size_t>(n))), lt, f, ft);
   return lt != Triangulation::OUTSIDE_CONVEX_HULL && lt != Triangulation::OUTSIDE_AFFINE_HULL;
+}
+
+bool origin_outside_hull_by_facets(const std::vector<RVec>& points, const RVec& y, int n) {
+  const std::size_t un = static_cast<std::size_t>(n);
+  if (n < 3 || points.empty() || y.size() != un) return false;
+  std::size_t drop = 0;
+  while (drop < un && y[drop] == 0) ++drop;
+  if (drop == un) return false;
+  std::vector<RVec> gens;
+  std::vector<std::vector<double>> slice;
+  for (const auto& p : points) {
+    Rational yp = dot(y, p);
+    if (yp <= 0) return false;
+    gens.push_back(primitive_integer(p));
+    std::vector<double> x;
+    for (std::size_t k = 0; k < un; ++k)
+      if (k != drop) x.push_back(to_double(p[k] / yp));
+    slice.push_back(std::move(x));
+  }
+  auto proposals = float_hull_candidates(slice);
+  if (!proposals) return false;
+  const ConeFacetBuilder builder(gens, {});
+  std::vector<RVec> normals;
+  for (const auto& on : *proposals) {
+    auto f = builder.facet_through(on);
+    if (!f) continue;  // not a facet: simply not used
+    normals.push_back(f->a);
+    if (normals.size() >= un) {
+      std::vector<int> ids(normals.size());
+      std::iota(ids.begin(), ids.end(), 0);
+      if (ModVectors(normals).rank(ids) == n) return true;  // a lower bound: n proves the span
+    }
+  }
+  return false;
 }
 
 }  // namespace wrenchcert

@@ -249,26 +249,38 @@ TEST(Properties, CircumscribedNeverSmallerThanInscribed) {
   }
 }
 
-TEST(Properties, Hull3AndDdTriangulationAgreeOnPlanarTasks) {
-  // Two independent CGAL routes to the facets of a planar task's P
-  // (convex_hull_3 on the 3-D slice vs the dD triangulation) must agree exactly.
+TEST(Properties, HullRoutesAgreeOnPlanarTasks) {
+  // Three routes to the facets of a planar task's P must agree exactly:
+  // qhull proposals verified exactly (the default), CGAL convex_hull_3 on the
+  // 3-D slice, and the CGAL dD triangulation.
   std::mt19937 rng(4242);
-  int compared = 0;
+  int filtered = 0;
   for (int trial = 0; trial < 200; ++trial) {
     auto cs = random_planar(rng);
     Model m = parse_case(planar_case(cs, nullptr, 1).dump(), "<hull cross-check>");
     WrenchData d = wrench_data(m);
-    HullOptions dd;
+    HullOptions hull3, dd;
+    hull3.method = HullMethod::cgal;
     dd.method = HullMethod::triangulation_dd;
-    Polyhedron a = build_polyhedron(d), b = build_polyhedron(d, dd);
+    Polyhedron a = build_polyhedron(d), b = build_polyhedron(d, hull3), c = build_polyhedron(d, dd);
     ASSERT_EQ(a.empty, b.empty);
+    ASSERT_EQ(a.empty, c.empty);
     ASSERT_EQ(a.facets.size(), b.facets.size()) << planar_case(cs, nullptr, 1).dump();
+    ASSERT_EQ(a.facets.size(), c.facets.size()) << planar_case(cs, nullptr, 1).dump();
     for (std::size_t i = 0; i < a.facets.size(); ++i) {
       EXPECT_EQ(a.facets[i].a, b.facets[i].a);
       EXPECT_EQ(a.facets[i].b, b.facets[i].b);
       EXPECT_EQ(a.facets[i].tight, b.facets[i].tight);
+      EXPECT_EQ(a.facets[i].a, c.facets[i].a);
+      EXPECT_EQ(a.facets[i].b, c.facets[i].b);
+      EXPECT_EQ(a.facets[i].tight, c.facets[i].tight);
     }
-    compared += a.construction.find("convex_hull_3") != std::string::npos;
+    EXPECT_EQ(a.vertices, b.vertices);
+    EXPECT_EQ(a.vertices, c.vertices);
+    if (!a.empty && a.dimension == 3 && a.lineality.empty() && !a.facets.empty()) {
+      EXPECT_NE(b.construction.find("convex_hull_3"), std::string::npos) << b.construction;
+    }
+    filtered += a.construction.find("qhull candidates") != std::string::npos;
   }
-  EXPECT_GT(compared, 50);  // the 3-D route was really exercised
+  EXPECT_GT(filtered, 50);  // the filtered route was really exercised
 }

@@ -56,6 +56,13 @@ Rational determinant(RMat a);
 bool is_positive_definite(const RMat& a);
 bool is_symmetric(const RMat& a);
 
+/// The null space of the integer matrix with the given rows (each of length
+/// `cols`, integer entries), when it is one-dimensional: its primitive
+/// integer generator (sign: first nonzero entry positive).  nullopt when the
+/// null space has another dimension.  Fraction-free (Bareiss) elimination in
+/// GMP integers: no gcd in the elimination, exact divisions only.
+std::optional<RVec> integer_kernel_vector(const std::vector<RVec>& rows, std::size_t cols);
+
 /// Scale v by a positive rational so that its entries are coprime integers
 /// (the canonical representative of the ray through v).  v = 0 stays 0.
 RVec primitive_integer(const RVec& v);

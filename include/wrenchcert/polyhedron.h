@@ -6,9 +6,12 @@
 //    force-controlled parts' vertex images and the free columns;
 //  * H: facets a.w <= b (a primitive integer vector, outward), the equations
 //    of the affine hull, and the lineality space.
-// The H-representation comes from an exact CGAL triangulation
-// (Epeck_d, dynamic dimension) of the homogenised cone, quotiented by its
-// lineality space and sliced by a hyperplane c.x = 1 (docs/theory.md#hull).
+// The H-representation is computed on the homogenised cone, quotiented by
+// its lineality space and sliced by a hyperplane c.x = 1 (docs/theory.md#hull):
+// qhull proposes the slice's facets in floating point, each is accepted only
+// after an exact check, and completeness is proved (filtered_hull.h); if any
+// of that fails, an exact CGAL hull (convex_hull_3 or the dD Triangulation,
+// Epeck / Epeck_d) computes them instead.
 #pragma once
 
 #include "wrenchcert/model.h"
@@ -44,14 +47,14 @@ struct Equation {
 
 /// Which CGAL hull computes the sliced cone's facets.
 enum class HullMethod {
-  automatic,        ///< convex_hull_3 when the slice is 3-D (planar tasks), dD triangulation otherwise
-  triangulation_dd  ///< always CGAL::Triangulation (dD); used to cross-check the 3-D route
+  automatic,        ///< qhull candidates verified exactly; the CGAL hull if that fails
+  cgal,             ///< CGAL only: convex_hull_3 when the slice is 3-D (planar tasks), dD triangulation otherwise
+  triangulation_dd  ///< CGAL::Triangulation (dD) only; used to cross-check the 3-D route
 };
 
+/// Every route checks every facet against every generator exactly.
 struct HullOptions {
   HullMethod method = HullMethod::automatic;
-  /// Check every facet against every generator exactly (an invariant; cheap).
-  bool verify_facets = true;
 };
 
 struct Polyhedron {
@@ -85,5 +88,13 @@ Polyhedron build_polyhedron(const WrenchData& data, const HullOptions& options =
 /// (each of length n)?  CGAL triangulation of the points in their affine hull
 /// and an exact point location (the internal-force hull method).
 bool origin_in_convex_hull(const std::vector<RVec>& points, int n);
+
+/// Hull-side proof that the origin is *not* in conv(points): facets of
+/// cone(points), proposed by qhull on the slice y.x = 1 and each verified
+/// exactly (a.p >= 0 for every point), whose normals span R^n, so that the
+/// cone is pointed.  y only places the slice: it must have y.p > 0 for every
+/// point (checked).  Returns false when no such proof is found (then ask
+/// origin_in_convex_hull); true is a proof.
+bool origin_outside_hull_by_facets(const std::vector<RVec>& points, const RVec& y, int n);
 
 }  // namespace wrenchcert

@@ -1,0 +1,109 @@
+// Filtered exact hull: floating-point candidates, exact acceptance.
+//
+// The fast route to the exact facets of a pointed cone C (docs/theory.md#hull):
+//  1. qhull (double) proposes the facets of a slice of C, as vertex sets;
+//  2. each proposal gets its exact hyperplane (polyhedron.cpp) and is accepted
+//     only if every generator lies on its inner side, decided by
+//     FilteredSigns: an interval-arithmetic dot product first, the exact
+//     integer one only when the interval contains 0;
+//  3. facets_complete() proves that the accepted facets are *all* facets.
+// If any step fails, the caller falls back to the CGAL triangulation.  No
+// floating-point value decides anything: qhull only chooses what to verify.
+#pragma once
+
+#include "wrenchcert/rational.h"
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace wrenchcert {
+
+/// Candidate facets of conv(points) (points: m vectors of length h >= 2,
+/// affinely spanning R^h), from qhull in floating point: per facet the
+/// indices of its vertices.  nullopt if qhull reports an error (e.g. a
+/// precision problem or a flat input).  Thread-safe (reentrant qhull_r).
+std::optional<std::vector<std::vector<std::size_t>>> float_hull_candidates(
+    const std::vector<std::vector<double>>& points);
+
+/// Exact signs of a.g for a fixed list of integer vectors g (all of one
+/// length), with an interval filter: most signs are decided in double
+/// interval arithmetic, the rest by an exact GMP integer dot product.
+class FilteredSigns {
+ public:
+  /// vectors: integer entries (Rationals with denominator 1).
+  explicit FilteredSigns(const std::vector<RVec>& vectors);
+  /// out[i] = sign(a . g_i) in {-1, 0, 1}; a must have integer entries.
+  void signs(const RVec& a, std::vector<int>& out) const;
+  std::size_t size() const { return exact_.size(); }
+
+ private:
+  std::size_t dim_ = 0;
+  std::vector<double> lo_, hi_;               // row-major enclosures of the entries
+  std::vector<std::vector<Integer>> exact_;
+};
+
+/// Linear algebra modulo the prime 2^61 - 1.  A rank computed modulo p is a
+/// lower bound of the rational rank (a nonzero minor mod p is nonzero), which
+/// is all facets_complete needs.
+struct ModVectors {
+  /// vectors: rational entries; each is scaled to integers first (a positive
+  /// scaling does not change any rank).
+  explicit ModVectors(const std::vector<RVec>& vectors);
+  /// Rank modulo p of the vectors with the given indices (<= true rank).
+  int rank(const std::vector<int>& ids) const;
+  std::size_t dim = 0;
+  std::vector<std::vector<std::uint64_t>> v;
+};
+
+/// A facet of a cone: a.x >= 0 on the cone (a primitive integer, inward),
+/// with equality exactly on the generators listed in `tight`.
+struct ConeFacet {
+  RVec a;
+  std::vector<int> tight;
+};
+
+/// Exact facets through chosen generators, for a fixed cone C = cone(g_i)
+/// (integer vectors in R^N) whose facet normals must also be orthogonal to
+/// fixed integer rows (a basis of the lineality space and of span(C)^perp).
+class ConeFacetBuilder {
+ public:
+  ConeFacetBuilder(const std::vector<RVec>& generators, std::vector<RVec> orthogonal_rows);
+  /// The facet whose hyperplane contains the generators `on`: nullopt unless
+  /// that hyperplane is unique and every generator lies on one side of it.
+  std::optional<ConeFacet> facet_through(const std::vector<std::size_t>& on) const;
+  const std::vector<RVec>& generators() const { return gens_; }
+
+ private:
+  const std::vector<RVec>& gens_;
+  std::vector<RVec> orthogonal_;
+  FilteredSigns signs_;
+};
+
+/// The filtered route end to end: all facets of the pointed cone generated
+/// by the builder's generators `active`, which is `dim`-dimensional in the
+/// complement of the orthogonal rows.  slice[k] is the point of generator
+/// active[k] on a slicing hyperplane (exact; dim - 1 chart coordinates),
+/// coords[k] its coordinates in a basis of the cone's span (for ranks).
+/// nullopt if qhull fails, a proposal is not a facet, or completeness cannot
+/// be proved; the caller then uses an exact CGAL hull.
+std::optional<std::vector<ConeFacet>> filtered_cone_facets(const ConeFacetBuilder& builder,
+                                                           const std::vector<std::size_t>& active,
+                                                           const std::vector<RVec>& slice,
+                                                           const std::vector<RVec>& coords, int dim);
+
+/// Completeness of a facet list of a pointed cone Q = cone(g_0..g_{m-1}) of
+/// linear dimension `dim` >= 2, where each facet is given by its tight set
+/// (sorted indices of the g_i on it) and is known to be a genuine facet.
+/// Returns true only if the list contains every facet of Q (and no facet
+/// twice).  Proof: the ridges of each facet are found as its intersections of
+/// dimension dim - 2 with the other listed facets (a ridge lies on exactly two
+/// facets); a simplicial facet is complete when all its dim - 1 ridges are
+/// found, any other facet recursively, one dimension lower.  Since the
+/// facet-ridge graph of a polytope is connected, a list closed under crossing
+/// ridges is the whole boundary.  A false answer may be spurious (a modular
+/// rank below the true rank); callers then use another method.
+/// Precondition: the g_i are pairwise non-parallel (no repeated ray).
+bool facets_complete(const std::vector<std::vector<int>>& facets, const ModVectors& g, int dim);
+
+}  // namespace wrenchcert

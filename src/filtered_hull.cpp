@@ -1,0 +1,374 @@
+#include "wrenchcert/filtered_hull.h"
+
+#include "wrenchcert/linalg.h"
+
+#include <CGAL/Interval_nt.h>
+
+extern "C" {
+#include <libqhull_r/qhull_ra.h>
+}
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <unordered_map>
+
+namespace wrenchcert {
+
+// --- qhull candidates ----------------------------------------------------------
+
+namespace {
+
+// qhull reports problems on a FILE; they become a nullopt here, so its text
+// goes to /dev/null (opened once, shared read-only by all threads).
+std::FILE* qhull_error_sink() {
+  static std::FILE* sink = std::fopen("/dev/null", "w");
+  return sink;
+}
+
+}  // namespace
+
+std::optional<std::vector<std::vector<std::size_t>>> float_hull_candidates(
+    const std::vector<std::vector<double>>& points) {
+  if (points.empty()) return std::nullopt;
+  const std::size_t h = points.front().size();
+  if (h < 2 || points.size() <= h) return std::nullopt;
+  std::vector<coordT> coords;
+  coords.reserve(points.size() * h);
+  for (const auto& p : points) {
+    if (p.size() != h) return std::nullopt;
+    for (double x : p) {
+      if (!std::isfinite(x)) return std::nullopt;
+      coords.push_back(x);
+    }
+  }
+  std::FILE* err = qhull_error_sink();
+  if (!err) return std::nullopt;
+  qhT qh_qh;
+  qhT* qh = &qh_qh;
+  qh_zero(qh, err);
+  char flags[] = "qhull";  // default merging (C-0, Qx in 5-D and up): non-simplicial facets come out whole
+  int exitcode = qh_new_qhull(qh, static_cast<int>(h), static_cast<int>(points.size()), coords.data(), False, flags,
+                              nullptr, err);
+  std::optional<std::vector<std::vector<std::size_t>>> out;
+  if (exitcode == 0) {
+    out.emplace();
+    facetT* facet;
+    vertexT *vertex, **vertexp;
+    FORALLfacets {
+      std::vector<std::size_t> ids;
+      FOREACHvertex_(facet->vertices) {
+        int id = qh_pointid(qh, vertex->point);
+        if (id >= 0 && static_cast<std::size_t>(id) < points.size()) ids.push_back(static_cast<std::size_t>(id));
+      }
+      std::sort(ids.begin(), ids.end());
+      out->push_back(std::move(ids));
+    }
+  }
+  qh_freeqhull(qh, !qh_ALL);
+  int curlong = 0, totlong = 0;
+  qh_memfreeshort(qh, &curlong, &totlong);
+  return out;
+}
+
+// --- filtered signs ------------------------------------------------------------
+
+namespace {
+
+// An enclosure [lo, hi] of an integer (mpz_get_d truncates toward zero).
+void enclose(const Integer& z, double& lo, double& hi) {
+  double d = z.get_d();
+  if (mpz_sizeinbase(z.get_mpz_t(), 2) <= 53) {
+    lo = hi = d;
+  } else if (sgn(z) > 0) {
+    lo = d;
+    hi = std::nextafter(d, HUGE_VAL);
+  } else {
+    lo = std::nextafter(d, -HUGE_VAL);
+    hi = d;
+  }
+}
+
+Integer integer_of(const Rational& q) {
+  if (q.get_den() != 1) throw std::logic_error("wrenchcert internal error: FilteredSigns needs integer vectors");
+  return q.get_num();
+}
+
+}  // namespace
+
+FilteredSigns::FilteredSigns(const std::vector<RVec>& vectors) {
+  dim_ = vectors.empty() ? 0 : vectors.front().size();
+  lo_.resize(vectors.size() * dim_);
+  hi_.resize(vectors.size() * dim_);
+  exact_.reserve(vectors.size());
+  for (std::size_t i = 0; i < vectors.size(); ++i) {
+    if (vectors[i].size() != dim_) throw std::logic_error("wrenchcert internal error: FilteredSigns lengths differ");
+    std::vector<Integer> row;
+    row.reserve(dim_);
+    for (std::size_t k = 0; k < dim_; ++k) {
+      row.push_back(integer_of(vectors[i][k]));
+      enclose(row.back(), lo_[i * dim_ + k], hi_[i * dim_ + k]);
+    }
+    exact_.push_back(std::move(row));
+  }
+}
+
+void FilteredSigns::signs(const RVec& a, std::vector<int>& out) const {
+  if (a.size() != dim_) throw std::logic_error("wrenchcert internal error: FilteredSigns normal has the wrong length");
+  std::vector<Integer> ai;
+  ai.reserve(dim_);
+  std::vector<double> alo(dim_), ahi(dim_);
+  for (std::size_t k = 0; k < dim_; ++k) {
+    ai.push_back(integer_of(a[k]));
+    enclose(ai.back(), alo[k], ahi[k]);
+  }
+  out.assign(exact_.size(), 0);
+  std::vector<std::size_t> undecided;
+  {
+    using I = CGAL::Interval_nt<false>;
+    CGAL::Protect_FPU_rounding<true> upward;  // Interval_nt<false> needs rounding toward +infinity
+    std::vector<I> av;
+    av.reserve(dim_);
+    for (std::size_t k = 0; k < dim_; ++k) av.emplace_back(alo[k], ahi[k]);
+    for (std::size_t i = 0; i < exact_.size(); ++i) {
+      I s(0);
+      for (std::size_t k = 0; k < dim_; ++k) s += av[k] * I(lo_[i * dim_ + k], hi_[i * dim_ + k]);
+      if (s.inf() > 0) out[i] = 1;
+      else if (s.sup() < 0) out[i] = -1;
+      else undecided.push_back(i);
+    }
+  }
+  Integer s, t;
+  for (std::size_t i : undecided) {
+    s = 0;
+    for (std::size_t k = 0; k < dim_; ++k) {
+      mpz_mul(t.get_mpz_t(), ai[k].get_mpz_t(), exact_[i][k].get_mpz_t());
+      s += t;
+    }
+    out[i] = sgn(s);
+  }
+}
+
+// --- modular ranks ---------------------------------------------------------------
+
+namespace {
+
+constexpr std::uint64_t kPrime = (std::uint64_t{1} << 61) - 1;
+
+std::uint64_t mul_mod(std::uint64_t a, std::uint64_t b) {
+  unsigned __int128 p = static_cast<unsigned __int128>(a) * b;
+  std::uint64_t lo = static_cast<std::uint64_t>(p & kPrime), hi = static_cast<std::uint64_t>(p >> 61);
+  std::uint64_t r = lo + hi;  // 2^61 = 1 (mod p)
+  return r >= kPrime ? r - kPrime : r;
+}
+
+std::uint64_t pow_mod(std::uint64_t a, std::uint64_t e) {
+  std::uint64_t r = 1;
+  while (e) {
+    if (e & 1) r = mul_mod(r, a);
+    a = mul_mod(a, a);
+    e >>= 1;
+  }
+  return r;
+}
+
+std::uint64_t reduce(const Integer& z) {
+  std::uint64_t r = mpz_fdiv_ui(z.get_mpz_t(), kPrime);  // in [0, p)
+  return r;
+}
+
+}  // namespace
+
+ModVectors::ModVectors(const std::vector<RVec>& vectors) {
+  dim = vectors.empty() ? 0 : vectors.front().size();
+  v.reserve(vectors.size());
+  for (const auto& x : vectors) {
+    Integer l = 1;
+    for (const auto& q : x) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), q.get_den().get_mpz_t());
+    std::vector<std::uint64_t> row;
+    row.reserve(dim);
+    for (const auto& q : x) row.push_back(reduce(Integer(q.get_num() * (l / q.get_den()))));
+    v.push_back(std::move(row));
+  }
+}
+
+int ModVectors::rank(const std::vector<int>& ids) const {
+  std::vector<std::uint64_t> m;  // ids.size() x dim, row-major
+  m.reserve(ids.size() * dim);
+  for (int i : ids) m.insert(m.end(), v[static_cast<std::size_t>(i)].begin(), v[static_cast<std::size_t>(i)].end());
+  const std::size_t rows = ids.size();
+  auto at = [&](std::size_t r, std::size_t c) -> std::uint64_t& { return m[r * dim + c]; };
+  std::size_t r = 0;
+  for (std::size_t col = 0; col < dim && r < rows; ++col) {
+    std::size_t piv = r;
+    while (piv < rows && at(piv, col) == 0) ++piv;
+    if (piv == rows) continue;
+    if (piv != r)
+      for (std::size_t k = col; k < dim; ++k) std::swap(at(piv, k), at(r, k));
+    const std::uint64_t inv = pow_mod(at(r, col), kPrime - 2);
+    for (std::size_t i = r + 1; i < rows; ++i) {
+      if (at(i, col) == 0) continue;
+      const std::uint64_t f = mul_mod(at(i, col), inv);
+      for (std::size_t k = col; k < dim; ++k) {
+        const std::uint64_t sub = mul_mod(f, at(r, k));
+        at(i, k) = at(i, k) >= sub ? at(i, k) - sub : at(i, k) + kPrime - sub;
+      }
+    }
+    ++r;
+  }
+  return static_cast<int>(r);
+}
+
+// --- completeness ------------------------------------------------------------------
+
+namespace {
+
+bool complete(const std::vector<std::vector<int>>& facets, const ModVectors& g, int dim) {
+  if (dim == 2) return facets.size() == 2;  // a 2-D pointed cone has exactly two extreme rays
+  if (facets.size() < static_cast<std::size_t>(dim)) return false;  // a dim-cone has at least dim facets
+  // Generator -> listed facets through it (generators renumbered densely).
+  std::vector<int> ids;
+  for (const auto& f : facets) ids.insert(ids.end(), f.begin(), f.end());
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  auto dense = [&](int i) { return static_cast<std::size_t>(std::lower_bound(ids.begin(), ids.end(), i) - ids.begin()); };
+  std::vector<std::vector<std::size_t>> incident(ids.size());
+  for (std::size_t f = 0; f < facets.size(); ++f)
+    for (int i : facets[f]) incident[dense(i)].push_back(f);
+  std::vector<int> shared(facets.size(), 0);
+  std::vector<std::size_t> touched;
+  std::vector<std::vector<int>> ridges;
+  for (std::size_t f = 0; f < facets.size(); ++f) {
+    const auto& F = facets[f];
+    const bool simplicial = F.size() == static_cast<std::size_t>(dim - 1);
+    touched.clear();
+    for (int i : F)
+      for (std::size_t o : incident[dense(i)])
+        if (o != f && shared[o]++ == 0) touched.push_back(o);
+    ridges.clear();
+    for (std::size_t o : touched) {
+      const int common = shared[o];
+      shared[o] = 0;
+      if (common < dim - 2) continue;
+      if (simplicial && common != dim - 2) return false;  // a proper face of a simplex has at most dim - 2 vertices
+      std::vector<int> ridge;
+      ridge.reserve(static_cast<std::size_t>(common));
+      std::set_intersection(F.begin(), F.end(), facets[o].begin(), facets[o].end(), std::back_inserter(ridge));
+      // F n G is a proper face of F, so its dimension is at most dim - 2: a
+      // lower bound of dim - 2 on its rank proves it is a ridge.
+      if (simplicial || g.rank(ridge) == dim - 2) ridges.push_back(std::move(ridge));
+    }
+    std::sort(ridges.begin(), ridges.end());
+    if (std::adjacent_find(ridges.begin(), ridges.end()) != ridges.end()) return false;  // a ridge on 3 facets
+    if (simplicial) {
+      if (ridges.size() != static_cast<std::size_t>(dim - 1)) return false;
+    } else if (!complete(ridges, g, dim - 1)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+bool facets_complete(const std::vector<std::vector<int>>& facets, const ModVectors& g, int dim) {
+  if (dim < 2) return false;
+  std::vector<std::vector<int>> sorted = facets;
+  for (auto& f : sorted) std::sort(f.begin(), f.end());
+  std::vector<std::vector<int>> unique = sorted;
+  std::sort(unique.begin(), unique.end());
+  if (std::adjacent_find(unique.begin(), unique.end()) != unique.end()) return false;  // a facet listed twice
+  return complete(sorted, g, dim);
+}
+
+// --- the filtered route ------------------------------------------------------------
+
+ConeFacetBuilder::ConeFacetBuilder(const std::vector<RVec>& generators, std::vector<RVec> orthogonal_rows)
+    : gens_(generators), orthogonal_(std::move(orthogonal_rows)), signs_(generators) {}
+
+std::optional<ConeFacet> ConeFacetBuilder::facet_through(const std::vector<std::size_t>& on) const {
+  if (gens_.empty()) return std::nullopt;
+  std::vector<RVec> rows;
+  rows.reserve(on.size() + orthogonal_.size());
+  for (auto i : on) rows.push_back(gens_[i]);
+  rows.insert(rows.end(), orthogonal_.begin(), orthogonal_.end());
+  auto normal = integer_kernel_vector(rows, gens_.front().size());
+  if (!normal) return std::nullopt;
+  ConeFacet f{std::move(*normal), {}};
+  std::vector<int> sg;
+  signs_.signs(f.a, sg);
+  int orient = 0;
+  for (int s : sg) {
+    if (s == 0) continue;
+    if (orient == 0) orient = s;
+    else if (s != orient) return std::nullopt;  // generators on both sides: not a facet
+  }
+  if (orient == 0) return std::nullopt;
+  if (orient < 0)
+    for (auto& x : f.a) x = -x;
+  for (std::size_t i = 0; i < sg.size(); ++i)
+    if (sg[i] == 0) f.tight.push_back(static_cast<int>(i));
+  return f;
+}
+
+std::optional<std::vector<ConeFacet>> filtered_cone_facets(const ConeFacetBuilder& builder,
+                                                           const std::vector<std::size_t>& active,
+                                                           const std::vector<RVec>& slice,
+                                                           const std::vector<RVec>& coords, int dim) {
+  if (dim < 3 || active.size() != slice.size() || active.size() != coords.size()) return std::nullopt;
+  // Distinct slice points: parallel generators coincide there.
+  auto lex_less = [](const RVec& a, const RVec& b) {
+    return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end());
+  };
+  std::map<RVec, int, decltype(lex_less)> uid_of(lex_less);
+  std::vector<int> uid(active.size());
+  std::vector<std::size_t> representative;
+  for (std::size_t k = 0; k < active.size(); ++k) {
+    auto [it, fresh] = uid_of.emplace(slice[k], static_cast<int>(representative.size()));
+    if (fresh) representative.push_back(k);
+    uid[k] = it->second;
+  }
+  std::vector<std::vector<double>> approx;
+  approx.reserve(representative.size());
+  for (auto k : representative) {
+    std::vector<double> x;
+    x.reserve(slice[k].size());
+    for (const auto& q : slice[k]) x.push_back(to_double(q));
+    approx.push_back(std::move(x));
+  }
+  auto proposals = float_hull_candidates(approx);
+  if (!proposals) return std::nullopt;
+
+  std::vector<ConeFacet> facets;
+  std::map<std::vector<int>, std::size_t> seen;  // tight set -> facet
+  for (const auto& ids : *proposals) {
+    std::vector<std::size_t> on;
+    on.reserve(ids.size());
+    for (auto u : ids) on.push_back(active[representative[u]]);
+    auto f = builder.facet_through(on);
+    if (!f) return std::nullopt;
+    if (seen.emplace(f->tight, facets.size()).second) facets.push_back(std::move(*f));
+  }
+  std::vector<int> pos_of(builder.generators().size(), -1);
+  for (std::size_t k = 0; k < active.size(); ++k) pos_of[active[k]] = static_cast<int>(k);
+  std::vector<std::vector<int>> on_slice;  // tight sets as distinct slice points
+  on_slice.reserve(facets.size());
+  for (const auto& f : facets) {
+    std::vector<int> ids;
+    for (int t : f.tight) {
+      int k = pos_of[static_cast<std::size_t>(t)];
+      if (k >= 0) ids.push_back(uid[static_cast<std::size_t>(k)]);
+    }
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    on_slice.push_back(std::move(ids));
+  }
+  std::vector<RVec> distinct_coords;
+  distinct_coords.reserve(representative.size());
+  for (auto k : representative) distinct_coords.push_back(coords[k]);
+  if (!facets_complete(on_slice, ModVectors(distinct_coords), dim)) return std::nullopt;
+  return facets;
+}
+
+}  // namespace wrenchcert
