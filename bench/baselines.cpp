@@ -3,6 +3,7 @@
 #include "wrenchcert/polyhedron.h"
 
 extern "C" {
+#include <glpk.h>
 #include <libqhull_r/qhull_ra.h>
 }
 
@@ -76,6 +77,40 @@ HullCount qhull_facets(const DVRep& v) {
     for (std::size_t j = 0; j < un; ++j) s += y[j] * w[j];
     return s;
   };
+  bool positive = true;
+  for (std::size_t r = 0; r < R; ++r) positive = positive && ydot(&v.rays[r * un]) > 0;
+  if (!positive && R > 0) {
+    // The unit-ray sum can miss for skewed cones: then the float LP
+    // max t s.t. y.r >= t, -1 <= y <= 1 (what a planner would do) places the slice.
+    glp_term_out(GLP_OFF);
+    glp_prob* lp = glp_create_prob();
+    glp_set_obj_dir(lp, GLP_MAX);
+    glp_add_cols(lp, n + 1);
+    for (int j = 1; j <= n; ++j) glp_set_col_bnds(lp, j, GLP_DB, -1.0, 1.0);
+    glp_set_col_bnds(lp, n + 1, GLP_FR, 0.0, 0.0);
+    glp_set_obj_coef(lp, n + 1, 1.0);
+    glp_add_rows(lp, static_cast<int>(R));
+    std::vector<int> ia{0}, ja{0};
+    std::vector<double> ar{0.0};
+    for (std::size_t r = 0; r < R; ++r) {
+      glp_set_row_bnds(lp, static_cast<int>(r) + 1, GLP_LO, 0.0, 0.0);
+      for (int j = 0; j < n; ++j) {
+        ia.push_back(static_cast<int>(r) + 1);
+        ja.push_back(j + 1);
+        ar.push_back(v.rays[r * un + static_cast<std::size_t>(j)]);
+      }
+      ia.push_back(static_cast<int>(r) + 1);
+      ja.push_back(n + 1);
+      ar.push_back(-1.0);
+    }
+    glp_load_matrix(lp, static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
+    glp_smcp parm;
+    glp_init_smcp(&parm);
+    parm.msg_lev = GLP_MSG_OFF;
+    if (glp_simplex(lp, &parm) == 0 && glp_get_status(lp) == GLP_OPT)
+      for (int j = 0; j < n; ++j) y[static_cast<std::size_t>(j)] = glp_get_col_prim(lp, j + 1);
+    glp_delete_prob(lp);
+  }
   double alpha = 1;
   for (std::size_t p = 0; p < P; ++p) alpha = std::max(alpha, 1 + std::fabs(ydot(&v.points[p * un])));
   std::vector<double> coords;

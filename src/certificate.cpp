@@ -6,6 +6,7 @@
 #include "wrenchcert/case_io.h"
 #include "wrenchcert/certificate_check.h"
 #include "wrenchcert/exact_lp.h"
+#include "wrenchcert/float_lp.h"
 #include "wrenchcert/report.h"
 
 #include <fstream>
@@ -69,7 +70,14 @@ json combination(const WrenchData& d, const RVec& target, bool homogeneous) {
     }
     off += fc.A.cols;
   }
-  ProgramSolution s = solve_program(p);
+  // GLPK guesses a basis, verified exactly; the exact LP only if that fails.
+  ProgramSolution s;
+  if (auto x = float_guided_nonnegative_solution(p.rows, p.rhs, nv)) {
+    s.status = ProgramStatus::optimal;
+    s.x = std::move(*x);
+  } else {
+    s = solve_program(p);
+  }
   if (s.status != ProgramStatus::optimal) internal("membership program infeasible");
   out["k"] = exact_vector(RVec(s.x.begin(), s.x.begin() + static_cast<long>(F)));
   json parts = json::array();

@@ -163,16 +163,6 @@ std::uint64_t mul_mod(std::uint64_t a, std::uint64_t b) {
   return r >= kPrime ? r - kPrime : r;
 }
 
-std::uint64_t pow_mod(std::uint64_t a, std::uint64_t e) {
-  std::uint64_t r = 1;
-  while (e) {
-    if (e & 1) r = mul_mod(r, a);
-    a = mul_mod(a, a);
-    e >>= 1;
-  }
-  return r;
-}
-
 std::uint64_t reduce(const Integer& z) {
   std::uint64_t r = mpz_fdiv_ui(z.get_mpz_t(), kPrime);  // in [0, p)
   return r;
@@ -206,13 +196,15 @@ int ModVectors::rank(const std::vector<int>& ids) const {
     if (piv == rows) continue;
     if (piv != r)
       for (std::size_t k = col; k < dim; ++k) std::swap(at(piv, k), at(r, k));
-    const std::uint64_t inv = pow_mod(at(r, col), kPrime - 2);
+    // Fraction-free step row_i <- p row_i - a_i row_r (p != 0 mod the prime,
+    // so ranks are unchanged): no modular inverse needed.
+    const std::uint64_t pv = at(r, col);
     for (std::size_t i = r + 1; i < rows; ++i) {
-      if (at(i, col) == 0) continue;
-      const std::uint64_t f = mul_mod(at(i, col), inv);
+      const std::uint64_t f = at(i, col);
+      if (f == 0) continue;
       for (std::size_t k = col; k < dim; ++k) {
-        const std::uint64_t sub = mul_mod(f, at(r, k));
-        at(i, k) = at(i, k) >= sub ? at(i, k) - sub : at(i, k) + kPrime - sub;
+        const std::uint64_t keep = mul_mod(pv, at(i, k)), sub = mul_mod(f, at(r, k));
+        at(i, k) = keep >= sub ? keep - sub : keep + kPrime - sub;
       }
     }
     ++r;

@@ -313,4 +313,57 @@ FloatInternalMargins float_internal_margins(const FloatWrenchData& d, const Floa
   return m;
 }
 
+std::optional<RVec> float_guided_nonnegative_solution(const std::vector<RVec>& rows, const RVec& b,
+                                                      std::size_t variables) {
+  if (rows.empty() || variables == 0 || rows.size() != b.size()) return std::nullopt;
+  glp_term_out(GLP_OFF);
+  std::unique_ptr<glp_prob, void (*)(glp_prob*)> lp(glp_create_prob(), glp_delete_prob);
+  const int m = static_cast<int>(rows.size()), nv = static_cast<int>(variables);
+  glp_add_rows(lp.get(), m);
+  glp_add_cols(lp.get(), nv);
+  std::vector<int> ia{0}, ja{0};
+  std::vector<double> ar{0.0};
+  for (int i = 0; i < m; ++i) {
+    const RVec& row = rows[static_cast<std::size_t>(i)];
+    if (row.size() != variables) return std::nullopt;
+    double rhs = to_double(b[static_cast<std::size_t>(i)]);
+    if (!std::isfinite(rhs)) return std::nullopt;
+    glp_set_row_bnds(lp.get(), i + 1, GLP_FX, rhs, rhs);
+    for (int j = 0; j < nv; ++j) {
+      const Rational& a = row[static_cast<std::size_t>(j)];
+      if (a == 0) continue;
+      double v = to_double(a);
+      if (!std::isfinite(v)) return std::nullopt;
+      ia.push_back(i + 1);
+      ja.push_back(j + 1);
+      ar.push_back(v);
+    }
+  }
+  for (int j = 0; j < nv; ++j) glp_set_col_bnds(lp.get(), j + 1, GLP_LO, 0.0, 0.0);
+  if (ar.size() > 1) glp_load_matrix(lp.get(), static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
+  glp_smcp parm;
+  glp_init_smcp(&parm);
+  parm.msg_lev = GLP_MSG_OFF;
+  if (glp_simplex(lp.get(), &parm) != 0 || glp_get_status(lp.get()) != GLP_OPT) return std::nullopt;
+  std::vector<std::size_t> basic;
+  for (int j = 0; j < nv; ++j)
+    if (glp_get_col_stat(lp.get(), j + 1) == GLP_BS) basic.push_back(static_cast<std::size_t>(j));
+  // Exact: A_B x_B = b (any solution of the consistent system), then x >= 0.
+  RMat ab(rows.size(), basic.size());
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    for (std::size_t k = 0; k < basic.size(); ++k) ab(i, k) = rows[i][basic[k]];
+  RVec x(variables);
+  if (!basic.empty()) {
+    auto xb = solve(ab, b);
+    if (!xb) return std::nullopt;
+    for (std::size_t k = 0; k < basic.size(); ++k) {
+      if ((*xb)[k] < 0) return std::nullopt;
+      x[basic[k]] = (*xb)[k];
+    }
+  }
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (dot(rows[i], x) != b[i]) return std::nullopt;
+  return x;
+}
+
 }  // namespace wrenchcert

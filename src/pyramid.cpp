@@ -1,5 +1,7 @@
 #include "wrenchcert/pyramid.h"
 
+#include <map>
+#include <mutex>
 #include <stdexcept>
 
 namespace wrenchcert {
@@ -85,7 +87,9 @@ Rational simplest_tangent(const Rational& t) {
 
 }  // namespace
 
-std::vector<std::pair<Rational, Rational>> rational_circle_points(int count) {
+namespace {
+
+std::vector<std::pair<Rational, Rational>> compute_circle_points(int count) {
   std::vector<std::pair<Rational, Rational>> pts;
   for (int j = 0; j < count; ++j) {
     // Reduce 2*pi*j/count to a quadrant q and an angle phi in [0, pi/2).
@@ -115,6 +119,25 @@ std::vector<std::pair<Rational, Rational>> rational_circle_points(int count) {
     }
     pts.emplace_back(c, s);
   }
+  return pts;
+}
+
+}  // namespace
+
+std::vector<std::pair<Rational, Rational>> rational_circle_points(int count) {
+  // A pure function of `count` whose exact series cost ~0.1 ms per call, and
+  // every contact of a case asks for the same few counts: memoised (the
+  // cache only saves time; it cannot change a result).
+  static std::mutex mutex;
+  static std::map<int, std::vector<std::pair<Rational, Rational>>> cache;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    auto it = cache.find(count);
+    if (it != cache.end()) return it->second;
+  }
+  auto pts = compute_circle_points(count);
+  std::lock_guard<std::mutex> lock(mutex);
+  if (cache.size() < 256) cache.emplace(count, pts);
   return pts;
 }
 

@@ -78,3 +78,43 @@ TEST(FloatLp, OverflowIsReportedNotSolved) {
 }
 
 }  // namespace
+
+// float_guided_nonnegative_solution: GLPK only chooses the basis, the point
+// must satisfy the system exactly.
+namespace {
+RVec q(std::initializer_list<const char*> xs) {
+  RVec v;
+  for (const char* x : xs) v.push_back(*parse_rational(x));
+  return v;
+}
+}  // namespace
+
+TEST(FloatGuided, ExactPointOnThirdsAndSevenths) {
+  // 3 x0 = 1, 7 x1 = 1: the only solution (1/3, 1/7), not a double.
+  auto x = float_guided_nonnegative_solution({q({"3", "0"}), q({"0", "7"})}, q({"1", "1"}), 2);
+  ASSERT_TRUE(x);
+  EXPECT_EQ((*x)[0], Rational(1, 3));
+  EXPECT_EQ((*x)[1], Rational(1, 7));
+}
+
+TEST(FloatGuided, UnderdeterminedSystemGivesAVerifiedPoint) {
+  // x0 + x1 = 1, x1 + x2 = 1/3, x >= 0: many solutions; whichever is returned
+  // must satisfy the system exactly.
+  std::vector<RVec> rows{q({"1", "1", "0"}), q({"0", "1", "1"})};
+  RVec b = q({"1", "1/3"});
+  auto x = float_guided_nonnegative_solution(rows, b, 3);
+  ASSERT_TRUE(x);
+  for (const auto& v : *x) EXPECT_GE(v, 0);
+  EXPECT_EQ(dot(rows[0], *x), b[0]);
+  EXPECT_EQ(dot(rows[1], *x), b[1]);
+}
+
+TEST(FloatGuided, InfeasibleAndBorderlineAreNotAnswered) {
+  // x0 + x1 = -1 has no nonnegative solution.
+  EXPECT_FALSE(float_guided_nonnegative_solution({q({"1", "1"})}, q({"-1"}), 2));
+  // x0 - x1 = -1e-12, x0 + x1 = 0: only x = (-5e-13, 5e-13) solves it, which
+  // GLPK's tolerance may accept as feasible; the exact check must refuse it.
+  EXPECT_FALSE(float_guided_nonnegative_solution({q({"1", "-1"}), q({"1", "1"})}, q({"-1e-12", "0"}), 2));
+  // Malformed sizes are "not found", not a crash.
+  EXPECT_FALSE(float_guided_nonnegative_solution({q({"1", "1"})}, q({"1", "2"}), 2));
+}

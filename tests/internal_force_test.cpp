@@ -9,6 +9,7 @@
 // internal force may be generated iff mu >= |h|/2: the threshold is exact.
 #include "wrenchcert/analyze.h"
 #include "wrenchcert/case_io.h"
+#include "wrenchcert/polyhedron.h"
 
 #include <gtest/gtest.h>
 
@@ -125,4 +126,40 @@ TEST(InternalForce, ForceControlledContactsAreExcludedFromW0) {
   EXPECT_EQ(r.columns.size(), 4u);
   EXPECT_EQ(r.verdict, InternalForceVerdict::never);
   expect_certificate_holds(r);
+}
+
+// The hull-side proof of "never" (polyhedron.h): facets of cone(points)
+// spanning R^n.
+TEST(InternalForceHull, PointedConeHasAFacetProof) {
+  // cone(e1, e2, e3, (1,1,1)) is pointed; y = (1,1,1) places the slice.
+  std::vector<RVec> pts{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}};
+  EXPECT_TRUE(origin_outside_hull_by_facets(pts, RVec{1, 1, 1}, 3));
+  EXPECT_FALSE(origin_in_convex_hull(pts, 3));
+}
+
+TEST(InternalForceHull, NoProofWhenTheSliceIsInvalid) {
+  // -e1 with e1: the origin is in the hull; y.(-e1) < 0 is refused, and the
+  // point location says "inside".
+  std::vector<RVec> pts{{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  EXPECT_FALSE(origin_outside_hull_by_facets(pts, RVec{1, 1, 1}, 3));
+  EXPECT_TRUE(origin_in_convex_hull(pts, 3));
+  // A y that is positive on all points proves nothing if the points do not
+  // span R^n (here a plane): no n independent facet normals exist.
+  std::vector<RVec> flat{{1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+  EXPECT_FALSE(origin_outside_hull_by_facets(flat, RVec{1, 1, 0}, 3));
+  EXPECT_FALSE(origin_in_convex_hull(flat, 3));
+}
+
+TEST(InternalForceHull, FilteredPointLocationAgreesWithBruteForceOnBoundary) {
+  // Origin exactly on a facet of conv(points): (1,0,0),(-1,0,0) on the x-axis
+  // and two points above/around; 0 is the midpoint of the first two: inside.
+  std::vector<RVec> pts{{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 1, 1}};
+  EXPECT_TRUE(origin_in_convex_hull(pts, 3));
+  // Shifted by 1/10^30 along y: 0 leaves the hull (by a hair no double sees).
+  std::vector<RVec> shifted;
+  for (auto p : pts) {
+    p[1] += Rational(1, Integer("1000000000000000000000000000000"));
+    shifted.push_back(p);
+  }
+  EXPECT_FALSE(origin_in_convex_hull(shifted, 3));
 }

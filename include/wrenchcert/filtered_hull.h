@@ -68,7 +68,9 @@ struct ConeFacet {
 /// fixed integer rows (a basis of the lineality space and of span(C)^perp).
 class ConeFacetBuilder {
  public:
+  /// Keeps a reference to `generators`: they must outlive the builder.
   ConeFacetBuilder(const std::vector<RVec>& generators, std::vector<RVec> orthogonal_rows);
+  ConeFacetBuilder(std::vector<RVec>&& generators, std::vector<RVec> orthogonal_rows) = delete;
   /// The facet whose hyperplane contains the generators `on`: nullopt unless
   /// that hyperplane is unique and every generator lies on one side of it.
   std::optional<ConeFacet> facet_through(const std::vector<std::size_t>& on) const;

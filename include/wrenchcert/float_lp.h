@@ -9,6 +9,7 @@
 
 #include "wrenchcert/model.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -90,5 +91,15 @@ struct FloatInternalMargins {
   int span_dimension = 0;  ///< numerical rank of the unit columns (threshold 1e-9)
 };
 FloatInternalMargins float_internal_margins(const FloatWrenchData& data, const FloatLpOptions& options = {});
+
+/// Float-guided exact feasibility: a point of { x >= 0 : A x = b } (rows of
+/// A each of length `variables`).  GLPK solves the system in double only to
+/// choose a basis; the basic columns are then solved exactly (rational
+/// elimination) and the point is returned only if it satisfies A x = b and
+/// x >= 0 exactly.  nullopt means "not found this way" (GLPK failed, or its
+/// basis does not verify), never "infeasible": callers then ask the exact
+/// LP solver.
+std::optional<RVec> float_guided_nonnegative_solution(const std::vector<RVec>& rows, const RVec& b,
+                                                      std::size_t variables);
 
 }  // namespace wrenchcert
