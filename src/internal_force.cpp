@@ -1,6 +1,7 @@
 #include "wrenchcert/internal_force.h"
 
 #include "wrenchcert/exact_lp.h"
+#include "wrenchcert/float_lp.h"
 #include "wrenchcert/polyhedron.h"
 
 #include <stdexcept>
@@ -41,6 +42,13 @@ InternalForceResult judge_internal_force(const Model& model, const WrenchData& d
     if (separates) {
       b_feasible = true;
       y = primitive_integer(cand);
+    } else {
+      std::vector<RVec> cols;
+      for (const auto& c : r.columns) cols.push_back(c.wrench);
+      if (auto sep = float_guided_separator(cols)) {  // GLPK's y, verified exactly
+        b_feasible = true;
+        y = std::move(*sep);
+      }
     }
   }
   if (m > 0 && !b_feasible) {

@@ -4,6 +4,7 @@
 
 #include "wrenchcert/exact_lp.h"
 #include "wrenchcert/filtered_hull.h"
+#include "wrenchcert/float_lp.h"
 
 #include <CGAL/gmpxx.h>
 #include <CGAL/Epeck_d.h>
@@ -352,6 +353,16 @@ Polyhedron build_polyhedron(const WrenchData& data, const HullOptions& options) 
     }
     bool pointed = true;
     for (const auto& r : rays) pointed = pointed && dot(cx, r.w) > 0;
+    if (!pointed) {
+      // A skewed cone can defeat the 1-norm sum: ask GLPK for a separator
+      // (rounded to integers, verified exactly inside) before the exact LPs.
+      std::vector<RVec> ray_w;
+      for (const auto& r : rays) ray_w.push_back(r.w);
+      if (auto y = float_guided_separator(ray_w)) {
+        cx = std::move(*y);
+        pointed = true;
+      }
+    }
     if (pointed) {
       // c_t: the smallest integer with c_x . w + c_t >= 1 at every point.
       Rational need = 1 - dot(cx, points.front().w);

@@ -118,3 +118,29 @@ TEST(FloatGuided, InfeasibleAndBorderlineAreNotAnswered) {
   // Malformed sizes are "not found", not a crash.
   EXPECT_FALSE(float_guided_nonnegative_solution({q({"1", "1"})}, q({"1", "2"}), 2));
 }
+
+TEST(FloatGuided, SeparatorForASkewedCone) {
+  // Twenty vectors near (1, 0) and one (-1, 1/100): their unit-1-norm sum is
+  // about (18.8, 0.19), negative on the skewed one (the cheap candidate of
+  // polyhedron.cpp fails), but y = (1, 200) separates all, so GLPK must find one.
+  std::vector<RVec> v;
+  for (int i = 0; i < 20; ++i) v.push_back({1, Rational(i, 1000)});
+  v.push_back({-1, Rational(1, 100)});
+  auto y = float_guided_separator(v);
+  ASSERT_TRUE(y);
+  for (const auto& w : v) EXPECT_GT(dot(*y, w), 0);
+  for (const auto& x : *y) EXPECT_EQ(x.get_den(), 1);
+}
+
+TEST(FloatGuided, NoSeparatorWhenTheConeIsNotPointed) {
+  // (1,0), (-1,0), (0,1): e1 and -e1 admit no y with y.e1 > 0 and y.(-e1) > 0.
+  EXPECT_FALSE(float_guided_separator({{1, 0}, {-1, 0}, {0, 1}}));
+  // A zero vector never has y.0 > 0.
+  EXPECT_FALSE(float_guided_separator({{1, 0}, {0, 0}}));
+  // Separable only by a margin below double resolution after rounding to
+  // 2^20: (1, 0) and (-1, 10^-30): y = (a, b) needs b > 10^30 a > 0; the
+  // rounded y either verifies exactly or is refused, never accepted wrongly.
+  std::vector<RVec> thin{{1, 0}, {-1, Rational(1, Integer("1000000000000000000000000000000"))}};
+  if (auto y = float_guided_separator(thin))
+    for (const auto& w : thin) EXPECT_GT(dot(*y, w), 0);
+}

@@ -102,4 +102,12 @@ FloatInternalMargins float_internal_margins(const FloatWrenchData& data, const F
 std::optional<RVec> float_guided_nonnegative_solution(const std::vector<RVec>& rows, const RVec& b,
                                                       std::size_t variables);
 
+/// Float-guided exact separator: an integer y with y.v > 0 for every given
+/// vector v (all of one length n), i.e. a proof that cone(v) is pointed and
+/// misses 0 (Gordan).  GLPK solves max t s.t. y.v >= t, -1 <= y <= 1 in
+/// double; its y is rounded to small integers and returned only if y.v > 0
+/// holds exactly for every v.  nullopt means "not found this way", never
+/// "no separator exists".
+std::optional<RVec> float_guided_separator(const std::vector<RVec>& vectors);
+
 }  // namespace wrenchcert
