@@ -18,7 +18,7 @@ Analysis analyze(const Model& model, const AnalyzeOptions& options) {
     a.stability = analyze_stability(model, a.data, *a.polyhedron, options.stability);
   }
   stage("internal force (" + std::to_string(a.data.w0.size()) + " columns of W0)");
-  a.internal_force = judge_internal_force(model, a.data);
+  a.internal_force = judge_internal_force(model, a.data, a.polyhedron ? &*a.polyhedron : nullptr);
   stage("done");
   return a;
 }

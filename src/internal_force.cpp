@@ -1,6 +1,7 @@
 #include "wrenchcert/internal_force.h"
 
 #include "wrenchcert/exact_lp.h"
+#include "wrenchcert/filtered_hull.h"
 #include "wrenchcert/float_lp.h"
 #include "wrenchcert/polyhedron.h"
 
@@ -10,7 +11,31 @@ namespace wrenchcert {
 
 const char* to_string(InternalForceVerdict v) { return v == InternalForceVerdict::may ? "may" : "never"; }
 
-InternalForceResult judge_internal_force(const Model& model, const WrenchData& data) {
+namespace {
+
+// P's facet normals a (outward: a.r <= 0 on every ray of P) span R^n, and
+// every nonzero W0 column is a ray of P: then cone(W0) lies in the pointed
+// cone {d : a.d <= 0 for all facets}, so it is pointed.  A rank modulo a
+// prime is a lower bound, so reaching n is a proof.
+bool pointed_by_polyhedron_facets(const Polyhedron& P, const std::vector<WrenchColumn>& columns, int n) {
+  if (P.empty || P.facets.size() < static_cast<std::size_t>(n)) return false;
+  for (const auto& c : columns) {
+    if (is_zero(c.wrench)) return false;
+    bool is_ray = false;
+    for (const auto& g : P.generators)
+      if (!g.is_point && g.w == c.wrench) { is_ray = true; break; }
+    if (!is_ray) return false;
+  }
+  std::vector<RVec> normals;
+  for (const auto& f : P.facets) normals.push_back(f.a);
+  std::vector<int> ids(normals.size());
+  for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<int>(i);
+  return ModVectors(normals).rank(ids) == n;
+}
+
+}  // namespace
+
+InternalForceResult judge_internal_force(const Model& model, const WrenchData& data, const Polyhedron* polyhedron) {
   InternalForceResult r;
   r.columns = data.w0;
   const std::size_t n = static_cast<std::size_t>(data.n), m = r.columns.size();
@@ -88,8 +113,16 @@ InternalForceResult judge_internal_force(const Model& model, const WrenchData& d
   for (const auto& c : r.columns) pts.push_back(c.wrench);
   // "never": facets of cone(W0) whose normals span R^n (pointed cone) are a
   // hull-side proof; without one, or for "may", the hull point location decides.
-  if (!r.lp_may && origin_outside_hull_by_facets(pts, y, data.n)) r.hull_may = false;
-  else r.hull_may = origin_in_convex_hull(pts, data.n);
+  if (!r.lp_may && polyhedron && pointed_by_polyhedron_facets(*polyhedron, r.columns, data.n)) {
+    r.hull_may = false;
+    r.hull_method = "never: the exact facet normals of P span wrench space and W0's columns are rays of P";
+  } else if (!r.lp_may && origin_outside_hull_by_facets(pts, y, data.n)) {
+    r.hull_may = false;
+    r.hull_method = "never: exactly verified facets of cone(W0) (qhull proposals) whose normals span wrench space";
+  } else {
+    r.hull_may = origin_in_convex_hull(pts, data.n);
+    r.hull_method = "exact point location of the origin in conv(W0 columns)";
+  }
   if (r.hull_may != r.lp_may)
     throw std::logic_error(std::string("wrenchcert internal error: internal-force methods disagree (LP: ") +
                            (r.lp_may ? "may" : "never") + ", hull: " + (r.hull_may ? "may" : "never") + ")");

@@ -192,7 +192,7 @@ json to_json(const Model& model, const Analysis& a, const ReportOptions& options
     cert["y"] = exact_vector(f.y);
   }
   ij["certificate"] = cert;
-  ij["methods"] = {{"lp", f.lp_may ? "may" : "never"}, {"hull", f.hull_may ? "may" : "never"}};
+  ij["methods"] = {{"lp", f.lp_may ? "may" : "never"}, {"hull", f.hull_may ? "may" : "never"}, {"hull_method", f.hull_method}};
   json cols = json::array();
   for (const auto& c : f.columns)
     cols.push_back({{"contact", contact_label(model, c.contact)}, {"edge", c.edge}, {"wrench", exact_vector(c.wrench)}});
@@ -284,7 +284,7 @@ std::string to_text(const Model& model, const Analysis& a, const ReportOptions& 
   } else {
     o << " be generated\n  proof (Gordan): y = " << fmt_vec(f.y) << " has y . w > 0 for every column w of W0\n";
   }
-  o << "  methods: exact LP says " << (f.lp_may ? "may" : "never") << ", CGAL hull says " << (f.hull_may ? "may" : "never")
+  o << "  methods: exact LP says " << (f.lp_may ? "may" : "never") << ", exact hull says " << (f.hull_may ? "may" : "never")
     << " (they must agree)\n";
   return o.str();
 }

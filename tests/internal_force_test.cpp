@@ -163,3 +163,36 @@ TEST(InternalForceHull, FilteredPointLocationAgreesWithBruteForceOnBoundary) {
   }
   EXPECT_FALSE(origin_in_convex_hull(shifted, 3));
 }
+
+TEST(InternalForceHull, EveryHullRouteAgreesOnTheSqueezeThreshold) {
+  // The squeeze threshold (mu* = 1/2 for h = 1, derived above) through
+  // analyze(), so that the hull side may use P's facets, and without P:
+  // verdicts must not depend on which hull route decided.
+  for (const char* mu : {"0.3", "0.499", "1/2", "0.501", "0.9"}) {
+    Model m = parse_case(squeeze(mu, "1"), "<route test>");
+    Analysis a = analyze(m);
+    InternalForceResult alone = judge_internal_force(m, wrench_data(m));
+    EXPECT_EQ(a.internal_force.verdict, alone.verdict) << mu;
+    EXPECT_EQ(a.internal_force.hull_may, alone.hull_may) << mu;
+    EXPECT_FALSE(a.internal_force.hull_method.empty());
+  }
+  // Below the threshold with P available, P's facets decide on the hull side.
+  Model m = parse_case(squeeze("0.3", "1"), "<route test>");
+  Analysis a = analyze(m);
+  ASSERT_EQ(a.internal_force.verdict, InternalForceVerdict::never);
+  EXPECT_NE(a.internal_force.hull_method.find("facet normals of P"), std::string::npos) << a.internal_force.hull_method;
+}
+
+TEST(InternalForceHull, PFacetsAreNotUsedWhenW0IsNotAmongItsRays) {
+  // Matrix mode with W0 != W: P = Q_known + orthant is pointed (its facet
+  // normals span R^3), but W0 = {e1, -e1} gives "may" (e1 - e1 = 0).  P's
+  // facets say nothing about W0's cone; both methods must say "may".
+  const char* text = R"({"name": "w0 differs", "matrix": {
+      "W0": [[1, -1], [0, 0], [0, 0]],
+      "W": [[1, 0, 0], [0, 1, 0], [0, 0, 1]],
+      "Q_known": ["-1", "-1", "-1"]}})";
+  Model m = parse_case(text, "<matrix>");
+  Analysis a = analyze(m);
+  EXPECT_EQ(a.internal_force.verdict, InternalForceVerdict::may);
+  EXPECT_TRUE(a.internal_force.hull_may);
+}

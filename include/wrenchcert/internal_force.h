@@ -3,7 +3,9 @@
 #pragma once
 
 #include "wrenchcert/model.h"
+#include "wrenchcert/polyhedron.h"
 
+#include <string>
 #include <vector>
 
 namespace wrenchcert {
@@ -27,12 +29,17 @@ struct InternalForceResult {
   RVec y;
   std::vector<ContactForce> forces;   ///< may: per contact, contacts with nonzero share
   bool lp_may = false;                ///< method 1: exact LP feasibility
-  bool hull_may = false;              ///< method 2: origin in conv(W0 columns), CGAL
+  bool hull_may = false;              ///< method 2: origin in conv(W0 columns), exact hull
+  std::string hull_method;            ///< how method 2 decided (for the report)
   std::vector<int> zero_columns;      ///< columns of W0 that are zero (degenerate input)
 };
 
 /// Decide and certify.  Throws std::logic_error if the two methods disagree
-/// (an internal error: never hidden).
-InternalForceResult judge_internal_force(const Model& model, const WrenchData& data);
+/// (an internal error: never hidden).  If P (built from the same data) is
+/// given and its rays include every nonzero W0 column, P's exactly verified
+/// facet normals are valid inequalities of cone(W0); when they span R^n they
+/// prove "never" on the hull side at no extra cost.
+InternalForceResult judge_internal_force(const Model& model, const WrenchData& data,
+                                         const Polyhedron* polyhedron = nullptr);
 
 }  // namespace wrenchcert
