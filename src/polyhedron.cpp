@@ -617,31 +617,8 @@ Polyhedron build_polyhedron(const WrenchData& data, const HullOptions& options) 
 
 bool origin_in_convex_hull(const std::vector<RVec>& points, int n) {
   if (points.empty()) return false;
-  // Fast route for full-dimensional hulls: the exact facets of the cone over
-  // {(p, 1)} (filtered_hull.h); 0 is in the hull iff every inward facet
-  // normal a has a.(0, 1) = a_t >= 0.
-  {
-    std::vector<RVec> hom;
-    hom.reserve(points.size());
-    for (const auto& p : points) {
-      RVec x = p;
-      x.push_back(Rational(1));
-      hom.push_back(primitive_integer(x));
-    }
-    const int N = n + 1;
-    std::vector<int> all(points.size());
-    std::iota(all.begin(), all.end(), 0);
-    if (n >= 2 && ModVectors(hom).rank(all) == N) {  // a lower bound: N proves full dimension
-      const ConeFacetBuilder builder(hom, {});
-      std::vector<std::size_t> active(points.size());
-      std::iota(active.begin(), active.end(), 0);
-      if (auto facets = filtered_cone_facets(builder, active, points, hom, N)) {
-        for (const auto& f : *facets)
-          if (f.a.back() < 0) return false;
-        return true;
-      }
-    }
-  }
+  // (A filtered facet route, as in build_polyhedron, was measured slower
+  // here: conv(W0) has thousands of facets, the triangulation is cheaper.)
   Triangulation tri(n);
   std::vector<KPoint> kp;
   for (const auto& p : points) kp.push_back(to_point(p));
