@@ -51,6 +51,20 @@ std::vector<double> cholesky_upper(const std::vector<double>& M, std::size_t n) 
   return R;
 }
 
+// GLPK keeps one environment per thread (thread-local storage) and never
+// frees it by itself: a thread that used GLPK (sweep workers) would leak it.
+// The first GLPK call on a thread arms a thread_local guard that frees the
+// environment when the thread ends; it never frees it earlier, so a caller's
+// own GLPK objects on the same thread are untouched until then.
+void glpk_thread_setup() {
+  struct EnvRelease {
+    ~EnvRelease() { glp_free_env(); }
+  };
+  thread_local EnvRelease release;
+  (void)release;
+  glp_term_out(GLP_OFF);
+}
+
 // A sparse LP in GLPK's terms, built row by row; solved once.
 struct LpBuilder {
   struct Row { int type; double lb, ub; };
@@ -92,7 +106,7 @@ struct LpBuilder {
     FloatLpResult r;
     r.rows = static_cast<int>(rows.size());
     r.columns = static_cast<int>(cols.size());
-    glp_term_out(GLP_OFF);
+    glpk_thread_setup();
     std::unique_ptr<glp_prob, void (*)(glp_prob*)> lp(glp_create_prob(), glp_delete_prob);
     glp_set_obj_dir(lp.get(), GLP_MAX);
     if (!rows.empty()) glp_add_rows(lp.get(), r.rows);
@@ -317,7 +331,7 @@ FloatInternalMargins float_internal_margins(const FloatWrenchData& d, const Floa
 std::optional<RVec> float_guided_nonnegative_solution(const std::vector<RVec>& rows, const RVec& b,
                                                       std::size_t variables) {
   if (rows.empty() || variables == 0 || rows.size() != b.size()) return std::nullopt;
-  glp_term_out(GLP_OFF);
+  glpk_thread_setup();
   std::unique_ptr<glp_prob, void (*)(glp_prob*)> lp(glp_create_prob(), glp_delete_prob);
   const int m = static_cast<int>(rows.size()), nv = static_cast<int>(variables);
   glp_add_rows(lp.get(), m);
@@ -371,7 +385,7 @@ std::optional<RVec> float_guided_separator(const std::vector<RVec>& vectors) {
   if (vectors.empty()) return std::nullopt;
   const std::size_t n = vectors.front().size();
   if (n == 0) return std::nullopt;
-  glp_term_out(GLP_OFF);
+  glpk_thread_setup();
   std::unique_ptr<glp_prob, void (*)(glp_prob*)> lp(glp_create_prob(), glp_delete_prob);
   const int cols = static_cast<int>(n) + 1, m = static_cast<int>(vectors.size());
   glp_set_obj_dir(lp.get(), GLP_MAX);
