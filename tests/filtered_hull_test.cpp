@@ -972,6 +972,25 @@ IndexSets brute_force_facets(const std::vector<RVec>& gens) {
   return out;
 }
 
+// Runs the filtered route on the homogenised generators (R^4) and, if it
+// answers, checks its facets against brute force.  Returns whether it answered.
+bool answers_like_brute_force(const std::vector<RVec>& gens, int trial) {
+  const IndexSets expected = brute_force_facets(gens);
+  ConeFacetBuilder builder(gens, {});
+  std::vector<std::size_t> active;
+  for (std::size_t k = 0; k < gens.size(); ++k) active.push_back(k);
+  auto facets = filtered_cone_facets(builder, active, slice_of(gens, active), gens, 4);
+  if (!facets) return false;
+  IndexSets got;
+  for (const auto& f : *facets) {
+    check_facet(f, gens, {});
+    got.insert(f.tight);
+  }
+  EXPECT_EQ(facets->size(), got.size()) << "a facet returned twice (trial " << trial << ")";
+  EXPECT_EQ(got, expected) << "trial " << trial;
+  return true;
+}
+
 }  // namespace
 
 TEST(FilteredHullCone, RandomGridPolytopesMatchBruteForce) {
@@ -988,20 +1007,7 @@ TEST(FilteredHullCone, RandomGridPolytopesMatchBruteForce) {
           if (std::uniform_int_distribution<int>(0, 99)(rng) < 40) gens.push_back(iv({x, y, z, 1}));
     if (gens.size() < 5 || rank(rows_matrix(gens, 4)) != 4) continue;
     ++trials;
-    const IndexSets expected = brute_force_facets(gens);
-    ConeFacetBuilder builder(gens, {});
-    std::vector<std::size_t> active;
-    for (std::size_t k = 0; k < gens.size(); ++k) active.push_back(k);
-    auto facets = filtered_cone_facets(builder, active, slice_of(gens, active), gens, 4);
-    if (!facets) continue;
-    ++answered;
-    IndexSets got;
-    for (const auto& f : *facets) {
-      check_facet(f, gens, {});
-      got.insert(f.tight);
-    }
-    EXPECT_EQ(facets->size(), got.size()) << "a facet returned twice (trial " << trials << ")";
-    EXPECT_EQ(got, expected) << "trial " << trials;
+    answered += answers_like_brute_force(gens, trials);
   }
   // qhull may fail (the caller then falls back), but not on most of these.
   EXPECT_GE(answered, 30);
@@ -1030,20 +1036,7 @@ TEST(FilteredHullCone, SkewedThirdsGridMatchesBruteForce) {
           }
     if (gens.size() < 5 || rank(rows_matrix(gens, 4)) != 4) continue;
     ++trials;
-    const IndexSets expected = brute_force_facets(gens);
-    ConeFacetBuilder builder(gens, {});
-    std::vector<std::size_t> active;
-    for (std::size_t k = 0; k < gens.size(); ++k) active.push_back(k);
-    auto facets = filtered_cone_facets(builder, active, slice_of(gens, active), gens, 4);
-    if (!facets) continue;
-    ++answered;
-    IndexSets got;
-    for (const auto& f : *facets) {
-      check_facet(f, gens, {});
-      got.insert(f.tight);
-    }
-    EXPECT_EQ(facets->size(), got.size()) << "a facet returned twice (trial " << trials << ")";
-    EXPECT_EQ(got, expected) << "trial " << trials;
+    answered += answers_like_brute_force(gens, trials);
   }
   EXPECT_GE(answered, 10);  // mostly a soundness test; qhull may give up on some
 }
