@@ -396,6 +396,15 @@ Polyhedron build_polyhedron(const WrenchData& data, const HullOptions& options) 
     }
     ProgramSolution sol = solve_program(lp);
     if (sol.status != ProgramStatus::optimal) invariant_failed("lineality LP not optimal");
+    {  // The witness, re-checked: sum lambda_i r_i = 0 with lambda_i >= 1 on every
+       // indicated ray proves that each of them has its negative in the cone.
+      RVec sum(n);
+      for (std::size_t i = 0; i < R; ++i) {
+        if (sol.x[i] < 0 || (sol.x[R + i] == 1 && sol.x[i] < 1)) invariant_failed("lineality LP witness out of bounds");
+        if (sol.x[i] != 0) sum = sum + sol.x[i] * rays[i].w;
+      }
+      if (!is_zero(sum)) invariant_failed("lineality LP witness does not sum to zero");
+    }
     RMat lin_rows;
     std::vector<RVec> lin_rays;
     for (std::size_t i = 0; i < R; ++i)
