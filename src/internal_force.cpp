@@ -56,20 +56,15 @@ InternalForceResult judge_internal_force(const Model& model, const WrenchData& d
     // 1-norm separates them whenever they lie well inside a half-space.  It
     // is accepted only if it verifies exactly, and then (a) is infeasible by
     // the alternative; otherwise the LPs decide.
-    RVec cand(n);
-    for (const auto& c : r.columns) {
-      Rational l1 = 0;
-      for (const auto& x : c.wrench) l1 += abs(x);
-      if (l1 != 0) cand = cand + (1 / l1) * c.wrench;
-    }
+    std::vector<RVec> cols;
+    for (const auto& c : r.columns) cols.push_back(c.wrench);
+    RVec cand = rounded_unit_sum(cols);
     bool separates = true;
     for (const auto& c : r.columns) separates = separates && dot(cand, c.wrench) > 0;
     if (separates) {
       b_feasible = true;
       y = primitive_integer(cand);
     } else {
-      std::vector<RVec> cols;
-      for (const auto& c : r.columns) cols.push_back(c.wrench);
       if (auto sep = float_guided_separator(cols)) {  // GLPK's y, verified exactly
         b_feasible = true;
         y = std::move(*sep);

@@ -281,4 +281,20 @@ std::optional<RVec> integer_kernel_vector(const std::vector<RVec>& rows, std::si
   return x;
 }
 
+RVec rounded_unit_sum(const std::vector<RVec>& vectors, long scale) {
+  RVec sum(vectors.empty() ? 0 : vectors.front().size());
+  Integer f;
+  for (const auto& v : vectors) {
+    Rational l1 = 0;
+    for (const auto& x : v) l1 += abs(x);
+    if (l1 == 0) continue;
+    for (std::size_t k = 0; k < v.size() && k < sum.size(); ++k) {
+      Rational t = Rational(scale) * v[k] / l1 + Rational(1, 2);
+      mpz_fdiv_q(f.get_mpz_t(), t.get_num().get_mpz_t(), t.get_den().get_mpz_t());
+      sum[k] += Rational(f);
+    }
+  }
+  return sum;
+}
+
 }  // namespace wrenchcert

@@ -340,24 +340,14 @@ Polyhedron build_polyhedron(const WrenchData& data, const HullOptions& options) 
   // that the slice coordinates g / (c.g) stay short.
   std::optional<RVec> c_hat;
   if (R > 0) {
-    RVec cx(n);
-    for (std::size_t i = first_ray; i < G; ++i) {
-      Rational l1 = 0;
-      for (std::size_t k = 0; k < n; ++k) l1 += abs(hom[i][k]);
-      for (std::size_t k = 0; k < n; ++k) {
-        Rational v = 1024 * hom[i][k] / l1 + Rational(1, 2);
-        Integer f;
-        mpz_fdiv_q(f.get_mpz_t(), v.get_num().get_mpz_t(), v.get_den().get_mpz_t());
-        cx[k] += Rational(f);
-      }
-    }
+    std::vector<RVec> ray_w;
+    for (const auto& r : rays) ray_w.push_back(r.w);
+    RVec cx = rounded_unit_sum(ray_w);
     bool pointed = true;
     for (const auto& r : rays) pointed = pointed && dot(cx, r.w) > 0;
     if (!pointed) {
       // A skewed cone can defeat the 1-norm sum: ask GLPK for a separator
       // (rounded to integers, verified exactly inside) before the exact LPs.
-      std::vector<RVec> ray_w;
-      for (const auto& r : rays) ray_w.push_back(r.w);
       if (auto y = float_guided_separator(ray_w)) {
         cx = std::move(*y);
         pointed = true;

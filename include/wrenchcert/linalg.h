@@ -63,6 +63,14 @@ bool is_symmetric(const RMat& a);
 /// GMP integers: no gcd in the elimination, exact divisions only.
 std::optional<RVec> integer_kernel_vector(const std::vector<RVec>& rows, std::size_t cols);
 
+/// Sum over the nonzero vectors of round(scale v / |v|_1), componentwise to the
+/// nearest integer (halves up): a small-integer candidate for a y with
+/// y.v > 0 for every v, which it is whenever the vectors lie well inside a
+/// half-space.  Not checked here: callers verify it exactly.  Integer entries
+/// keep every later dot product with it cheap (an unrounded sum carries the
+/// lcm of all the 1-norms as denominator).
+RVec rounded_unit_sum(const std::vector<RVec>& vectors, long scale = 1024);
+
 /// Scale v by a positive rational so that its entries are coprime integers
 /// (the canonical representative of the ray through v).  v = 0 stays 0.
 RVec primitive_integer(const RVec& v);
