@@ -145,18 +145,18 @@ json stable_proof(const Model& model, const WrenchData& d, const Polyhedron& P, 
   // Cross-polytope: K = the z1 factor when rational (certifies z1), else I.
   const bool certifies_z1 = r.z1_factor.has_value();
   const RMat K = certifies_z1 ? *r.z1_factor : RMat::identity(n);
+  if (P.facets.empty()) internal("stable with no facet");
+  // t = min over facets of b / max_i |a . K e_i|, the facet chosen with integer comparisons.
+  const std::size_t binding = facet_minimising(P, FacetWeight::cross_polytope, K);
   std::optional<Rational> t;
-  std::size_t binding = 0;
-  for (std::size_t f = 0; f < P.facets.size(); ++f) {
+  {
     Rational most = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      Rational v = abs(dot(P.facets[f].a, K.column(i)));
+      Rational v = abs(dot(P.facets[binding].a, K.column(i)));
       if (v > most) most = v;
     }
-    Rational tf = P.facets[f].b / most;
-    if (!t || tf < *t) { t = tf; binding = f; }
+    t = P.facets[binding].b / most;
   }
-  if (!t) internal("stable with no facet");
   if (certifies_z1 && !(r.z1.squared && *r.z1.squared == *t * *t)) internal("z1 differs from the cross-polytope radius");
   json verts = json::array();
   for (std::size_t i = 0; i < 2 * n; ++i)

@@ -123,6 +123,64 @@ bool is_diagonal(const RMat& m) {
 
 }  // namespace
 
+std::size_t facet_minimising(const Polyhedron& P, FacetWeight weight, const RMat& matrix) {
+  if (P.facets.empty()) throw std::logic_error("wrenchcert internal error: facet_minimising without facets");
+  const std::size_t n = matrix.rows;
+  // The matrix scaled to integers (a positive factor changes every w alike).
+  Integer l = 1;
+  for (const auto& x : matrix.data) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), x.get_den().get_mpz_t());
+  std::vector<Integer> mi(matrix.data.size());
+  for (std::size_t k = 0; k < mi.size(); ++k) mi[k] = matrix.data[k].get_num() * (l / matrix.data[k].get_den());
+  auto at = [&](std::size_t r, std::size_t c) -> const Integer& { return mi[r * matrix.cols + c]; };
+  Integer w, t, u;
+  auto weight_of = [&](const RVec& a) {
+    std::vector<Integer> ai(n);
+    for (std::size_t i = 0; i < n; ++i) ai[i] = a[i].get_num();  // facet normals are integers
+    w = 0;
+    if (weight == FacetWeight::metric) {
+      for (std::size_t r = 0; r < n; ++r) {
+        t = 0;
+        for (std::size_t c = 0; c < n; ++c)
+          if (sgn(at(r, c)) != 0) mpz_addmul(t.get_mpz_t(), at(r, c).get_mpz_t(), ai[c].get_mpz_t());
+        mpz_addmul(w.get_mpz_t(), ai[r].get_mpz_t(), t.get_mpz_t());
+      }
+    } else {
+      for (std::size_t i = 0; i < n; ++i) {
+        if (weight == FacetWeight::cross_polytope) {
+          t = 0;
+          for (std::size_t r = 0; r < n; ++r)
+            if (sgn(at(r, i)) != 0) mpz_addmul(t.get_mpz_t(), ai[r].get_mpz_t(), at(r, i).get_mpz_t());
+          t *= t;
+        } else {
+          t = ai[i] * ai[i] * at(i, i);
+        }
+        if (t > w) w = t;
+      }
+    }
+  };
+  // b^2 / w with b = p / q: compare p1^2 q2^2 w2 against p2^2 q1^2 w1.
+  std::size_t best = 0;
+  Integer best_num, best_den;  // b^2 / w of the best facet as num / den
+  for (std::size_t f = 0; f < P.facets.size(); ++f) {
+    const Rational& b = P.facets[f].b;
+    weight_of(P.facets[f].a);
+    Integer num = b.get_num() * b.get_num(), den = b.get_den() * b.get_den() * w;
+    if (f == 0) {
+      best_num = std::move(num);
+      best_den = std::move(den);
+      continue;
+    }
+    t = num * best_den;
+    u = best_num * den;
+    if (t < u) {
+      best = f;
+      best_num = std::move(num);
+      best_den = std::move(den);
+    }
+  }
+  return best;
+}
+
 std::optional<RMat> rational_inertia_factor(const Model& model) {
   if (model.inertia_factor) return model.inertia_factor;
   const RMat& M = model.inertia;
@@ -210,20 +268,20 @@ StabilityResult analyze_stability(const Model& model, const WrenchData& data, co
     // z^2 = min b^2 / (a^T M a); z1^2 = min b^2 / max_i (a.l_i)^2.
     std::optional<Rational> best, best1;
     bool z1_ok = r.z1_factor || diagonal;
-    for (std::size_t i = 0; i < P.facets.size(); ++i) {
-      const Facet& f = P.facets[i];
-      Rational v = f.b * f.b / quad(M, f.a);
-      if (!best || v < *best) { best = v; r.nearest_facet = static_cast<int>(i); }
-      if (z1_ok) {
-        Binding bnd = z1_binding(f.a, model, r.z1_factor, diagonal);
-        Rational v1 = f.b * f.b / bnd.value;
-        if (!best1 || v1 < *best1) {
-          best1 = v1;
-          r.nearest_facet_z1 = static_cast<int>(i);
-          r.weakest_direction_z1 = RVec(n);
-          r.weakest_direction_z1[bnd.axis] = -bnd.sign;
-        }
-      }
+    // Integer comparisons pick the facets; exact values only for the winners.
+    r.nearest_facet = static_cast<int>(facet_minimising(P, FacetWeight::metric, M));
+    {
+      const Facet& f = P.facets[static_cast<std::size_t>(r.nearest_facet)];
+      best = f.b * f.b / quad(M, f.a);
+    }
+    if (z1_ok) {
+      r.nearest_facet_z1 = static_cast<int>(r.z1_factor ? facet_minimising(P, FacetWeight::cross_polytope, *r.z1_factor)
+                                                        : facet_minimising(P, FacetWeight::diagonal, M));
+      const Facet& f = P.facets[static_cast<std::size_t>(r.nearest_facet_z1)];
+      Binding bnd = z1_binding(f.a, model, r.z1_factor, diagonal);
+      best1 = f.b * f.b / bnd.value;
+      r.weakest_direction_z1 = RVec(n);
+      r.weakest_direction_z1[bnd.axis] = -bnd.sign;
     }
     r.z = measure_from_squared(1, *best);
     r.z.note = "min over facets of b^2 / (a^T M a)";

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 using namespace wrenchcert;
 
 TEST(Stability, SeedWeakestDirections) {
@@ -43,4 +45,60 @@ TEST(Stability, NonEquilibriumIsASignedDistanceNotASentinel) {
   EXPECT_EQ(*a.stability->z.value, -1);
   EXPECT_EQ(*a.stability->z1.value, -1);
   EXPECT_EQ(*a.stability->nearest_point, (RVec{0, -1, 0}));
+}
+
+// facet_minimising against a plain rational loop (strict <, first index on
+// ties), on synthetic facet lists with random rational offsets and integer
+// normals, for all three weights.
+TEST(Stability, FacetMinimisingMatchesRationalLoop) {
+  std::mt19937 rng(777);
+  auto rnd = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+  for (int trial = 0; trial < 60; ++trial) {
+    const std::size_t n = static_cast<std::size_t>(rnd(2, 4));
+    Polyhedron P;
+    P.n = static_cast<int>(n);
+    const int facets = rnd(1, 12);
+    for (int f = 0; f < facets; ++f) {
+      Facet fc;
+      for (std::size_t i = 0; i < n; ++i) fc.a.push_back(Rational(rnd(-3, 3)));
+      if (is_zero(fc.a)) fc.a[0] = 1;
+      fc.b = Rational(rnd(1, 9), rnd(1, 4));
+      P.facets.push_back(fc);
+    }
+    if (trial % 5 == 0) P.facets.push_back(P.facets.front());  // an exact tie: the first must win
+    // An SPD metric M = L L^T + I with rational L, and a rational K.
+    RMat L(n, n), K(n, n);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j) {
+        if (j <= i) L(i, j) = Rational(rnd(-2, 2), rnd(1, 3));
+        K(i, j) = Rational(rnd(-3, 3), rnd(1, 5));
+      }
+    for (std::size_t i = 0; i < n; ++i) K(i, i) += 4;  // diagonally dominant: invertible
+    RMat M = L * L.transposed();
+    for (std::size_t i = 0; i < n; ++i) M(i, i) += 1;
+    for (auto weight : {FacetWeight::metric, FacetWeight::cross_polytope, FacetWeight::diagonal}) {
+      const RMat& mat = weight == FacetWeight::cross_polytope ? K : M;
+      std::optional<Rational> best;
+      std::size_t arg = 0;
+      for (std::size_t f = 0; f < P.facets.size(); ++f) {
+        const RVec& a = P.facets[f].a;
+        Rational w = 0;
+        if (weight == FacetWeight::metric) {
+          w = dot(a, M * a);
+        } else {
+          for (std::size_t i = 0; i < n; ++i) {
+            Rational v = weight == FacetWeight::cross_polytope ? Rational(dot(a, K.column(i)) * dot(a, K.column(i)))
+                                                                : Rational(a[i] * a[i] * M(i, i));
+            if (v > w) w = v;
+          }
+        }
+        Rational value = P.facets[f].b * P.facets[f].b / w;
+        if (!best || value < *best) {
+          best = value;
+          arg = f;
+        }
+      }
+      EXPECT_EQ(facet_minimising(P, weight, mat), arg) << "trial " << trial;
+    }
+  }
 }
