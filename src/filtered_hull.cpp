@@ -118,11 +118,14 @@ void FilteredSigns::signs(const RVec& a, std::vector<int>& out) const {
   if (a.size() != dim_) throw std::logic_error("wrenchcert internal error: FilteredSigns normal has the wrong length");
   std::vector<Integer> ai;
   ai.reserve(dim_);
+  for (std::size_t k = 0; k < dim_; ++k) ai.push_back(integer_of(a[k]));
+  signs(ai, out);
+}
+
+void FilteredSigns::signs(const std::vector<Integer>& ai, std::vector<int>& out) const {
+  if (ai.size() != dim_) throw std::logic_error("wrenchcert internal error: FilteredSigns normal has the wrong length");
   std::vector<double> alo(dim_), ahi(dim_);
-  for (std::size_t k = 0; k < dim_; ++k) {
-    ai.push_back(integer_of(a[k]));
-    enclose(ai.back(), alo[k], ahi[k]);
-  }
+  for (std::size_t k = 0; k < dim_; ++k) enclose(ai[k], alo[k], ahi[k]);
   out.assign(exact_.size(), 0);
   std::vector<std::size_t> undecided;
   {
@@ -277,19 +280,28 @@ bool facets_complete(const std::vector<std::vector<int>>& facets, const ModVecto
 // --- the filtered route ------------------------------------------------------------
 
 ConeFacetBuilder::ConeFacetBuilder(const std::vector<RVec>& generators, std::vector<RVec> orthogonal_rows)
-    : gens_(generators), orthogonal_(std::move(orthogonal_rows)), signs_(generators) {}
+    : gens_(generators), signs_(generators) {
+  for (const auto& r : orthogonal_rows) {
+    std::vector<Integer> row;
+    for (const auto& x : r) row.push_back(integer_of(x));
+    orthogonal_.push_back(std::move(row));
+  }
+}
 
 std::optional<ConeFacet> ConeFacetBuilder::facet_through(const std::vector<std::size_t>& on) const {
   if (gens_.empty()) return std::nullopt;
-  std::vector<RVec> rows;
+  const auto& gz = signs_.integers();
+  std::vector<std::vector<Integer>> rows;
   rows.reserve(on.size() + orthogonal_.size());
-  for (auto i : on) rows.push_back(gens_[i]);
+  for (auto i : on) rows.push_back(gz[i]);
   rows.insert(rows.end(), orthogonal_.begin(), orthogonal_.end());
-  auto normal = integer_kernel_vector(rows, gens_.front().size());
+  auto normal = integer_kernel(std::move(rows), gens_.front().size());
   if (!normal) return std::nullopt;
-  ConeFacet f{std::move(*normal), {}};
   std::vector<int> sg;
-  signs_.signs(f.a, sg);
+  signs_.signs(*normal, sg);
+  ConeFacet f;
+  f.a.reserve(normal->size());
+  for (auto& x : *normal) f.a.emplace_back(x);
   int orient = 0;
   for (int s : sg) {
     if (s == 0) continue;

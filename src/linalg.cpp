@@ -225,6 +225,16 @@ std::optional<RVec> integer_kernel_vector(const std::vector<RVec>& rows, std::si
     }
     m.push_back(std::move(row));
   }
+  auto x = integer_kernel(std::move(m), cols);
+  if (!x) return std::nullopt;
+  RVec out(cols);
+  for (std::size_t j = 0; j < cols; ++j) out[j] = Rational((*x)[j]);
+  return out;
+}
+
+std::optional<std::vector<Integer>> integer_kernel(std::vector<std::vector<Integer>> m, std::size_t cols) {
+  for (const auto& r : m)
+    if (r.size() != cols) throw std::invalid_argument("integer_kernel: row length differs from cols");
   // Bareiss: after step k every entry below the pivots is a (k+1)-minor, so
   // the division by the previous pivot is exact.
   Integer prev = 1, t;
@@ -271,14 +281,16 @@ std::optional<RVec> integer_kernel_vector(const std::vector<RVec>& rows, std::si
     mpz_divexact(xi[pc].get_mpz_t(), s.get_mpz_t(), g.get_mpz_t());
     xi[pc] = -xi[pc];
   }
-  RVec x(cols);
-  for (std::size_t j = 0; j < cols; ++j) x[j] = Rational(xi[j]);
-  x = primitive_integer(x);
+  // Primitive (the minimal scaling above already gives coprime entries; the
+  // gcd is a cheap safety net), first nonzero entry positive.
+  Integer gg = 0;
+  for (const auto& v : xi) mpz_gcd(gg.get_mpz_t(), gg.get_mpz_t(), v.get_mpz_t());
   std::size_t nz = 0;
-  while (x[nz] == 0) ++nz;
-  if (x[nz] < 0)
-    for (auto& v : x) v = -v;
-  return x;
+  while (sgn(xi[nz]) == 0) ++nz;
+  if (sgn(xi[nz]) < 0) gg = -gg;
+  if (gg != 1)
+    for (auto& v : xi) mpz_divexact(v.get_mpz_t(), v.get_mpz_t(), gg.get_mpz_t());
+  return xi;
 }
 
 RVec rounded_unit_sum(const std::vector<RVec>& vectors, long scale) {

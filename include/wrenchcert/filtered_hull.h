@@ -35,7 +35,10 @@ class FilteredSigns {
   explicit FilteredSigns(const std::vector<RVec>& vectors);
   /// out[i] = sign(a . g_i) in {-1, 0, 1}; a must have integer entries.
   void signs(const RVec& a, std::vector<int>& out) const;
+  void signs(const std::vector<Integer>& a, std::vector<int>& out) const;
   std::size_t size() const { return exact_.size(); }
+  /// The vectors as GMP integers.
+  const std::vector<std::vector<Integer>>& integers() const { return exact_; }
 
  private:
   std::size_t dim_ = 0;
@@ -78,7 +81,7 @@ class ConeFacetBuilder {
 
  private:
   const std::vector<RVec>& gens_;
-  std::vector<RVec> orthogonal_;
+  std::vector<std::vector<Integer>> orthogonal_;
   FilteredSigns signs_;
 };
 

@@ -62,6 +62,8 @@ bool is_symmetric(const RMat& a);
 /// null space has another dimension.  Fraction-free (Bareiss) elimination in
 /// GMP integers: no gcd in the elimination, exact divisions only.
 std::optional<RVec> integer_kernel_vector(const std::vector<RVec>& rows, std::size_t cols);
+/// The same on GMP integer rows (taken by value: they are eliminated in place).
+std::optional<std::vector<Integer>> integer_kernel(std::vector<std::vector<Integer>> rows, std::size_t cols);
 
 /// Sum over the nonzero vectors of round(scale v / |v|_1), componentwise to the
 /// nearest integer (halves up): a small-integer candidate for a y with
