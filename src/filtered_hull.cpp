@@ -231,28 +231,54 @@ bool complete(const std::vector<std::vector<int>>& facets, const ModVectors& g, 
   std::vector<std::vector<std::size_t>> incident(ids.size());
   for (std::size_t f = 0; f < facets.size(); ++f)
     for (int i : facets[f]) incident[dense(i)].push_back(f);
+  // Per other facet G: which positions of F it shares (a bit mask while
+  // |F| <= 64, else a count), so F n G needs no set intersection.
+  std::vector<std::uint64_t> shared_mask(facets.size(), 0);
   std::vector<int> shared(facets.size(), 0);
   std::vector<std::size_t> touched;
   std::vector<std::vector<int>> ridges;
+  std::vector<std::uint64_t> ridge_masks;
   for (std::size_t f = 0; f < facets.size(); ++f) {
     const auto& F = facets[f];
     const bool simplicial = F.size() == static_cast<std::size_t>(dim - 1);
+    const bool masked = F.size() <= 64;
+    ridge_masks.clear();
     touched.clear();
-    for (int i : F)
-      for (std::size_t o : incident[dense(i)])
-        if (o != f && shared[o]++ == 0) touched.push_back(o);
+    for (std::size_t pos = 0; pos < F.size(); ++pos)
+      for (std::size_t o : incident[dense(F[pos])]) {
+        if (o == f) continue;
+        if (shared[o]++ == 0) touched.push_back(o);
+        if (masked) shared_mask[o] |= std::uint64_t{1} << pos;
+      }
     ridges.clear();
     for (std::size_t o : touched) {
       const int common = shared[o];
+      const std::uint64_t mask = shared_mask[o];
       shared[o] = 0;
+      shared_mask[o] = 0;
       if (common < dim - 2) continue;
       if (simplicial && common != dim - 2) return false;  // a proper face of a simplex has at most dim - 2 vertices
+      if (simplicial && masked) {  // a simplex's ridge is named by the vertex it misses
+        ridge_masks.push_back(mask);
+        continue;
+      }
       std::vector<int> ridge;
       ridge.reserve(static_cast<std::size_t>(common));
-      std::set_intersection(F.begin(), F.end(), facets[o].begin(), facets[o].end(), std::back_inserter(ridge));
+      if (masked) {
+        for (std::size_t pos = 0; pos < F.size(); ++pos)
+          if (mask >> pos & 1) ridge.push_back(F[pos]);
+      } else {
+        std::set_intersection(F.begin(), F.end(), facets[o].begin(), facets[o].end(), std::back_inserter(ridge));
+      }
       // F n G is a proper face of F, so its dimension is at most dim - 2: a
       // lower bound of dim - 2 on its rank proves it is a ridge.
       if (simplicial || g.rank(ridge) == dim - 2) ridges.push_back(std::move(ridge));
+    }
+    if (simplicial && masked) {
+      std::sort(ridge_masks.begin(), ridge_masks.end());
+      if (std::adjacent_find(ridge_masks.begin(), ridge_masks.end()) != ridge_masks.end()) return false;  // on 3 facets
+      if (ridge_masks.size() != static_cast<std::size_t>(dim - 1)) return false;
+      continue;
     }
     std::sort(ridges.begin(), ridges.end());
     if (std::adjacent_find(ridges.begin(), ridges.end()) != ridges.end()) return false;  // a ridge on 3 facets
