@@ -465,7 +465,7 @@ Polyhedron build_polyhedron(const WrenchData& data, const HullOptions& options) 
       coords[i] = chart_of(proj[i]);
     }
 
-  P.construction = "exact CGAL triangulation (Epeck_d) of the homogenised cone, quotient by a " +
+  P.construction = "exact hull of the homogenised cone, quotient by a " +
                    std::to_string(lin_basis.size()) + "-dimensional lineality space, sliced in dimension " +
                    std::to_string(dq == 0 ? 0 : dq - 1);
   if (dq <= 1) {
