@@ -346,7 +346,7 @@ std::optional<std::vector<ConeFacet>> filtered_cone_facets(const ConeFacetBuilde
                                                            const std::vector<std::size_t>& active,
                                                            const std::vector<RVec>& slice,
                                                            const std::vector<RVec>& coords, int dim) {
-  if (dim < 3 || active.size() != slice.size() || active.size() != coords.size()) return std::nullopt;
+  if (dim < 2 || active.size() != slice.size() || active.size() != coords.size() || active.empty()) return std::nullopt;
   // Distinct slice points: parallel generators coincide there.
   auto lex_less = [](const RVec& a, const RVec& b) {
     return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end());
@@ -367,7 +367,19 @@ std::optional<std::vector<ConeFacet>> filtered_cone_facets(const ConeFacetBuilde
     for (const auto& q : slice[k]) x.push_back(to_double(q));
     approx.push_back(std::move(x));
   }
-  auto proposals = float_hull_candidates(approx);
+  std::optional<std::vector<std::vector<std::size_t>>> proposals;
+  if (dim == 2) {
+    // A 2-D cone: its slice is a segment, whose ends are found exactly.
+    std::size_t lo = 0, hi = 0;
+    for (std::size_t u = 0; u < representative.size(); ++u) {
+      if (slice[representative[u]].size() != 1) return std::nullopt;
+      if (slice[representative[u]][0] < slice[representative[lo]][0]) lo = u;
+      if (slice[representative[u]][0] > slice[representative[hi]][0]) hi = u;
+    }
+    proposals.emplace(std::vector<std::vector<std::size_t>>{{lo}, {hi}});
+  } else {
+    proposals = float_hull_candidates(approx);
+  }
   if (!proposals) return std::nullopt;
 
   std::vector<ConeFacet> facets;

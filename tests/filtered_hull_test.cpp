@@ -912,9 +912,26 @@ TEST(FilteredHullCone, ProposalThatIsNotAFacet) {
   std::vector<RVec> coords;
   for (auto k : active) coords.push_back(gens[k]);
   EXPECT_FALSE(filtered_cone_facets(builder, active, slice_of(gens, active), coords, 4).has_value());
-  // Mismatched sizes and dim < 3: nullopt.
+  // Mismatched sizes, and a dim that does not match the slice (2 needs 1-D slices): nullopt.
   EXPECT_FALSE(filtered_cone_facets(builder, active, slice_of(gens, {0, 1, 2, 3}), coords, 4).has_value());
   EXPECT_FALSE(filtered_cone_facets(builder, active, slice_of(gens, active), coords, 2).has_value());
+}
+
+TEST(FilteredHullCone, TwoDimensionalConeIsASegment) {
+  // cone{(0,1), (1,1), (2,1)} in R^2, sliced at t = 1: the segment [0, 2].
+  // Facets: through (0,1), normal (1,0) (a.(x,1) = x >= 0), and through
+  // (2,1), normal (-1,2) (2 - x >= 0); (1,1) is on neither.
+  std::vector<RVec> gens{iv({0, 1}), iv({1, 1}), iv({2, 1})};
+  ConeFacetBuilder builder(gens, {});
+  std::vector<std::size_t> active{0, 1, 2};
+  std::vector<RVec> slice{{Rational(0)}, {Rational(1)}, {Rational(2)}};
+  auto facets = filtered_cone_facets(builder, active, slice, gens, 2);
+  ASSERT_TRUE(facets);
+  ASSERT_EQ(facets->size(), 2u);
+  std::set<std::pair<RVec, std::vector<int>>> got;
+  for (const auto& f : *facets) got.insert({f.a, f.tight});
+  std::set<std::pair<RVec, std::vector<int>>> want{{iv({1, 0}), {0}}, {iv({-1, 2}), {2}}};
+  EXPECT_EQ(got, want);
 }
 
 TEST(FilteredHullCone, FacetThrough) {
