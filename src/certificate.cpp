@@ -148,20 +148,17 @@ json stable_proof(const Model& model, const WrenchData& d, const Polyhedron& P, 
   if (P.facets.empty()) internal("stable with no facet");
   // t = min over facets of b / max_i |a . K e_i|, the facet chosen with integer comparisons.
   const std::size_t binding = facet_minimising(P, FacetWeight::cross_polytope, K);
-  std::optional<Rational> t;
-  {
-    Rational most = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      Rational v = abs(dot(P.facets[binding].a, K.column(i)));
-      if (v > most) most = v;
-    }
-    t = P.facets[binding].b / most;
+  Rational most = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    Rational v = abs(dot(P.facets[binding].a, K.column(i)));
+    if (v > most) most = v;
   }
-  if (certifies_z1 && !(r.z1.squared && *r.z1.squared == *t * *t)) internal("z1 differs from the cross-polytope radius");
+  const Rational t = P.facets[binding].b / most;
+  if (certifies_z1 && !(r.z1.squared && *r.z1.squared == t * t)) internal("z1 differs from the cross-polytope radius");
   json verts = json::array();
   for (std::size_t i = 0; i < 2 * n; ++i)
-    verts.push_back(combination(d, Rational(i % 2 ? -*t : *t) * K.column(i / 2), false));
-  s["cross_polytope"] = json{{"certifies_z1", certifies_z1}, {"K", exact_matrix(K)}, {"t", to_string(*t)},
+    verts.push_back(combination(d, Rational(i % 2 ? -t : t) * K.column(i / 2), false));
+  s["cross_polytope"] = json{{"certifies_z1", certifies_z1}, {"K", exact_matrix(K)}, {"t", to_string(t)},
                              {"vertices", verts},
                              {"binding_facet", valid_inequality(d, P.facets[binding].a, P.facets[binding].b)}};
   const Facet& nf = P.facets[static_cast<std::size_t>(r.nearest_facet)];

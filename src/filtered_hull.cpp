@@ -176,14 +176,24 @@ std::uint64_t reduce(const Integer& z) {
 ModVectors::ModVectors(const std::vector<RVec>& vectors) {
   dim = vectors.empty() ? 0 : vectors.front().size();
   v.reserve(vectors.size());
-  for (const auto& x : vectors) {
-    Integer l = 1;
-    for (const auto& q : x) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), q.get_den().get_mpz_t());
-    std::vector<std::uint64_t> row;
-    row.reserve(dim);
-    for (const auto& q : x) row.push_back(reduce(Integer(q.get_num() * (l / q.get_den()))));
-    v.push_back(std::move(row));
-  }
+  for (const auto& x : vectors) add(x);
+}
+
+void ModVectors::add(const RVec& x) {
+  if (v.empty()) dim = x.size();
+  if (x.size() != dim) throw std::logic_error("wrenchcert internal error: ModVectors lengths differ");
+  Integer l = 1;
+  for (const auto& q : x) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), q.get_den().get_mpz_t());
+  std::vector<std::uint64_t> row;
+  row.reserve(dim);
+  for (const auto& q : x) row.push_back(reduce(Integer(q.get_num() * (l / q.get_den()))));
+  v.push_back(std::move(row));
+}
+
+int ModVectors::rank() const {
+  std::vector<int> all(v.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  return rank(all);
 }
 
 int ModVectors::rank(const std::vector<int>& ids) const {

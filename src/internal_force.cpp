@@ -28,9 +28,7 @@ bool pointed_by_polyhedron_facets(const Polyhedron& P, const std::vector<WrenchC
   }
   std::vector<RVec> normals;
   for (const auto& f : P.facets) normals.push_back(f.a);
-  std::vector<int> ids(normals.size());
-  for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<int>(i);
-  return ModVectors(normals).rank(ids) == n;
+  return ModVectors(normals).rank() == n;
 }
 
 }  // namespace
@@ -47,6 +45,8 @@ InternalForceResult judge_internal_force(const Model& model, const WrenchData& d
   //   (b) W0^T y >= 1, y free              (never)
   // is feasible.  A cheap exact candidate for (b) is tried first, then (a),
   // then (b) by LP; whichever holds is re-verified below.
+  std::vector<RVec> pts;  // the columns' wrenches, for both methods
+  for (const auto& c : r.columns) pts.push_back(c.wrench);
   RVec k;
   bool a_feasible = false;
   RVec y;
@@ -56,16 +56,14 @@ InternalForceResult judge_internal_force(const Model& model, const WrenchData& d
     // 1-norm separates them whenever they lie well inside a half-space.  It
     // is accepted only if it verifies exactly, and then (a) is infeasible by
     // the alternative; otherwise the LPs decide.
-    std::vector<RVec> cols;
-    for (const auto& c : r.columns) cols.push_back(c.wrench);
-    RVec cand = rounded_unit_sum(cols);
+    RVec cand = rounded_unit_sum(pts);
     bool separates = true;
     for (const auto& c : r.columns) separates = separates && dot(cand, c.wrench) > 0;
     if (separates) {
       b_feasible = true;
       y = primitive_integer(cand);
     } else {
-      if (auto sep = float_guided_separator(cols)) {  // GLPK's y, verified exactly
+      if (auto sep = float_guided_separator(pts)) {  // GLPK's y, verified exactly
         b_feasible = true;
         y = std::move(*sep);
       }
@@ -103,9 +101,7 @@ InternalForceResult judge_internal_force(const Model& model, const WrenchData& d
     throw std::logic_error("wrenchcert internal error: Gordan alternative violated (neither LP feasible)");
   r.lp_may = a_feasible;
 
-  // Method 2, CGAL: is the origin in the convex hull of the columns?
-  std::vector<RVec> pts;
-  for (const auto& c : r.columns) pts.push_back(c.wrench);
+  // Method 2, exact hull: is the origin in the convex hull of the columns?
   // "never": facets of cone(W0) whose normals span R^n (pointed cone) are a
   // hull-side proof; without one, or for "may", the hull point location decides.
   if (!r.lp_may && polyhedron && pointed_by_polyhedron_facets(*polyhedron, r.columns, data.n)) {

@@ -649,16 +649,12 @@ bool origin_outside_hull_by_facets(const std::vector<RVec>& points, const RVec& 
   auto proposals = float_hull_candidates(slice);
   if (!proposals) return false;
   const ConeFacetBuilder builder(gens, {});
-  std::vector<RVec> normals;
+  ModVectors normals({});
   for (const auto& on : *proposals) {
     auto f = builder.facet_through(on);
     if (!f) continue;  // not a facet: simply not used
-    normals.push_back(f->a);
-    if (normals.size() >= un) {
-      std::vector<int> ids(normals.size());
-      std::iota(ids.begin(), ids.end(), 0);
-      if (ModVectors(normals).rank(ids) == n) return true;  // a lower bound: n proves the span
-    }
+    normals.add(f->a);
+    if (normals.v.size() >= un && normals.rank() == n) return true;  // a lower bound: n proves the span
   }
   return false;
 }

@@ -266,14 +266,12 @@ StabilityResult analyze_stability(const Model& model, const WrenchData& data, co
   if (!outside && !on_boundary) {
     r.verdict = Verdict::stable;
     // z^2 = min b^2 / (a^T M a); z1^2 = min b^2 / max_i (a.l_i)^2.
-    std::optional<Rational> best, best1;
     bool z1_ok = r.z1_factor || diagonal;
     // Integer comparisons pick the facets; exact values only for the winners.
     r.nearest_facet = static_cast<int>(facet_minimising(P, FacetWeight::metric, M));
-    {
-      const Facet& f = P.facets[static_cast<std::size_t>(r.nearest_facet)];
-      best = f.b * f.b / quad(M, f.a);
-    }
+    const Facet& nearest = P.facets[static_cast<std::size_t>(r.nearest_facet)];
+    const Rational best = nearest.b * nearest.b / quad(M, nearest.a);
+    std::optional<Rational> best1;
     if (z1_ok) {
       r.nearest_facet_z1 = static_cast<int>(r.z1_factor ? facet_minimising(P, FacetWeight::cross_polytope, *r.z1_factor)
                                                         : facet_minimising(P, FacetWeight::diagonal, M));
@@ -283,7 +281,7 @@ StabilityResult analyze_stability(const Model& model, const WrenchData& data, co
       r.weakest_direction_z1 = RVec(n);
       r.weakest_direction_z1[bnd.axis] = -bnd.sign;
     }
-    r.z = measure_from_squared(1, *best);
+    r.z = measure_from_squared(1, best);
     r.z.note = "min over facets of b^2 / (a^T M a)";
     if (best1) {
       r.z1 = measure_from_squared(1, *best1);
@@ -292,10 +290,9 @@ StabilityResult analyze_stability(const Model& model, const WrenchData& data, co
       r.z1.sign = 1;
       r.z1.note = "unavailable: the inertia has no rational factor K (give object.inertia_factor)";
     }
-    const Facet& f = P.facets[static_cast<std::size_t>(r.nearest_facet)];
-    r.weakest_direction = Rational(-1) * f.a;
+    r.weakest_direction = Rational(-1) * nearest.a;
     r.weakest_direction_unit = unit_decimal(r.weakest_direction, M, digits);
-    fill_motion(f);
+    fill_motion(nearest);
     return r;
   }
 

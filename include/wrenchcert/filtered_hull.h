@@ -55,6 +55,10 @@ struct ModVectors {
   explicit ModVectors(const std::vector<RVec>& vectors);
   /// Rank modulo p of the vectors with the given indices (<= true rank).
   int rank(const std::vector<int>& ids) const;
+  /// Rank modulo p of all the vectors (<= true rank).
+  int rank() const;
+  /// Append one more vector (scaled to integers like the others).
+  void add(const RVec& vector);
   std::size_t dim = 0;
   std::vector<std::vector<std::uint64_t>> v;
 };
