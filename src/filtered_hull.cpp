@@ -358,24 +358,13 @@ std::optional<std::vector<ConeFacet>> filtered_cone_facets(const ConeFacetBuilde
                                                            const std::vector<RVec>& coords, int dim) {
   if (dim < 2 || active.size() != slice.size() || active.size() != coords.size() || active.empty()) return std::nullopt;
   // Distinct slice points: parallel generators coincide there.
-  auto lex_less = [](const RVec& a, const RVec& b) {
-    return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end());
-  };
-  std::map<RVec, int, decltype(lex_less)> uid_of(lex_less);
+  std::map<RVec, int> uid_of;  // std::vector's < is the lexicographic order
   std::vector<int> uid(active.size());
   std::vector<std::size_t> representative;
   for (std::size_t k = 0; k < active.size(); ++k) {
     auto [it, fresh] = uid_of.emplace(slice[k], static_cast<int>(representative.size()));
     if (fresh) representative.push_back(k);
     uid[k] = it->second;
-  }
-  std::vector<std::vector<double>> approx;
-  approx.reserve(representative.size());
-  for (auto k : representative) {
-    std::vector<double> x;
-    x.reserve(slice[k].size());
-    for (const auto& q : slice[k]) x.push_back(to_double(q));
-    approx.push_back(std::move(x));
   }
   std::optional<std::vector<std::vector<std::size_t>>> proposals;
   if (dim == 2) {
@@ -388,6 +377,14 @@ std::optional<std::vector<ConeFacet>> filtered_cone_facets(const ConeFacetBuilde
     }
     proposals.emplace(std::vector<std::vector<std::size_t>>{{lo}, {hi}});
   } else {
+    std::vector<std::vector<double>> approx;  // qhull's input: the distinct slice points, rounded
+    approx.reserve(representative.size());
+    for (auto k : representative) {
+      std::vector<double> x;
+      x.reserve(slice[k].size());
+      for (const auto& q : slice[k]) x.push_back(to_double(q));
+      approx.push_back(std::move(x));
+    }
     proposals = float_hull_candidates(approx);
   }
   if (!proposals) return std::nullopt;
