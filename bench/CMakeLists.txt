@@ -12,7 +12,7 @@ if(NOT QHULL_R_LIBRARY OR NOT QHULL_R_INCLUDE_DIR OR NOT CDDGMP_LIBRARY OR NOT C
 endif()
 
 add_executable(wrenchcert_bench bench_main.cpp families.cpp baselines.cpp cdd_hull.cpp)
-target_include_directories(wrenchcert_bench PRIVATE ${QHULL_R_INCLUDE_DIR} ${CDD_INCLUDE_DIR} ${GLPK_INCLUDE_DIR})
+target_include_directories(wrenchcert_bench PRIVATE ${PROJECT_SOURCE_DIR}/src ${QHULL_R_INCLUDE_DIR} ${CDD_INCLUDE_DIR} ${GLPK_INCLUDE_DIR})
 target_link_libraries(wrenchcert_bench PRIVATE wrenchcert::wrenchcert benchmark::benchmark
                       ${QHULL_R_LIBRARY} ${CDDGMP_LIBRARY} ${GLPK_LIBRARY} ${GMP_LIBRARY})
 target_compile_options(wrenchcert_bench PRIVATE -Wall -Wextra)

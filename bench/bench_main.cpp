@@ -19,7 +19,7 @@
 #include "wrenchcert/analyze.h"
 #include "wrenchcert/case_io.h"
 #include "wrenchcert/certificate.h"
-#include "wrenchcert/float_lp.h"
+#include "tools/seed_float_lp.h"
 
 #include <benchmark/benchmark.h>
 #include <glpk.h>

@@ -4,6 +4,7 @@
 // .ine rows.  Without it, a weaker self-consistency check runs: every point,
 // ray and lineality direction of the .ext satisfies every row of the .ine.
 #include "wrenchcert/export.h"
+#include "wrenchcert/case_io.h"
 
 #include <gtest/gtest.h>
 

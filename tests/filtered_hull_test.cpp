@@ -4,7 +4,7 @@
 // computed independently: the rational rref-based null_space / rank of
 // linalg.h, plain mpz dot products, or brute force.  Nothing is pasted back
 // from the module's own output.
-#include "wrenchcert/filtered_hull.h"
+#include "hull/filtered_hull.h"
 #include "wrenchcert/linalg.h"
 
 #include <gtest/gtest.h>
@@ -20,6 +20,7 @@
 #include <vector>
 
 using namespace wrenchcert;
+using namespace wrenchcert::internal;  // white-box tests of internal helpers
 
 namespace {
 

@@ -1,13 +1,15 @@
 // The floating-point fast path (float_lp.h) on cases whose answers are known
 // from the spec (§5) and docs/derivations.md; double results are compared
 // with those exact values within a stated tolerance.
-#include "wrenchcert/float_lp.h"
+#include "tools/seed_float_lp.h"
+#include "hull/float_guidance.h"
 
 #include "wrenchcert/case_io.h"
 
 #include <gtest/gtest.h>
 
 using namespace wrenchcert;
+using namespace wrenchcert::internal;  // white-box tests of internal helpers
 
 namespace {
 

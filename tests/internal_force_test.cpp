@@ -10,10 +10,12 @@
 #include "wrenchcert/analyze.h"
 #include "wrenchcert/case_io.h"
 #include "wrenchcert/polyhedron.h"
+#include "hull/origin_in_hull.h"
 
 #include <gtest/gtest.h>
 
 using namespace wrenchcert;
+using namespace wrenchcert::internal;  // white-box tests of internal helpers
 
 namespace {
 

@@ -1,9 +1,11 @@
 // build_polyhedron on polyhedra whose facets are known by hand.
 #include "wrenchcert/polyhedron.h"
+#include "hull/origin_in_hull.h"
 
 #include <gtest/gtest.h>
 
 using namespace wrenchcert;
+using namespace wrenchcert::internal;  // white-box tests of internal helpers
 
 namespace {
 

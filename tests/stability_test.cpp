@@ -2,6 +2,7 @@
 // values asserted from the case file: the weakest directions and the
 // nearest facet, derived by hand in docs/theory.md.
 #include "wrenchcert/analyze.h"
+#include "analysis/nearest_facet.h"
 #include "wrenchcert/case_io.h"
 
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include <random>
 
 using namespace wrenchcert;
+using namespace wrenchcert::internal;  // white-box tests of internal helpers
 
 TEST(Stability, SeedWeakestDirections) {
   Model m = load_case(std::string(WRENCHCERT_SOURCE_DIR) + "/cases/seed/seed_force_controlled.json");

@@ -1,4 +1,5 @@
-// Cross-checking the planner's floating-point LPs (float_lp.h) against the
+// Cross-checking the planner's floating-point LPs (the seed's two LPs in
+// double precision with GLPK) against the
 // exact analysis (analyze.h), case by case (docs/crosscheck.md).
 //
 // The exact side decides; the float side is judged.  Errors are computed
@@ -7,7 +8,6 @@
 #pragma once
 
 #include "wrenchcert/analyze.h"
-#include "wrenchcert/float_lp.h"
 
 #include <nlohmann/json.hpp>
 
@@ -16,6 +16,43 @@
 #include <vector>
 
 namespace wrenchcert {
+
+/// Outcome of one floating-point LP (GLPK; docs/crosscheck.md).  Solver
+/// settings, the documented contract of this path: glp_simplex, primal
+/// simplex, presolve off, no scaling, GLPK's default tolerances.
+enum class FloatStatus { optimal, infeasible, unbounded, failed };
+const char* to_string(FloatStatus s);
+
+struct FloatLpOptions {
+  bool presolve = false;  ///< glp_smcp::presolve (GLP_OFF by default)
+  bool scale = false;     ///< call glp_scale_prob(GLP_SF_AUTO) first (not by default)
+};
+
+struct FloatLpResult {
+  FloatStatus status = FloatStatus::failed;
+  double value = 0;            ///< objective (status optimal only)
+  int glpk_return = 0;         ///< glp_simplex's return code (0 = solved)
+  int glpk_status = 0;         ///< glp_get_status (GLP_OPT, GLP_NOFEAS, GLP_UNBND, ...)
+  int rows = 0, columns = 0;   ///< LP size
+  std::string note;            ///< why failed, etc.
+};
+
+/// Fragility indicators for the internal-force verdict, in double (not part
+/// of the slides; used only to flag borderline cases).  Columns are scaled to
+/// unit infinity norm (zero columns dropped).
+///  * gordan: max t s.t. y . w_j >= t for all j, -1 <= y <= 1.  > 0 proves
+///    "never" in floating point; its size is the margin.  0 for "may".
+///  * depth: max r s.t. +-r b_i in conv{w_j} for an orthonormal basis b_i
+///    of span{w_j} (so a "may" whose columns span only a subspace -- a
+///    spatial two-finger pinch cannot load torsion about its axis -- is not
+///    called fragile for that reason alone).  Infeasible when 0 is outside
+///    the hull ("never"), 0 when the origin is on the relative boundary of
+///    the hull (e.g. mu exactly at a force-closure threshold), > 0 for a
+///    "may" that survives small changes of the columns within their span.
+struct FloatInternalMargins {
+  FloatLpResult gordan, depth;
+  int span_dimension = 0;  ///< numerical rank of the unit columns (threshold 1e-9)
+};
 
 struct CrosscheckOptions {
   /// Tolerance of the comparison (default 1e-9): a float z1 agrees when its

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "wrenchcert/analyze.h"
-#include "wrenchcert/draw.h"
+#include "wrenchcert/box_truncation.h"
 
 #include <string>
 

@@ -108,4 +108,9 @@ RVec contact_wrench(const Model& m, const RVec& position, const RVec& force);
 /// Build W, W0, q_known and the force-controlled parts exactly.
 WrenchData wrench_data(const Model& m);
 
+/// A rational K with K^T K = M: the model's inertia_factor, diag(sqrt M_ii)
+/// when those roots are rational, or sqrt(D) L^T from M = L D L^T when every
+/// pivot of D is a rational square; otherwise nullopt.
+std::optional<RMat> rational_inertia_factor(const Model& model);
+
 }  // namespace wrenchcert

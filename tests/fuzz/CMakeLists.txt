@@ -6,7 +6,7 @@
 if(CMAKE_CXX_COMPILER_ID MATCHES Clang)
   # The parser harness needs only the CGAL-free core (fast to build).
   add_executable(fuzz_parse_case fuzz_parse_case.cpp)
-  target_link_libraries(fuzz_parse_case PRIVATE wrenchcert_model)
+  target_link_libraries(fuzz_parse_case PRIVATE wrenchcert::core)
   add_executable(fuzz_analyze fuzz_analyze.cpp)
   target_link_libraries(fuzz_analyze PRIVATE wrenchcert::wrenchcert)
   foreach(harness fuzz_parse_case fuzz_analyze)

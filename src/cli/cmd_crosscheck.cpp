@@ -1,6 +1,6 @@
 // `wrenchcert crosscheck CASE... [--json] [--tolerance T]`: the exact analysis
 // against the planner's floating-point LPs (docs/crosscheck.md).
-#include "cli.h"
+#include "cli/cli.h"
 #include "wrenchcert/analyze.h"
 #include "wrenchcert/crosscheck.h"
 

@@ -1,5 +1,7 @@
 #include "wrenchcert/crosscheck.h"
 
+#include "tools/seed_float_lp.h"
+
 #include <cmath>
 #include <cstdio>
 #include <limits>

@@ -1,5 +1,5 @@
 // `wrenchcert draw CASE --out FILE.svg|.png`
-#include "cli.h"
+#include "cli/cli.h"
 #include "wrenchcert/draw.h"
 
 #include <iostream>

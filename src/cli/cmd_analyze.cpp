@@ -1,5 +1,5 @@
 // `wrenchcert analyze CASE [--json] [--certificate FILE]`
-#include "cli.h"
+#include "cli/cli.h"
 #include "wrenchcert/analyze.h"
 #include "wrenchcert/certificate.h"
 #include "wrenchcert/report.h"

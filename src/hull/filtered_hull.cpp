@@ -1,4 +1,4 @@
-#include "wrenchcert/filtered_hull.h"
+#include "hull/filtered_hull.h"
 
 #include "wrenchcert/linalg.h"
 
@@ -14,7 +14,7 @@ extern "C" {
 #include <map>
 #include <unordered_map>
 
-namespace wrenchcert {
+namespace wrenchcert::internal {
 
 // --- qhull candidates ----------------------------------------------------------
 
@@ -420,4 +420,4 @@ std::optional<std::vector<ConeFacet>> filtered_cone_facets(const ConeFacetBuilde
   return facets;
 }
 
-}  // namespace wrenchcert
+}  // namespace wrenchcert::internal

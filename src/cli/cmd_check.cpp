@@ -1,7 +1,7 @@
 // `wrenchcert check CERT.json`: verify a certificate with rational arithmetic
 // only (certificate_check.h).  Exit 0 if every claim holds, 4 otherwise,
 // 2 for a malformed certificate.
-#include "cli.h"
+#include "cli/cli.h"
 #include "wrenchcert/certificate_check.h"
 
 #include <iostream>

@@ -1,5 +1,5 @@
 // `wrenchcert export CASE --format ext|ine|off --out FILE`
-#include "cli.h"
+#include "cli/cli.h"
 #include "wrenchcert/export.h"
 
 #include <fstream>

@@ -1,5 +1,7 @@
 #include "wrenchcert/export.h"
 
+#include "wrenchcert/case_io.h"
+
 #include <sstream>
 
 namespace wrenchcert {

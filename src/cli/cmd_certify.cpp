@@ -1,6 +1,6 @@
 // `wrenchcert certify CASE... --out DIR` and `wrenchcert verify-fixtures FILE`
 // (docs/crosscheck.md): exact reference answers for other projects' fixtures.
-#include "cli.h"
+#include "cli/cli.h"
 #include "wrenchcert/analyze.h"
 #include "wrenchcert/fixtures.h"
 

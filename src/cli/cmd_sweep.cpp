@@ -1,5 +1,5 @@
 // `wrenchcert sweep SPEC.json [-j N] [--out PREFIX] [--width W] [--map FILE] [--zmap FILE]`
-#include "cli.h"
+#include "cli/cli.h"
 #include "wrenchcert/draw.h"
 #include "wrenchcert/sweep.h"
 

@@ -1,9 +1,8 @@
-#include "wrenchcert/float_lp.h"
+#include "tools/seed_float_lp.h"
 
-#include "wrenchcert/stability.h"
+#include "hull/glpk.h"
 
 #include <Eigen/Dense>
-#include <glpk.h>
 
 #include <algorithm>
 #include <cmath>
@@ -51,20 +50,6 @@ std::vector<double> cholesky_upper(const std::vector<double>& M, std::size_t n) 
   return R;
 }
 
-// GLPK keeps one environment per thread (thread-local storage) and never
-// frees it by itself: a thread that used GLPK (sweep workers) would leak it.
-// The first GLPK call on a thread arms a thread_local guard that frees the
-// environment when the thread ends; it never frees it earlier, so a caller's
-// own GLPK objects on the same thread are untouched until then.
-void glpk_thread_setup() {
-  struct EnvRelease {
-    ~EnvRelease() { glp_free_env(); }
-  };
-  thread_local EnvRelease release;
-  (void)release;
-  glp_term_out(GLP_OFF);
-}
-
 // A sparse LP in GLPK's terms, built row by row; solved once.
 struct LpBuilder {
   struct Row { int type; double lb, ub; };
@@ -106,8 +91,7 @@ struct LpBuilder {
     FloatLpResult r;
     r.rows = static_cast<int>(rows.size());
     r.columns = static_cast<int>(cols.size());
-    glpk_thread_setup();
-    std::unique_ptr<glp_prob, void (*)(glp_prob*)> lp(glp_create_prob(), glp_delete_prob);
+    internal::GlpkProblem lp = internal::make_glpk_problem();
     glp_set_obj_dir(lp.get(), GLP_MAX);
     if (!rows.empty()) glp_add_rows(lp.get(), r.rows);
     if (!cols.empty()) glp_add_cols(lp.get(), r.columns);
@@ -326,114 +310,6 @@ FloatInternalMargins float_internal_margins(const FloatWrenchData& d, const Floa
     m.depth = lp.solve(options);
   }
   return m;
-}
-
-std::optional<RVec> float_guided_nonnegative_solution(const std::vector<RVec>& rows, const RVec& b,
-                                                      std::size_t variables) {
-  if (rows.empty() || variables == 0 || rows.size() != b.size()) return std::nullopt;
-  glpk_thread_setup();
-  std::unique_ptr<glp_prob, void (*)(glp_prob*)> lp(glp_create_prob(), glp_delete_prob);
-  const int m = static_cast<int>(rows.size()), nv = static_cast<int>(variables);
-  glp_add_rows(lp.get(), m);
-  glp_add_cols(lp.get(), nv);
-  std::vector<int> ia{0}, ja{0};
-  std::vector<double> ar{0.0};
-  for (int i = 0; i < m; ++i) {
-    const RVec& row = rows[static_cast<std::size_t>(i)];
-    if (row.size() != variables) return std::nullopt;
-    double rhs = to_double(b[static_cast<std::size_t>(i)]);
-    if (!std::isfinite(rhs)) return std::nullopt;
-    glp_set_row_bnds(lp.get(), i + 1, GLP_FX, rhs, rhs);
-    for (int j = 0; j < nv; ++j) {
-      const Rational& a = row[static_cast<std::size_t>(j)];
-      if (a == 0) continue;
-      double v = to_double(a);
-      if (!std::isfinite(v)) return std::nullopt;
-      ia.push_back(i + 1);
-      ja.push_back(j + 1);
-      ar.push_back(v);
-    }
-  }
-  for (int j = 0; j < nv; ++j) glp_set_col_bnds(lp.get(), j + 1, GLP_LO, 0.0, 0.0);
-  if (ar.size() > 1) glp_load_matrix(lp.get(), static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
-  glp_smcp parm;
-  glp_init_smcp(&parm);
-  parm.msg_lev = GLP_MSG_OFF;
-  if (glp_simplex(lp.get(), &parm) != 0 || glp_get_status(lp.get()) != GLP_OPT) return std::nullopt;
-  std::vector<std::size_t> basic;
-  for (int j = 0; j < nv; ++j)
-    if (glp_get_col_stat(lp.get(), j + 1) == GLP_BS) basic.push_back(static_cast<std::size_t>(j));
-  // Exact: A_B x_B = b (any solution of the consistent system), then x >= 0.
-  RMat ab(rows.size(), basic.size());
-  for (std::size_t i = 0; i < rows.size(); ++i)
-    for (std::size_t k = 0; k < basic.size(); ++k) ab(i, k) = rows[i][basic[k]];
-  RVec x(variables);
-  if (!basic.empty()) {
-    auto xb = solve(ab, b);
-    if (!xb) return std::nullopt;
-    for (std::size_t k = 0; k < basic.size(); ++k) {
-      if ((*xb)[k] < 0) return std::nullopt;
-      x[basic[k]] = (*xb)[k];
-    }
-  }
-  for (std::size_t i = 0; i < rows.size(); ++i)
-    if (dot(rows[i], x) != b[i]) return std::nullopt;
-  return x;
-}
-
-std::optional<RVec> float_guided_separator(const std::vector<RVec>& vectors) {
-  if (vectors.empty()) return std::nullopt;
-  const std::size_t n = vectors.front().size();
-  if (n == 0) return std::nullopt;
-  glpk_thread_setup();
-  std::unique_ptr<glp_prob, void (*)(glp_prob*)> lp(glp_create_prob(), glp_delete_prob);
-  const int cols = static_cast<int>(n) + 1, m = static_cast<int>(vectors.size());
-  glp_set_obj_dir(lp.get(), GLP_MAX);
-  glp_add_cols(lp.get(), cols);
-  for (int j = 1; j < cols; ++j) glp_set_col_bnds(lp.get(), j, GLP_DB, -1.0, 1.0);
-  glp_set_col_bnds(lp.get(), cols, GLP_UP, 0.0, 1.0);  // t <= 1 keeps the LP bounded
-  glp_set_obj_coef(lp.get(), cols, 1.0);
-  glp_add_rows(lp.get(), m);
-  std::vector<int> ia{0}, ja{0};
-  std::vector<double> ar{0.0};
-  for (int i = 0; i < m; ++i) {
-    const RVec& v = vectors[static_cast<std::size_t>(i)];
-    if (v.size() != n) return std::nullopt;
-    // Each row scaled to unit infinity norm: the margin t is then comparable across rows.
-    double scale = 0;
-    std::vector<double> d(n);
-    for (std::size_t j = 0; j < n; ++j) {
-      d[j] = to_double(v[j]);
-      if (!std::isfinite(d[j])) return std::nullopt;
-      scale = std::max(scale, std::fabs(d[j]));
-    }
-    if (scale == 0) return std::nullopt;  // a zero vector: no separator exists
-    glp_set_row_bnds(lp.get(), i + 1, GLP_LO, 0.0, 0.0);
-    for (std::size_t j = 0; j < n; ++j)
-      if (d[j] != 0) {
-        ia.push_back(i + 1);
-        ja.push_back(static_cast<int>(j) + 1);
-        ar.push_back(d[j] / scale);
-      }
-    ia.push_back(i + 1);
-    ja.push_back(cols);
-    ar.push_back(-1.0);
-  }
-  glp_load_matrix(lp.get(), static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
-  glp_smcp parm;
-  glp_init_smcp(&parm);
-  parm.msg_lev = GLP_MSG_OFF;
-  if (glp_simplex(lp.get(), &parm) != 0 || glp_get_status(lp.get()) != GLP_OPT) return std::nullopt;
-  if (!(glp_get_obj_val(lp.get()) > 0)) return std::nullopt;
-  // Round 2^20 y to integers: short numbers for the exact test and later use.
-  RVec y(n);
-  for (std::size_t j = 0; j < n; ++j) {
-    double yj = std::ldexp(glp_get_col_prim(lp.get(), static_cast<int>(j) + 1), 20);
-    y[j] = Rational(static_cast<long>(std::llround(yj)));
-  }
-  for (const auto& v : vectors)
-    if (dot(y, v) <= 0) return std::nullopt;
-  return primitive_integer(y);
 }
 
 }  // namespace wrenchcert

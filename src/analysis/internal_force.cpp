@@ -1,13 +1,17 @@
 #include "wrenchcert/internal_force.h"
 
-#include "wrenchcert/exact_lp.h"
-#include "wrenchcert/filtered_hull.h"
-#include "wrenchcert/float_lp.h"
+#include "hull/exact_lp.h"
+#include "hull/filtered_hull.h"
+#include "hull/origin_in_hull.h"
+#include "hull/float_guidance.h"
 #include "wrenchcert/polyhedron.h"
 
 #include <stdexcept>
 
 namespace wrenchcert {
+
+// Implementation file: the internal helpers of the lower layers by name.
+using namespace internal;
 
 const char* to_string(InternalForceVerdict v) { return v == InternalForceVerdict::may ? "may" : "never"; }
 

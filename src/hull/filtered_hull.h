@@ -17,7 +17,7 @@
 #include <optional>
 #include <vector>
 
-namespace wrenchcert {
+namespace wrenchcert::internal {
 
 /// Candidate facets of conv(points) (points: m vectors of length h >= 2,
 /// affinely spanning R^h), from qhull in floating point: per facet the
@@ -115,4 +115,4 @@ std::optional<std::vector<ConeFacet>> filtered_cone_facets(const ConeFacetBuilde
 /// Precondition: the g_i are pairwise non-parallel (no repeated ray).
 bool facets_complete(const std::vector<std::vector<int>>& facets, const ModVectors& g, int dim);
 
-}  // namespace wrenchcert
+}  // namespace wrenchcert::internal

@@ -12,7 +12,7 @@
 #include <optional>
 #include <vector>
 
-namespace wrenchcert {
+namespace wrenchcert::internal {
 
 enum class Relation { less_equal, equal, greater_equal };
 
@@ -43,4 +43,4 @@ struct ProgramSolution {
 /// Solve exactly.  Throws std::runtime_error only on malformed programs.
 ProgramSolution solve_program(const Program& p);
 
-}  // namespace wrenchcert
+}  // namespace wrenchcert::internal

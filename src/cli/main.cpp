@@ -1,6 +1,6 @@
 // wrenchcert command line: parse, dispatch to the registered subcommand,
 // turn exceptions into documented exit codes.  No analysis logic here.
-#include "cli.h"
+#include "cli/cli.h"
 #include "wrenchcert/analyze.h"
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 // CGAL translation unit: the QP solver templates live here only.
 #define CGAL_USE_GMPXX 1
-#include "wrenchcert/exact_lp.h"
+#include "hull/exact_lp.h"
 
 #include <CGAL/gmpxx.h>
 #include <CGAL/QP_functions.h>
@@ -8,7 +8,7 @@
 
 #include <stdexcept>
 
-namespace wrenchcert {
+namespace wrenchcert::internal {
 
 std::size_t Program::add_row(RVec row, Relation rel, Rational rhs_value) {
   if (row.size() != variables) throw std::invalid_argument("Program::add_row: row length differs from variable count");
@@ -123,4 +123,4 @@ ProgramSolution solve_program(const Program& p) {
   return out;
 }
 
-}  // namespace wrenchcert
+}  // namespace wrenchcert::internal

@@ -1,10 +1,14 @@
 #include "wrenchcert/stability.h"
 
-#include "wrenchcert/exact_lp.h"
+#include "hull/exact_lp.h"
+#include "analysis/nearest_facet.h"
 
 #include <stdexcept>
 
 namespace wrenchcert {
+
+// Implementation file: the internal helpers of the lower layers by name.
+using namespace internal;
 
 const char* to_string(Verdict v) {
   switch (v) {
@@ -123,7 +127,7 @@ bool is_diagonal(const RMat& m) {
 
 }  // namespace
 
-std::size_t facet_minimising(const Polyhedron& P, FacetWeight weight, const RMat& matrix) {
+std::size_t internal::facet_minimising(const Polyhedron& P, FacetWeight weight, const RMat& matrix) {
   if (P.facets.empty()) throw std::logic_error("wrenchcert internal error: facet_minimising without facets");
   const std::size_t n = matrix.rows;
   // The matrix scaled to integers (a positive factor changes every w alike).
@@ -179,33 +183,6 @@ std::size_t facet_minimising(const Polyhedron& P, FacetWeight weight, const RMat
     }
   }
   return best;
-}
-
-std::optional<RMat> rational_inertia_factor(const Model& model) {
-  if (model.inertia_factor) return model.inertia_factor;
-  const RMat& M = model.inertia;
-  const std::size_t n = M.rows;
-  // M = L D L^T (L unit lower triangular); K = sqrt(D) L^T.
-  RMat L = RMat::identity(n);
-  RVec D(n);
-  for (std::size_t j = 0; j < n; ++j) {
-    Rational s = M(j, j);
-    for (std::size_t k = 0; k < j; ++k) s -= L(j, k) * L(j, k) * D[k];
-    D[j] = s;
-    if (D[j] <= 0) return std::nullopt;  // not reached for SPD M
-    for (std::size_t i = j + 1; i < n; ++i) {
-      Rational t = M(i, j);
-      for (std::size_t k = 0; k < j; ++k) t -= L(i, k) * L(j, k) * D[k];
-      L(i, j) = t / D[j];
-    }
-  }
-  RMat K(n, n);
-  for (std::size_t i = 0; i < n; ++i) {
-    auto r = exact_sqrt(D[i]);
-    if (!r) return std::nullopt;
-    for (std::size_t j = 0; j < n; ++j) K(i, j) = *r * L(j, i);
-  }
-  return K;
 }
 
 StabilityResult analyze_stability(const Model& model, const WrenchData& data, const Polyhedron& P,

@@ -1,0 +1,31 @@
+// Floats propose, exact arithmetic decides (internal): GLPK solves an LP in
+// double only to suggest a candidate, which is then rebuilt and verified in
+// exact rational arithmetic.  A failed verification means "not found this
+// way", never a verdict: callers then run the exact LP (exact_lp.h).
+#pragma once
+
+#include "wrenchcert/linalg.h"
+
+#include <optional>
+#include <vector>
+
+namespace wrenchcert::internal {
+
+/// Float-guided exact feasibility: a point of { x >= 0 : A x = b } (rows of
+/// A each of length `variables`).  GLPK solves the system in double only to
+/// choose a basis; the basic columns are then solved exactly (rational
+/// elimination) and the point is returned only if it satisfies A x = b and
+/// x >= 0 exactly.  nullopt means "not found this way" (GLPK failed, or its
+/// basis does not verify), never "infeasible".
+std::optional<RVec> float_guided_nonnegative_solution(const std::vector<RVec>& rows, const RVec& b,
+                                                      std::size_t variables);
+
+/// Float-guided exact separator: an integer y with y.v > 0 for every given
+/// vector v (all of one length n), i.e. a proof that cone(v) is pointed and
+/// misses 0 (Gordan).  GLPK solves max t s.t. y.v >= t, -1 <= y <= 1 in
+/// double; its y is rounded to small integers and returned only if y.v > 0
+/// holds exactly for every v.  nullopt means "not found this way", never
+/// "no separator exists".
+std::optional<RVec> float_guided_separator(const std::vector<RVec>& vectors);
+
+}  // namespace wrenchcert::internal

@@ -1,0 +1,25 @@
+// A small wrapper around GLPK (internal): the per-thread setup every GLPK
+// call needs and an owning handle for a problem object.  GLPK only ever
+// proposes here (docs/theory.md#hull): every answer it gives is verified in
+// exact arithmetic by its caller or reported as a floating-point result.
+#pragma once
+
+#include <glpk.h>
+
+#include <memory>
+
+namespace wrenchcert::internal {
+
+/// Call before any GLPK use on the current thread.  Silences GLPK's terminal
+/// output and arms a thread_local guard that frees the thread's GLPK
+/// environment when the thread ends (GLPK never frees it by itself, so
+/// sweep workers would leak it); never earlier, so a caller's own GLPK
+/// objects on the same thread stay valid until then.
+void glpk_thread_setup();
+
+using GlpkProblem = std::unique_ptr<glp_prob, void (*)(glp_prob*)>;
+
+/// A fresh problem object (glpk_thread_setup is called first).
+GlpkProblem make_glpk_problem();
+
+}  // namespace wrenchcert::internal
