@@ -47,6 +47,7 @@ endfunction()
 # --- core: numbers, linear algebra, model, pyramids, case reading, the certificate checker.
 # GMP and nlohmann-json only, so that `wrenchcert check` links no hull and no LP solver.
 add_library(wrenchcert_core STATIC
+  src/core/error.cpp
   src/core/rational.cpp
   src/core/linalg.cpp
   src/core/model.cpp

@@ -1,6 +1,7 @@
 // Reading a case file (docs/case-format.md) into a validated Model.
 #pragma once
 
+#include "wrenchcert/error.h"
 #include "wrenchcert/model.h"
 
 #include <nlohmann/json.hpp>
@@ -9,19 +10,6 @@
 #include <string>
 
 namespace wrenchcert {
-
-/// A problem with the user's input: which file, where in it (a JSON pointer
-/// such as "/contacts/2/normal"), and what was expected there.
-class InputError : public std::runtime_error {
- public:
-  InputError(std::string file, std::string json_path, std::string expected);
-  const std::string& file() const { return file_; }
-  const std::string& json_path() const { return json_path_; }
-  const std::string& expected() const { return expected_; }
-
- private:
-  std::string file_, json_path_, expected_;
-};
 
 /// Bounds on the input, refused up front (docs/robustness.md).  Defaults are
 /// generous for real tasks and keep one analysis within seconds.

@@ -10,12 +10,6 @@ namespace wrenchcert {
 
 using nlohmann::json;
 
-InputError::InputError(std::string file, std::string json_path, std::string expected)
-    : std::runtime_error(file + (json_path.empty() ? std::string() : ": at " + json_path) + ": " + expected),
-      file_(std::move(file)),
-      json_path_(std::move(json_path)),
-      expected_(std::move(expected)) {}
-
 namespace {
 
 // SAX handler building a DOM in which non-integer numbers keep their text.
