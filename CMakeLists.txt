@@ -66,7 +66,8 @@ add_library(wrenchcert_hull STATIC
   src/hull/origin_in_hull.cpp
   src/hull/float_guidance.cpp
   src/hull/glpk.cpp
-  src/hull/box_truncation.cpp)
+  src/hull/box_truncation.cpp
+  src/hull/lineality.cpp)
 wrenchcert_layer(wrenchcert_hull)
 target_link_libraries(wrenchcert_hull PUBLIC wrenchcert_core PRIVATE CGAL::CGAL Eigen3::Eigen ${QHULL_R_LIBRARY} ${GLPK_LIBRARY})
 target_include_directories(wrenchcert_hull PRIVATE ${QHULL_R_INCLUDE_DIR} ${GLPK_INCLUDE_DIR})

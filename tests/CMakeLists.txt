@@ -31,6 +31,7 @@ add_executable(wrenchcert_tests
   fixtures_test.cpp
   float_lp_test.cpp
   internal_force_test.cpp
+  lineality_test.cpp
   polyhedron_test.cpp
   properties_test.cpp
   stability_test.cpp

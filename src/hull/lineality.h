@@ -1,0 +1,38 @@
+// The lineality support of a finitely generated cone, found by floating point
+// and proved exactly (internal; docs/theory.md#hull).
+//
+// For rays r_1..r_R (nonzero, length n), the lineality support S is the set of
+// rays whose negatives lie in cone(r): the largest S with a strictly positive
+// combination sum_{i in S} lambda_i r_i = 0.  A Tucker-type alternative makes
+// the answer checkable: S is exactly that set iff there are
+//   lambda >= 1 on S with sum_{i in S} lambda_i r_i = 0                  (lower bound)
+//   y with y.r_i = 0 for i in S and y.r_j > 0 for every j outside S     (upper bound)
+// (the first puts each r_i, i in S, in the lineality space; the second shows
+// that no other ray is: y.r >= 0 on the cone, so any combination summing to
+// zero has zero weight on the rays with y.r > 0).  GLPK proposes S; both
+// witnesses are then built and verified in exact rational arithmetic.
+#pragma once
+
+#include "wrenchcert/linalg.h"
+
+#include <optional>
+#include <vector>
+
+namespace wrenchcert::internal {
+
+struct LinealityProof {
+  std::vector<bool> in_lineality;  ///< per ray: in S
+  RVec lambda;                     ///< per ray: >= 1 on S, 0 elsewhere; sum lambda_i r_i = 0
+  RVec y;                          ///< y.r_i = 0 on S, > 0 elsewhere (empty when S is every ray)
+};
+
+/// S with both witnesses, verified exactly; nullopt when the floating-point
+/// proposal does not verify ("not found this way": ask the exact LP).
+/// Precondition: every ray is nonzero and of the same length n >= 1.
+std::optional<LinealityProof> float_guided_lineality(const std::vector<RVec>& rays);
+
+/// Exact check of a proof (what float_guided_lineality verifies before it
+/// returns); exposed for the tests.
+bool lineality_proof_holds(const std::vector<RVec>& rays, const LinealityProof& proof);
+
+}  // namespace wrenchcert::internal

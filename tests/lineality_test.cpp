@@ -1,0 +1,146 @@
+// float_guided_lineality against the exact lineality LP (CGAL's exact QP
+// solver through exact_lp.h), and the exact proof check against tampering.
+#include "hull/exact_lp.h"
+#include "hull/lineality.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace wrenchcert;
+using namespace wrenchcert::internal;  // white-box tests of internal helpers
+
+namespace {
+
+// Reference: rays in the lineality space by the exact LP
+// max sum t_i s.t. sum lambda_i r_i = 0, 0 <= t_i <= min(lambda_i, 1).
+std::vector<bool> exact_support(const std::vector<RVec>& rays) {
+  const std::size_t R = rays.size(), n = rays.front().size();
+  Program lp;
+  lp.variables = 2 * R;
+  for (std::size_t k = 0; k < n; ++k) {
+    RVec row(2 * R);
+    for (std::size_t i = 0; i < R; ++i) row[i] = rays[i][k];
+    lp.add_row(std::move(row), Relation::equal, 0);
+  }
+  for (std::size_t i = 0; i < R; ++i) {
+    RVec row(2 * R);
+    row[R + i] = 1;
+    row[i] = -1;
+    lp.add_row(std::move(row), Relation::less_equal, 0);
+  }
+  lp.objective = RVec(2 * R);
+  lp.lower.assign(2 * R, Rational(0));
+  lp.upper.assign(2 * R, std::nullopt);
+  for (std::size_t i = 0; i < R; ++i) {
+    lp.objective[R + i] = -1;
+    lp.upper[R + i] = Rational(1);
+  }
+  ProgramSolution s = solve_program(lp);
+  EXPECT_EQ(s.status, ProgramStatus::optimal);
+  std::vector<bool> S(R);
+  for (std::size_t i = 0; i < R; ++i) S[i] = s.x[R + i] == 1;
+  return S;
+}
+
+RVec v(std::initializer_list<long> xs) {
+  RVec r;
+  for (long x : xs) r.emplace_back(x);
+  return r;
+}
+
+// A cone with a lineality space of dimension `lin` in R^n: `lin` random
+// vectors and minus their sum (so they positively span a subspace L), plus
+// `pointed` rays with a positive last coordinate after adding random elements
+// of L (so none of them is in L: the last coordinate is 0 on L).
+std::vector<RVec> random_cone(std::mt19937& rng, std::size_t n, std::size_t lin, std::size_t pointed) {
+  std::uniform_int_distribution<int> d(-5, 5), pos(1, 5);
+  std::vector<RVec> L, rays;
+  RVec sum(n);
+  for (std::size_t i = 0; i < lin; ++i) {
+    RVec x(n);
+    for (std::size_t k = 0; k + 1 < n; ++k) x[k] = d(rng);
+    if (is_zero(x)) x[0] = 1;
+    L.push_back(x);
+    sum = sum + x;
+    rays.push_back(x);
+  }
+  if (lin > 0) rays.push_back(Rational(-1) * sum);
+  if (lin > 0 && is_zero(sum)) rays.pop_back();
+  for (std::size_t j = 0; j < pointed; ++j) {
+    RVec x(n);
+    for (std::size_t k = 0; k + 1 < n; ++k) x[k] = d(rng);
+    x[n - 1] = pos(rng);
+    rays.push_back(x);
+  }
+  std::shuffle(rays.begin(), rays.end(), rng);
+  return rays;
+}
+
+}  // namespace
+
+TEST(Lineality, HandExamples) {
+  // The square's four rays +-e1, +-e2 in R^3 plus e3: S = the first four
+  // (lambda = 1 each sums to 0); y = e3 separates e3.
+  std::vector<RVec> rays{v({1, 0, 0}), v({-1, 0, 0}), v({0, 1, 0}), v({0, -1, 0}), v({0, 0, 1})};
+  auto p = float_guided_lineality(rays);
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->in_lineality, (std::vector<bool>{true, true, true, true, false}));
+  EXPECT_GT(dot(p->y, rays[4]), 0);
+  // A pointed cone: S empty, y separates all.
+  std::vector<RVec> pointed{v({1, 0}), v({1, 1}), v({0, 1})};
+  p = float_guided_lineality(pointed);
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->in_lineality, (std::vector<bool>{false, false, false}));
+  // Positive spanning set of R^2: every ray in S, no y needed.
+  std::vector<RVec> all{v({1, 0}), v({-1, 1}), v({-1, -1})};
+  p = float_guided_lineality(all);
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->in_lineality, (std::vector<bool>{true, true, true}));
+  EXPECT_TRUE(p->y.empty());
+  // A half-plane: e1, -e1, e2 in R^2 (the boundary line is the lineality).
+  std::vector<RVec> half{v({1, 0}), v({-1, 0}), v({0, 1})};
+  p = float_guided_lineality(half);
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->in_lineality, (std::vector<bool>{true, true, false}));
+}
+
+TEST(Lineality, RandomConesAgreeWithExactLp) {
+  std::mt19937 rng(20261215);
+  int proved = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    std::size_t n = 3 + static_cast<std::size_t>(trial % 4);  // 3..6
+    std::size_t lin = static_cast<std::size_t>(trial % 5);
+    std::size_t pointed = static_cast<std::size_t>(trial % 7);
+    auto rays = random_cone(rng, n, lin, pointed);
+    if (rays.empty()) continue;
+    auto expected = exact_support(rays);
+    auto p = float_guided_lineality(rays);
+    if (!p) continue;  // "not found this way" is allowed; a wrong proof is not
+    ++proved;
+    EXPECT_EQ(p->in_lineality, expected) << "trial " << trial;
+    EXPECT_TRUE(lineality_proof_holds(rays, *p));
+  }
+  EXPECT_GT(proved, 140);  // the float route should nearly always succeed on such data
+}
+
+TEST(Lineality, TamperedProofsFail) {
+  std::vector<RVec> rays{v({1, 0, 0}), v({-1, 0, 0}), v({0, 1, 0}), v({0, -1, 0}), v({0, 0, 1})};
+  auto p = float_guided_lineality(rays);
+  ASSERT_TRUE(p);
+  ASSERT_TRUE(lineality_proof_holds(rays, *p));
+  auto bad = *p;
+  bad.in_lineality[4] = true;  // e3 is not in the lineality space
+  bad.lambda[4] = 1;
+  EXPECT_FALSE(lineality_proof_holds(rays, bad));
+  bad = *p;
+  bad.in_lineality[0] = false;  // claiming e1 is outside: y.e1 = 0 refutes it
+  bad.lambda[0] = 0;
+  EXPECT_FALSE(lineality_proof_holds(rays, bad));
+  bad = *p;
+  bad.lambda[1] = Rational(1, 2);  // below 1
+  EXPECT_FALSE(lineality_proof_holds(rays, bad));
+  bad = *p;
+  bad.y = Rational(-1) * bad.y;
+  EXPECT_FALSE(lineality_proof_holds(rays, bad));
+}
