@@ -78,6 +78,17 @@ struct Prepared {
   wc::FloatWrenchData fdata;
 };
 
+// The limits a family is parsed with: the defaults, or raised (as a user
+// would with --max-contacts etc.) for the families that exceed them.
+wc::InputLimits limits_of(const wb::FamilySpec& f) {
+  wc::InputLimits l;
+  if (f.raised_limits) {
+    l.max_contacts = 1u << 16;
+    l.max_generators = 1u << 17;
+  }
+  return l;
+}
+
 Prepared& prepared(const wb::FamilySpec& f) {
   static std::map<std::string, std::unique_ptr<Prepared>> cache;
   auto& slot = cache[f.name];
@@ -85,7 +96,7 @@ Prepared& prepared(const wb::FamilySpec& f) {
     slot = std::make_unique<Prepared>();
     slot->spec = f;
     slot->json = wb::case_json(f);
-    slot->model = wc::parse_case(slot->json, f.name + ".json");
+    slot->model = wc::parse_case(slot->json, f.name + ".json", limits_of(f));
     slot->data = wc::wrench_data(slot->model);
     slot->vrep = wb::v_representation(slot->data);
     slot->dvrep = wb::to_double(slot->vrep);
@@ -99,7 +110,7 @@ Prepared& prepared(const wb::FamilySpec& f) {
 long run_once(const Prepared& p, Method m) {
   switch (m) {
     case Method::parse: {
-      wc::Model model = wc::parse_case(p.json, p.spec.name + ".json");
+      wc::Model model = wc::parse_case(p.json, p.spec.name + ".json", limits_of(p.spec));
       return static_cast<long>(model.contacts.size());
     }
     case Method::analyze: {
@@ -174,11 +185,20 @@ CheckRow check_family(const wb::FamilySpec& f, bool canonical, bool time_all, do
     row.z1_glpk = wc::to_string(lp.status);
   }
 
-  t0 = std::chrono::steady_clock::now();
-  wb::HullCount q = wb::qhull_facets(p.dvrep);
-  row.first_seconds[Method::qhull] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (q.ok) row.qhull = q.facets;
-  else row.note += "qhull: " + q.note + "; ";
+  // P = R^n (force closure): the cone is not pointed, so the sliced-cone
+  // qhull baseline does not apply, and cddlib's enumeration of a whole space
+  // is only run on the small ones.
+  const bool whole = a.polyhedron->whole_space();
+  if (whole) {
+    row.note += "P = R^n (force closure): qhull baseline not applicable; ";
+    if (row.generators > 128) cdd_skip_generators = 0;
+  } else {
+    t0 = std::chrono::steady_clock::now();
+    wb::HullCount q = wb::qhull_facets(p.dvrep);
+    row.first_seconds[Method::qhull] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (q.ok) row.qhull = q.facets;
+    else row.note += "qhull: " + q.note + "; ";
+  }
 
   if (row.generators <= cdd_skip_generators) {
     t0 = std::chrono::steady_clock::now();
@@ -191,7 +211,12 @@ CheckRow check_family(const wb::FamilySpec& f, bool canonical, bool time_all, do
   if (time_all)
     for (Method m : {Method::parse, Method::full, Method::hull}) row.first_seconds[m] = seconds_of(p, m);
 
-  row.mismatch = row.qhull != row.exact || (row.cdd >= 0 && row.cdd != row.exact) ||
+  // qhull rounds the input to double: on many-digit inputs its merged facet
+  // count is reported, not counted as a mismatch (cddlib is the exact anchor).
+  const bool float_can_merge = f.digits > 17;
+  if (float_can_merge && !whole && row.qhull != row.exact)
+    row.note += "qhull (double input) finds " + std::to_string(row.qhull) + " facets; ";
+  row.mismatch = (!whole && !float_can_merge && row.qhull != row.exact) || (row.cdd >= 0 && row.cdd != row.exact) ||
                  (row.cdd < 0 && row.generators <= cdd_skip_generators);
   if (row.mismatch)
     std::fprintf(stderr,
@@ -434,7 +459,7 @@ int results_mode(const std::string& path, double budget, const std::string& only
     double worst_ratio = 0;
     bool all = true;
     for (const auto& f : families)
-      if (f.dimension == 3 && f.generators() <= 128) {
+      if (f.dimension == 3 && f.generators() <= 128 && f.shape == wb::Shape::cradle_or_bowl) {
         double r = med(Method::full, f.name) / med(Method::qhull, f.name);
         if (r > worst_ratio) { worst_ratio = r; worst = f.name; }
         all = all && r <= 2;
@@ -460,6 +485,15 @@ int results_mode(const std::string& path, double budget, const std::string& only
       md << "* Peak memory under 256 MB at 32×8 (all 32×8 variants): **" << (worst < 256 * 1000 ? "met" : "NOT met")
          << "** (worst " << worst / 1024.0 << " MiB).\n";
   }
+  // The cliff targets: common-but-hard inputs (force closure, many contacts, huge digits).
+  for (auto [name, limit_us] : std::vector<std::pair<std::string, double>>{
+           {"closure_64x8", 50e3}, {"closure_128x8", 150e3}, {"planar_random_256", 20e3},
+           {"planar_random_1024", 100e3}, {"planar_random_40_digits1000", 2e6}})
+    if (find(name) >= 0) {
+      double t = med(Method::full, name);
+      md << "* " << name << " full analysis within " << fmt_time(limit_us) << ": **" << (t <= limit_us ? "met" : "NOT met")
+         << "** (" << fmt_time(t) << ").\n";
+    }
   if (rss_kb.count("cddlib/spatial_12x8"))
     md << "* For comparison, cddlib's peak RSS at 12×8: " << rss_kb["cddlib/spatial_12x8"] / 1024.0 << " MiB.\n";
   if (mismatch) md << "\n**FACET COUNT MISMATCH in at least one family: see the tables.**\n";

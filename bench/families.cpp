@@ -22,6 +22,17 @@ json num(const Rational& q) {
   return json(wrenchcert::to_string(q));
 }
 
+// 1 / (10^(digits-1) + 7i + 1): a positive rational whose denominator has
+// `digits` digits (big-digit families; far below any segment length).
+Rational tiny(int digits, int i) {
+  wrenchcert::Integer d;
+  // Three digits fewer: the sums with the base coordinates (denominators up
+  // to 3 digits) must stay within `digits`.
+  mpz_ui_pow_ui(d.get_mpz_t(), 10, static_cast<unsigned long>(digits - 4));
+  d += 7 * i + 1;
+  return Rational(wrenchcert::Integer(1), d);
+}
+
 // mu in [1/4, 11/24], cycling with the contact index (no double involved).
 Rational mu_of(int i) { return Rational(1, 4) + Rational(i % 6, 24); }
 
@@ -37,6 +48,7 @@ std::string planar_case(const FamilySpec& f) {
   json contacts = json::array();
   for (int i = 0; i < f.contacts; ++i) {
     Rational x = Rational(-1) + Rational(2 * (3 * i + 1), 3 * f.contacts);
+    if (f.shape == Shape::big_digits) x += tiny(f.digits, i);  // stays inside its segment
     int seg = 0;
     while (seg < 3 && x > vx[static_cast<std::size_t>(seg) + 1]) ++seg;
     const std::size_t s = static_cast<std::size_t>(seg);
@@ -60,21 +72,24 @@ std::string planar_case(const FamilySpec& f) {
 }
 
 struct Quad { long a, b, c, d; };
+using RVec3 = std::array<Rational, 3>;
 
 // Primitive Pythagorean quadruples a^2 + b^2 + c^2 = d^2 with c/d >= 3/5
-// (directions within 53 degrees of +z), d <= 25, in a fixed order.
-std::vector<Quad> upward_quadruples() {
+// (directions within 53 degrees of +z), d <= 25, in a fixed order; with
+// `all_round`, every direction (c of either sign, c = 0 included).
+std::vector<Quad> upward_quadruples(bool all_round = false) {
   std::vector<Quad> out;
   for (long d = 1; d <= 25; ++d)
     for (long a = -d; a <= d; ++a)
       for (long b = -d; b <= d; ++b) {
         long c2 = d * d - a * a - b * b;
-        if (c2 <= 0) continue;
+        if (c2 < 0 || (c2 == 0 && !all_round)) continue;
         long c = 0;
         while ((c + 1) * (c + 1) <= c2) ++c;
-        if (c * c != c2 || 5 * c < 3 * d) continue;
+        if (c * c != c2 || (!all_round && 5 * c < 3 * d)) continue;
         if (std::gcd(std::gcd(std::labs(a), std::labs(b)), std::gcd(c, d)) != 1) continue;
         out.push_back({a, b, c, d});
+        if (all_round && c > 0) out.push_back({a, b, -c, d});
       }
   return out;
 }
@@ -86,8 +101,11 @@ std::vector<Quad> upward_quadruples() {
 // replacement by a Fisher-Yates shuffle driven by std::mt19937 (seed 2024;
 // its output sequence is fixed by the standard).  Normals within 53 degrees
 // of vertical and mu <= 11/24 keep the wrench cone pointed.
+// The closure shape draws from every direction instead (contacts all round
+// the ball, mu = 1/2): the edge wrenches positively span R^6, P = R^6.
 std::string spatial_case(const FamilySpec& f) {
-  std::vector<Quad> q = upward_quadruples();
+  const bool closure = f.shape == Shape::closure;
+  std::vector<Quad> q = upward_quadruples(closure);
   std::mt19937 rng(2024u);
   for (std::size_t i = q.size() - 1; i > 0; --i) {
     std::size_t j = static_cast<std::size_t>(rng() % (i + 1));
@@ -96,11 +114,14 @@ std::string spatial_case(const FamilySpec& f) {
   json contacts = json::array();
   for (int i = 0; i < f.contacts; ++i) {
     const Quad& u = q[static_cast<std::size_t>(i)];
+    RVec3 p{Rational(-u.a, u.d), Rational(-u.b, u.d), Rational(-u.c, u.d)};
+    if (f.shape == Shape::big_digits)
+      for (int k = 0; k < 3; ++k) p[static_cast<std::size_t>(k)] += (k + 1) * tiny(f.digits, i);
     json c = {{"name", "c" + std::to_string(i)},
               {"kind", "environment"},
-              {"position", {num(Rational(-u.a, u.d)), num(Rational(-u.b, u.d)), num(Rational(-u.c, u.d))}},
+              {"position", {num(p[0]), num(p[1]), num(p[2])}},
               {"normal", {u.a, u.b, u.c}},
-              {"mu", num(mu_of(i))}};
+              {"mu", closure ? num(Rational(1, 2)) : num(mu_of(i))}};
     if (i < f.force_controlled) {
       c["kind"] = "force_controlled";
       if (f.force_mode == ForceMode::normal_joint) {
@@ -127,6 +148,39 @@ std::string spatial_case(const FamilySpec& f) {
   return doc.dump();
 }
 
+// Planar force closure at scale: N contacts at random on the boundary of the
+// square [-1, 1]^2 (side and position k/1000 from std::mt19937 seeded 7, whose
+// output sequence the standard fixes), inward normals, mu = 1/2.  With
+// contacts on opposite sides the edge wrenches positively span R^3: P = R^3.
+std::string random_planar_case(const FamilySpec& f) {
+  std::mt19937 rng(7u);
+  json contacts = json::array();
+  for (int i = 0; i < f.contacts; ++i) {
+    const long side = static_cast<long>(rng() % 4);
+    Rational t(static_cast<long>(rng() % 1801) - 900, 1000);
+    if (f.digits > 0) t += tiny(f.digits, i);  // huge digits, still inside the side
+    Rational px = t, py = t;
+    long nx = 0, ny = 0;
+    switch (side) {
+      case 0: px = -1; nx = 1; break;
+      case 1: px = 1; nx = -1; break;
+      case 2: py = -1; ny = 1; break;
+      default: py = 1; ny = -1; break;
+    }
+    contacts.push_back({{"name", "c" + std::to_string(i)},
+                        {"kind", "environment"},
+                        {"position", {num(px), num(py)}},
+                        {"normal", {nx, ny}}});
+  }
+  json doc = {{"name", f.name},
+              {"description", "benchmark family (bench/families.cpp): random planar contacts, force closure"},
+              {"dimension", 2},
+              {"object", {{"center_of_mass", {0, 0}}, {"weight", 1}, {"gravity_direction", {0, -1}}}},
+              {"friction", {{"mu", "1/2"}, {"edges", 2}}},
+              {"contacts", contacts}};
+  return doc.dump();
+}
+
 }  // namespace
 
 std::vector<FamilySpec> all_families() {
@@ -148,9 +202,39 @@ std::vector<FamilySpec> all_families() {
   for (auto [n, s] : std::vector<std::pair<int, int>>{{12, 8}, {16, 8}})
     out.push_back({"spatial_" + std::to_string(n) + "x" + std::to_string(s) + "_ff2", "spatial bowl, 2 commanded forces",
                    3, n, s, 2, ForceMode::full_force});
+  // The hard-but-common families (force closure, many contacts, huge digits).
+  for (int n : {6, 12, 32, 64, 128}) {
+    FamilySpec f{"closure_" + std::to_string(n) + "x8", "spatial force closure", 3, n, 8, 0, ForceMode::normal_joint};
+    f.shape = Shape::closure;
+    out.push_back(f);
+  }
+  for (int n : {64, 256, 1024}) {
+    FamilySpec f{"planar_random_" + std::to_string(n), "planar random contacts (force closure)", 2, n, 2, 0,
+                 ForceMode::normal_joint};
+    f.shape = Shape::random_planar;
+    f.raised_limits = n > 256;
+    out.push_back(f);
+  }
+  {
+    FamilySpec c{"planar_40_digits1000", "big digits", 2, 40, 2, 0, ForceMode::normal_joint};
+    c.shape = Shape::big_digits;
+    c.digits = 1000;
+    out.push_back(c);
+    FamilySpec f{"planar_random_40_digits1000", "big digits", 2, 40, 2, 0, ForceMode::normal_joint};
+    f.shape = Shape::random_planar;
+    f.digits = 1000;
+    out.push_back(f);
+    FamilySpec g{"spatial_12x8_digits200", "big digits", 3, 12, 8, 0, ForceMode::normal_joint};
+    g.shape = Shape::big_digits;
+    g.digits = 200;
+    out.push_back(g);
+  }
   return out;
 }
 
-std::string case_json(const FamilySpec& f) { return f.dimension == 2 ? planar_case(f) : spatial_case(f); }
+std::string case_json(const FamilySpec& f) {
+  if (f.shape == Shape::random_planar) return random_planar_case(f);
+  return f.dimension == 2 ? planar_case(f) : spatial_case(f);
+}
 
 }  // namespace wrenchcert_bench

@@ -18,6 +18,14 @@ enum class ForceMode {
   full_force,
 };
 
+/// Which generator builds the family's case (families.cpp).
+enum class Shape {
+  cradle_or_bowl,  ///< planar cradle / spatial bowl: a pointed wrench cone, P has facets
+  closure,         ///< spatial contacts all round a ball: force closure, P = R^6
+  random_planar,   ///< random contacts on a square's boundary: force closure, P = R^3
+  big_digits,      ///< the cradle / bowl with positions of many digits
+};
+
 struct FamilySpec {
   std::string name;       ///< e.g. "spatial_12x8_fc1"
   std::string group;      ///< table the family is reported in
@@ -26,6 +34,11 @@ struct FamilySpec {
   int edges = 2;          ///< s (2 for planar)
   int force_controlled = 0;
   ForceMode force_mode = ForceMode::normal_joint;
+  Shape shape = Shape::cradle_or_bowl;
+  int digits = 0;         ///< > 0: positions perturbed by rationals with this many digits
+  /// Larger than the default input limits (case_io.h InputLimits): parsed
+  /// with raised limits, as a user would run it with --max-contacts etc.
+  bool raised_limits = false;
   int generators() const { return contacts * edges; }
 };
 
