@@ -49,3 +49,7 @@ add_dependencies(wrenchcert_tests wrenchcert_cli)
 gtest_discover_tests(wrenchcert_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 
 add_subdirectory(fuzz)
+
+# --- Layering: the dependency-direction check (tests/layering/, cmake -P
+# scripts, nothing to build).
+add_subdirectory(layering)
