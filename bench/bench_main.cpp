@@ -388,7 +388,7 @@ int results_mode(const std::string& path, double budget, const std::string& only
      << "run many iterations per repetition, slow ones one). Repetitions per benchmark: " << (quick ? "3–15 (9 for the fast ones), 1 for runs over 10 s (--quick)" : "5–15 (9 for the fast ones), 3 for runs over 10 s") << "; the `reps` note in a cell says when fewer.\n"
      << "* Columns: `parse` = parse_case of the generated JSON; `analyze` = wrenchcert::analyze (wrench data, "
      << "exact hull, stability, internal force); **`full`** = analyze + make_certificate (the full exact "
-     << "analysis); `hull` = build_polyhedron alone; `GLPK z1` = float_z1 (float_lp.h) on pre-converted data; "
+     << "analysis); `hull` = build_polyhedron alone; `GLPK z1` = float_z1 (src/tools/seed_float_lp.h) on pre-converted data; "
      << "`qhull`, `cddlib` = facet enumeration of P from its V-representation (see below).\n"
      << "* Ratios: full/qhull, full/GLPK, cddlib/full. Peak RSS: ru_maxrss of a fresh child process that "
      << "prepares the family and runs one full analysis (a child that does nothing peaks at "

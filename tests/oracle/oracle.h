@@ -11,7 +11,8 @@
 // not fast: they enumerate subsets.  Intended sizes: ~20 generators in R^3,
 // ~12 in R^6.  cdd_hrep handles ~100 generators in R^6.
 //
-// Conventions (mathematical contract: /work/shared/spec.md)
+// Conventions (the definitions of docs/theory.md §2 and the canonical form of
+// §6 steps 10-11, restated here so that the oracle reads no wrenchcert code)
 //  * P = conv(points) + cone(rays) in R^n, points non-empty.
 //  * A facet is a halfspace a.x <= b.  Canonical form: a is a primitive
 //    integer vector (integers with gcd 1), b scaled by the same positive
