@@ -25,6 +25,7 @@ add_executable(wrenchcert_tests
   degeneracy_test.cpp
   determinism_test.cpp
   differential_test.cpp
+  docs_examples_test.cpp
   draw_test.cpp
   export_test.cpp
   filtered_hull_test.cpp
