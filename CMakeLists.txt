@@ -53,7 +53,8 @@ add_library(wrenchcert_core STATIC
   src/core/model.cpp
   src/core/pyramid.cpp
   src/core/case_io.cpp
-  src/core/certificate_check.cpp)
+  src/core/certificate_check.cpp
+  src/core/certificate_completeness_check.cpp)
 wrenchcert_layer(wrenchcert_core)
 target_link_libraries(wrenchcert_core PUBLIC nlohmann_json::nlohmann_json ${GMPXX_LIBRARY} ${GMP_LIBRARY})
 add_library(wrenchcert::core ALIAS wrenchcert_core)
@@ -79,6 +80,7 @@ add_library(wrenchcert_analysis STATIC
   src/analysis/internal_force.cpp
   src/analysis/analyze.cpp
   src/analysis/certificate.cpp
+  src/analysis/certificate_completeness.cpp
   src/analysis/report.cpp)
 wrenchcert_layer(wrenchcert_analysis)
 target_link_libraries(wrenchcert_analysis PUBLIC wrenchcert_hull)

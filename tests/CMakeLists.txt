@@ -21,6 +21,7 @@ add_executable(wrenchcert_tests
   bad_input_test.cpp
   cases_test.cpp
   certificate_test.cpp
+  certificate_completeness_test.cpp
   crosscheck_test.cpp
   degeneracy_test.cpp
   determinism_test.cpp

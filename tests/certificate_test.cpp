@@ -78,7 +78,7 @@ INSTANTIATE_TEST_SUITE_P(Cases, CertificateOfCase, ::testing::ValuesIn(case_file
 
 // --- the seed: exact claims and the shape of the proofs -----------------------
 
-TEST(Certificate, SeedCertifiesZ1AndBoundsZ) {
+TEST(Certificate, SeedCertifiesZ1AndZ) {
   json c = certificate_of(case_path("seed/seed_force_controlled.json"));
   const json& s = c["stability"];
   EXPECT_EQ(s["verdict"], "stable");
@@ -86,7 +86,7 @@ TEST(Certificate, SeedCertifiesZ1AndBoundsZ) {
   EXPECT_TRUE(s["cross_polytope"]["certifies_z1"].get<bool>());
   EXPECT_EQ(s["cross_polytope"]["vertices"].size(), 6u);
   EXPECT_EQ(q(s["z"]["squared"]), Rational(4489, 129200));  // spec §5
-  EXPECT_EQ(s["z"]["bound"], "upper");
+  EXPECT_FALSE(s["z"].contains("bound"));  // exact: the completeness proof gives z >= as well
   // One force-controlled part (the robot): one y_j per inequality.
   EXPECT_EQ(s["nearest_facet"]["y"].size(), 1u);
   EXPECT_EQ(c["internal_force"]["verdict"], "never");

@@ -7,6 +7,7 @@
 #include "wrenchcert/certificate_check.h"
 #include "hull/exact_lp.h"
 #include "analysis/nearest_facet.h"
+#include "analysis/certificate_completeness.h"
 #include "hull/float_guidance.h"
 #include "wrenchcert/report.h"
 
@@ -168,6 +169,13 @@ json stable_proof(const Model& model, const WrenchData& d, const Polyhedron& P, 
   const Facet& nf = P.facets[static_cast<std::size_t>(r.nearest_facet)];
   s["nearest_facet"] = valid_inequality(d, nf.a, nf.b);
   if (!certifies_z1) s["z1"].erase("squared");
+  // Every facet, proven complete: then z is exact, not only an upper bound.
+  if (auto proof = completeness_proof(
+          d, P, [&](const RVec& target, bool homogeneous) { return combination(d, target, homogeneous); },
+          [&](const RVec& a, const Rational& b) { return valid_inequality(d, a, b); })) {
+    s["completeness"] = std::move(*proof);
+    s["z"].erase("bound");
+  }
   (void)model;
   return s;
 }
@@ -276,7 +284,7 @@ std::string read_file(const std::string& path) {
 json make_certificate(const Model& model, const Analysis& a, const std::string& case_text) {
   json c;
   c["format"] = "wrenchcert-certificate";
-  c["format_version"] = 1;
+  c["format_version"] = kCertificateFormatVersion;
   c["tool_version"] = version();
   c["case"] = json{{"source", model.source}, {"sha256", sha256_hex(case_text)}, {"text", case_text}};
   const InternalForceResult& f = a.internal_force;
@@ -284,7 +292,7 @@ json make_certificate(const Model& model, const Analysis& a, const std::string& 
   ij["verdict"] = to_string(f.verdict);
   if (f.verdict == InternalForceVerdict::may) {
     ij["k"] = exact_vector(f.k);
-    json by = json::array();  // for people; the checker ignores it
+    json by = json::array();  // for people; the checker re-derives it from k
     for (const auto& cf : f.forces) {
       json e{{"contact", cf.contact}, {"k", exact_vector(cf.k)}, {"force", exact_vector(cf.force)}};
       if (cf.contact >= 0) e["name"] = model.contacts[static_cast<std::size_t>(cf.contact)].name;

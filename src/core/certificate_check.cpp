@@ -1,16 +1,22 @@
 // Certificate checker: rational arithmetic only (docs/certificates.md).
 //
-// Structure: small readers (malformed input -> InputError), one `require`
-// (a claim that does not hold -> Failed), and one checker per kind of proof:
-// membership (a point of P), ray (a direction of P's recession cone),
-// valid inequality (a.Q <= b on all of P).  The verdict checks combine them.
+// Structure: small readers (malformed input, unknown fields -> InputError),
+// one `require` (a claim that does not hold -> CertificateFailure), and one
+// checker per kind of proof: membership (a point of P), ray (a direction of
+// P's recession cone), valid inequality (a.Q <= b on all of P); the
+// completeness of a facet list is certificate_completeness_check.cpp.  The
+// verdict checks combine them.
 #include "wrenchcert/certificate_check.h"
 
+#include "core/certificate_completeness_check.h"
+#include "core/certificate_reader.h"
 #include "wrenchcert/case_io.h"
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 namespace wrenchcert {
@@ -60,54 +66,86 @@ std::string sha256_hex(const std::string& data) {
   return out;
 }
 
-namespace {
+namespace internal {
 
 using json = nlohmann::json;
 
-// A claim that does not hold: where (JSON pointer) and why.
-struct Failed {
-  std::string claim, message;
-};
-
-void require(bool condition, const std::string& claim, const std::string& message) {
-  if (!condition) throw Failed{claim, message};
+std::string show(const RVec& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + to_string(v[i]);
+  return s + "]";
 }
 
+std::string pointer_token(const std::string& key) {
+  std::string out;
+  for (char c : key) {
+    if (c == '~') out += "~0";
+    else if (c == '/') out += "~1";
+    else out += c;
+  }
+  return out;
+}
+
+const json& CertificateReader::at(const json& node, const std::string& key, const std::string& path) const {
+  if (!node.is_object() || !node.contains(key)) throw InputError(source, path, "expected a field \"" + key + "\"");
+  return node[key];
+}
+std::string CertificateReader::text(const json& node, const std::string& path) const {
+  if (!node.is_string()) throw InputError(source, path, "expected a string");
+  return node.get<std::string>();
+}
+bool CertificateReader::boolean(const json& node, const std::string& path) const {
+  if (!node.is_boolean()) throw InputError(source, path, "expected true or false");
+  return node.get<bool>();
+}
+Rational CertificateReader::number(const json& node, const std::string& path) const {
+  return read_rational(node, source, path, number_limits);
+}
+std::size_t CertificateReader::index(const json& node, const std::string& path, std::size_t bound) const {
+  Rational x = number(node, path);
+  if (x.get_den() != 1 || x < 0 || x >= Rational(static_cast<long>(bound)))
+    throw InputError(source, path, "expected an index in [0, " + std::to_string(bound) + ")");
+  return static_cast<std::size_t>(x.get_num().get_ui());
+}
+RVec CertificateReader::vec(const json& node, const std::string& path) const {
+  if (!node.is_array()) throw InputError(source, path, "expected an array of numbers");
+  RVec v;
+  for (std::size_t i = 0; i < node.size(); ++i) v.push_back(number(node[i], path + "/" + std::to_string(i)));
+  return v;
+}
+std::vector<RVec> CertificateReader::vecs(const json& node, const std::string& path) const {
+  if (!node.is_array()) throw InputError(source, path, "expected an array of arrays of numbers");
+  std::vector<RVec> v;
+  for (std::size_t i = 0; i < node.size(); ++i) v.push_back(vec(node[i], path + "/" + std::to_string(i)));
+  return v;
+}
+const json& CertificateReader::array(const json& node, const std::string& path) const {
+  if (!node.is_array()) throw InputError(source, path, "expected an array");
+  return node;
+}
+void CertificateReader::only(const json& node, const std::string& path, std::initializer_list<const char*> allowed) const {
+  if (!node.is_object()) throw InputError(source, path, "expected an object");
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    bool known = false;
+    for (const char* a : allowed) known = known || it.key() == a;
+    if (known) continue;
+    std::string list;
+    for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+    throw InputError(source, path + "/" + pointer_token(it.key()), "no such field here (allowed: " + list + ")");
+  }
+}
+
+}  // namespace internal
+
+namespace {
+
+using json = nlohmann::json;
+using internal::CertificateFailure;
+using internal::CertificateReader;
+using internal::require;
+using internal::show;
+
 std::string str(const Rational& q) { return to_string(q); }
-
-// ---------------------------------------------------------------- readers
-struct Reader {
-  const std::string& source;
-  InputLimits number_limits;  ///< for the certificate's own numbers
-
-  const json& at(const json& node, const std::string& key, const std::string& path) const {
-    if (!node.is_object() || !node.contains(key)) throw InputError(source, path, "expected a field \"" + key + "\"");
-    return node[key];
-  }
-  std::string text(const json& node, const std::string& path) const {
-    if (!node.is_string()) throw InputError(source, path, "expected a string");
-    return node.get<std::string>();
-  }
-  Rational number(const json& node, const std::string& path) const {
-    return read_rational(node, source, path, number_limits);
-  }
-  RVec vec(const json& node, const std::string& path) const {
-    if (!node.is_array()) throw InputError(source, path, "expected an array of numbers");
-    RVec v;
-    for (std::size_t i = 0; i < node.size(); ++i) v.push_back(number(node[i], path + "/" + std::to_string(i)));
-    return v;
-  }
-  std::vector<RVec> vecs(const json& node, const std::string& path) const {
-    if (!node.is_array()) throw InputError(source, path, "expected an array of arrays of numbers");
-    std::vector<RVec> v;
-    for (std::size_t i = 0; i < node.size(); ++i) v.push_back(vec(node[i], path + "/" + std::to_string(i)));
-    return v;
-  }
-  const json& array(const json& node, const std::string& path) const {
-    if (!node.is_array()) throw InputError(source, path, "expected an array");
-    return node;
-  }
-};
 
 void require_length(const RVec& v, std::size_t n, const std::string& claim, const std::string& what) {
   require(v.size() == n, claim, what + " has " + std::to_string(v.size()) + " entries, expected " + std::to_string(n));
@@ -125,17 +163,13 @@ RVec transpose_times(const RMat& m, const RVec& x) {  // m^T x
   return out;
 }
 
-std::string show(const RVec& v) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + str(v[i]);
-  return s + "]";
-}
-
 struct Checker {
-  Reader rd;
+  const CertificateReader& rd;
   Model model;
   WrenchData data;
   std::vector<std::string> verified;
+  bool z_exact = false;
+  std::optional<std::size_t> proven_facet_count;
 
   std::size_t n() const { return static_cast<std::size_t>(data.n); }
 
@@ -143,6 +177,7 @@ struct Checker {
   // A_j k_j = tau_j (0 if homogeneous), point = q_known + W k + sum GC_j k_j
   // (without q_known if homogeneous).  Returns the point.
   RVec combination(const json& node, const std::string& path, bool homogeneous, const char* point_key) {
+    rd.only(node, path, {point_key, "k", "k_parts"});
     RVec point = rd.vec(rd.at(node, point_key, path), path + "/" + point_key);
     RVec k = rd.vec(rd.at(node, "k", path), path + "/k");
     std::vector<RVec> parts = rd.vecs(rd.at(node, "k_parts", path), path + "/k_parts");
@@ -171,7 +206,10 @@ struct Checker {
 
   // {a, b, y}: a.r <= 0 for every free column r; GC_j^T a <= A_j^T y_j;
   // a.q_known + sum tau_j.y_j <= b.  Then a.Q <= b for every Q in P.
-  std::pair<RVec, Rational> valid_inequality(const json& node, const std::string& path) {
+  // `extra`: further keys the caller reads itself.
+  std::pair<RVec, Rational> valid_inequality(const json& node, const std::string& path, const char* extra = nullptr) {
+    if (extra) rd.only(node, path, {"a", "b", "y", extra});
+    else rd.only(node, path, {"a", "b", "y"});
     RVec a = rd.vec(rd.at(node, "a", path), path + "/a");
     Rational b = rd.number(rd.at(node, "b", path), path + "/b");
     std::vector<RVec> y = rd.vecs(rd.at(node, "y", path), path + "/y");
@@ -213,11 +251,45 @@ struct Checker {
     return K;
   }
 
+  // by_contact re-derived from k: per contact (file order) with a nonzero
+  // share, its W0 entries of k and its force f = C k = sum k_e c_e (geometry
+  // mode; empty in matrix mode, where W0 has no contacts).
+  void by_contact(const json& node, const std::string& path, const RVec& k) {
+    const json& by = rd.array(node, path);
+    std::size_t next = 0;
+    if (!model.matrix_mode) {
+      for (std::size_t c = 0; c < model.contacts.size(); ++c) {
+        const Contact& ct = model.contacts[c];
+        RVec share, force(static_cast<std::size_t>(model.dimension));
+        bool any = false;
+        for (std::size_t j = 0; j < data.w0.size(); ++j)
+          if (data.w0[j].contact == static_cast<int>(c)) {
+            share.push_back(k[j]);
+            force = force + k[j] * ct.edge_vectors[static_cast<std::size_t>(data.w0[j].edge)];
+            any = any || k[j] != 0;
+          }
+        if (!any) continue;
+        const std::string pe = path + "/" + std::to_string(next);
+        require(next < by.size(), path, "contact " + std::to_string(c) + " (" + ct.name + ") has a nonzero share but no entry");
+        const json& e = by[next++];
+        rd.only(e, pe, {"contact", "name", "k", "force"});
+        require(rd.number(rd.at(e, "contact", pe), pe + "/contact") == Rational(static_cast<long>(c)), pe + "/contact",
+                "expected contact " + std::to_string(c) + ", the next contact with a nonzero share of k");
+        require(rd.text(rd.at(e, "name", pe), pe + "/name") == ct.name, pe + "/name",
+                "contact " + std::to_string(c) + " is named \"" + ct.name + "\"");
+        require(rd.vec(rd.at(e, "k", pe), pe + "/k") == share, pe + "/k", "its entries of k are " + show(share));
+        require(rd.vec(rd.at(e, "force", pe), pe + "/force") == force, pe + "/force", "f = C k = " + show(force));
+      }
+    }
+    require(next == by.size(), path + "/" + std::to_string(next), "an entry for a contact without a nonzero share of k");
+  }
+
   void internal_force(const json& node) {
     const std::string path = "/internal_force";
     std::string verdict = rd.text(rd.at(node, "verdict", path), path + "/verdict");
     const std::size_t m = data.w0.size();
     if (verdict == "may") {
+      rd.only(node, path, {"verdict", "k", "by_contact"});
       RVec k = rd.vec(rd.at(node, "k", path), path + "/k");
       require_length(k, m, path + "/k", "k (one per W0 column)");
       require_nonnegative(k, path + "/k", "k");
@@ -225,8 +297,11 @@ struct Checker {
       for (std::size_t j = 0; j < m; ++j) sum = sum + k[j] * data.w0[j].wrench;
       require(!is_zero(k), path + "/k", "k is zero");
       require(is_zero(sum), path + "/k", "W0 k = " + show(sum) + " is not zero");
-      verified.push_back("internal force may be generated: k >= 0, k != 0, W0 k = 0 (" + std::to_string(m) + " columns)");
+      by_contact(rd.at(node, "by_contact", path), path + "/by_contact", k);
+      verified.push_back("internal force may be generated: k >= 0, k != 0, W0 k = 0 (" + std::to_string(m) +
+                         " columns); by_contact re-derived from k");
     } else if (verdict == "never") {
+      rd.only(node, path, {"verdict", "y"});
       RVec y = rd.vec(rd.at(node, "y", path), path + "/y");
       require_length(y, n(), path + "/y", "y");
       for (std::size_t j = 0; j < m; ++j)
@@ -246,13 +321,15 @@ struct Checker {
     std::string bound;
   };
   Claim claim(const json& node, const std::string& path) {
+    rd.only(node, path, {"sign", "squared", "infinite", "bound"});
     Claim c;
     Rational sg = rd.number(rd.at(node, "sign", path), path + "/sign");
     if (sg != 0 && sg != 1 && sg != -1) throw InputError(rd.source, path + "/sign", "expected -1, 0 or 1");
     c.sign = sgn(sg);
     if (node.contains("infinite")) {
-      if (!node["infinite"].is_boolean()) throw InputError(rd.source, path + "/infinite", "expected true or false");
-      c.infinite = node["infinite"].get<bool>();
+      c.infinite = rd.boolean(node["infinite"], path + "/infinite");
+      require(c.infinite, path + "/infinite", "\"infinite\": false is not a claim (leave it out)");
+      require(!node.contains("squared"), path + "/squared", "an infinite measure has no square");
     }
     if (node.contains("squared")) c.squared = rd.number(node["squared"], path + "/squared");
     if (node.contains("bound")) c.bound = rd.text(node["bound"], path + "/bound");
@@ -262,8 +339,11 @@ struct Checker {
   void stable(const json& s, const Claim& z, const Claim& z1) {
     const std::string p = "/stability";
     require(z.sign == 1 && z1.sign == 1, p + "/z/sign", "verdict stable needs z and z1 signs +1");
+    require(z1.bound.empty(), p + "/z1/bound", "z1 is proven exactly or not claimed; it has no bound");
     if (z.infinite) {  // P = R^n: a point of P and every +-e_i in the recession cone
+      rd.only(s, p, {"verdict", "z", "z1", "point", "directions"});
       require(z1.infinite, p + "/z1/infinite", "z infinite but z1 not");
+      require(z.bound.empty(), p + "/z/bound", "z = +inf is proven exactly; it has no bound");
       membership(rd.at(s, "point", p), p + "/point");
       const json& dirs = rd.array(rd.at(s, "directions", p), p + "/directions");
       require(dirs.size() == 2 * n(), p + "/directions", "expected 2n directions (+e_1, -e_1, +e_2, ...)");
@@ -273,16 +353,17 @@ struct Checker {
         const std::string pi = p + "/directions/" + std::to_string(i);
         require(ray(dirs[i], pi) == e, pi, "direction is not " + show(e));
       }
+      z_exact = true;
       verified.push_back("P is all of wrench space: a point of P and +-e_i for every i in its recession cone; z = z1 = +inf");
       return;
     }
+    rd.only(s, p, {"verdict", "z", "z1", "cross_polytope", "nearest_facet", "completeness"});
     require(!z1.infinite, p + "/z1/infinite", "z finite but z1 infinite");
     // The origin is interior: the cross-polytope conv{+-t l_i} (l_i = K e_i, K nonsingular, t > 0) lies in P.
     const std::string pc = p + "/cross_polytope";
     const json& cp = rd.at(s, "cross_polytope", p);
-    const json& cz1 = rd.at(cp, "certifies_z1", pc);
-    if (!cz1.is_boolean()) throw InputError(rd.source, pc + "/certifies_z1", "expected true or false");
-    const bool certifies_z1 = cz1.get<bool>();
+    rd.only(cp, pc, {"certifies_z1", "K", "t", "vertices", "binding_facet"});
+    const bool certifies_z1 = rd.boolean(rd.at(cp, "certifies_z1", pc), pc + "/certifies_z1");
     RMat K = factor(rd.at(cp, "K", pc), pc + "/K", certifies_z1);
     Rational t = rd.number(rd.at(cp, "t", pc), pc + "/t");
     require(t > 0, pc + "/t", "t must be positive");
@@ -311,14 +392,41 @@ struct Checker {
     // z <= b / sqrt(a^T M a) for one valid inequality with b > 0.
     auto [a, b] = valid_inequality(rd.at(s, "nearest_facet", p), p + "/nearest_facet");
     require(b > 0, p + "/nearest_facet/b", "b must be positive");
-    require(z.bound == "upper", p + "/z/bound", "only an upper bound on z is certified (\"bound\": \"upper\")");
     Rational zz = b * b / dot(a, model.inertia * a);
     require(z.squared && *z.squared == zz, p + "/z/squared", "z^2 differs from b^2/(a^T M a) = " + str(zz));
-    verified.push_back("stable: z^2 <= " + str(zz) + " (valid inequality of the nearest facet)");
+    if (!s.contains("completeness")) {
+      require(z.bound == "upper", p + "/z/bound",
+              "without a completeness proof only an upper bound on z is certified (\"bound\": \"upper\")");
+      verified.push_back("stable: z^2 <= " + str(zz) + " (valid inequality of the nearest facet; no completeness proof)");
+      return;
+    }
+    // z >= min over all facets of b / sqrt(a^T M a): the list is every facet of P.
+    require(z.bound.empty(), p + "/z/bound", "the completeness proof makes z exact: no \"bound\"");
+    const std::string pf = p + "/completeness";
+    internal::WitnessCheckers w;
+    w.membership = [this](const json& nd, const std::string& pt) { return membership(nd, pt); };
+    w.ray = [this](const json& nd, const std::string& pt) { return ray(nd, pt); };
+    w.valid_inequality = [this](const json& nd, const std::string& pt, const char* extra) {
+      return valid_inequality(nd, pt, extra);
+    };
+    internal::ProvenFacets pf_out = internal::check_completeness(rd.at(s, "completeness", p), pf, rd, data, w);
+    for (std::size_t f = 0; f < pf_out.facets.size(); ++f) {
+      const auto& [af, bf] = pf_out.facets[f];
+      Rational d2 = bf * bf / dot(af, model.inertia * af);
+      require(*z.squared <= d2, pf + "/facets/" + std::to_string(f),
+              "this facet is nearer than z: b^2/(a^T M a) = " + str(d2) + " < z^2 = " + str(*z.squared));
+    }
+    z_exact = true;
+    proven_facet_count = pf_out.facets.size();
+    verified.push_back("stable: the " + std::to_string(pf_out.facets.size()) + " listed facets are all the facets of P (" +
+                       std::to_string(pf_out.generators) + " generators, lineality " + std::to_string(pf_out.lineality) +
+                       (pf_out.face_at_infinity ? ", face at infinity" : "") + "; ridge closure)");
+    verified.push_back("stable: z = sqrt(" + str(zz) + ") exactly (nearest facet, and no listed facet nearer)");
   }
 
   void unstable(const json& s, const Claim& z, const Claim& z1) {
     const std::string p = "/stability";
+    rd.only(s, p, {"verdict", "z", "z1", "origin", "supporting"});
     require(z.sign == 0 && z1.sign == 0 && z.squared == Rational(0) && z1.squared == Rational(0), p + "/z",
             "unstable equilibrium needs z = z1 = 0");
     require(is_zero(membership(rd.at(s, "origin", p), p + "/origin")), p + "/origin/point", "expected the origin");
@@ -329,11 +437,13 @@ struct Checker {
       auto [a, b] = valid_inequality(sup[i], pi);
       require(!is_zero(a) && b == 0, pi, "a supporting inequality needs a != 0 and b = 0");
     }
+    z_exact = true;
     verified.push_back("unstable equilibrium: the origin is in P and on a valid inequality a.Q <= 0; z = z1 = 0");
   }
 
   void non_equilibrium(const json& s, const Claim& z, const Claim& z1) {
     const std::string p = "/stability";
+    rd.only(s, p, {"verdict", "z", "z1", "nearest_point", "separating", "z1_proof"});
     require(z.sign == -1 && z1.sign == -1, p + "/z/sign", "non-equilibrium needs z and z1 signs -1");
     RVec q = membership(rd.at(s, "nearest_point", p), p + "/nearest_point");
     RVec mq = inverse(model.inertia) * q;
@@ -342,6 +452,7 @@ struct Checker {
     require(a == Rational(-1) * mq && b == -c, p + "/separating", "expected a = -M^-1 Q*, b = -Q*^T M^-1 Q*");
     require(c > 0, p + "/nearest_point", "Q* = 0 is not outside");
     require(z.squared && *z.squared == c, p + "/z/squared", "z^2 differs from Q*^T M^-1 Q* = " + str(c));
+    z_exact = true;
     verified.push_back("non-equilibrium: z = -sqrt(" + str(c) + ") exactly (nearest point in P, separating inequality)");
     if (!s.contains("z1_proof")) {
       require(!z1.squared, p + "/z1/squared", "z1^2 is claimed without a z1_proof");
@@ -349,6 +460,7 @@ struct Checker {
     }
     const std::string pz = p + "/z1_proof";
     const json& zp = s["z1_proof"];
+    rd.only(zp, pz, {"K", "point", "s", "separating"});
     RMat Kinv = inverse(factor(rd.at(zp, "K", pz), pz + "/K", true));
     RVec q1 = membership(rd.at(zp, "point", pz), pz + "/point");
     Rational v = 0;
@@ -365,18 +477,22 @@ struct Checker {
 
   void infeasible(const json& s) {
     const std::string p = "/stability";
+    rd.only(s, p, {"verdict", "contact", "contact_name", "farkas_y"});
     Rational ci = rd.number(rd.at(s, "contact", p), p + "/contact");
     const ForceControlledPart* part = nullptr;
     for (const auto& fc : data.force_controlled)
       if (Rational(fc.contact) == ci) part = &fc;
     require(part != nullptr, p + "/contact", "not a force-controlled contact");
+    const std::string& name = model.contacts[static_cast<std::size_t>(part->contact)].name;
+    require(rd.text(rd.at(s, "contact_name", p), p + "/contact_name") == name, p + "/contact_name",
+            "contact " + std::to_string(part->contact) + " is named \"" + name + "\"");
     RVec y = rd.vec(rd.at(s, "farkas_y", p), p + "/farkas_y");
     require_length(y, part->A.rows, p + "/farkas_y", "farkas_y");
     RVec aty = transpose_times(part->A, y);
     require_nonnegative(aty, p + "/farkas_y", "A_j^T y");
     require(dot(part->tau, y) < 0, p + "/farkas_y", "tau_j . y = " + str(dot(part->tau, y)) + " is not negative");
-    verified.push_back("infeasible: contact " + model.contacts[static_cast<std::size_t>(part->contact)].name +
-                       " cannot realise its torques (Farkas: A^T y >= 0, tau . y < 0)");
+    z_exact = true;
+    verified.push_back("infeasible: contact " + name + " cannot realise its torques (Farkas: A^T y >= 0, tau . y < 0)");
   }
 
   void stability(const json& s) {
@@ -386,52 +502,217 @@ struct Checker {
     Claim z = claim(rd.at(s, "z", p), p + "/z"), z1 = claim(rd.at(s, "z1", p), p + "/z1");
     if (verdict == "stable") return stable(s, z, z1);
     require(!z.infinite && !z1.infinite, p + "/z", "only a stable verdict has an infinite measure");
+    require(z.bound.empty() && z1.bound.empty(), p + "/z/bound", "only a stable verdict's z may be a bound");
     if (verdict == "unstable_equilibrium") return unstable(s, z, z1);
     if (verdict == "non_equilibrium") return non_equilibrium(s, z, z1);
     throw InputError(rd.source, p + "/verdict", "expected stable, unstable_equilibrium, non_equilibrium or infeasible");
   }
 };
 
-}  // namespace
+CertificateCheck failed(std::string claim, std::string message) {
+  CertificateCheck out;
+  out.ok = false;
+  out.failed_claim = std::move(claim);
+  out.message = std::move(message);
+  return out;
+}
 
-CertificateCheck check_certificate(const json& cert, const std::string& source, const InputLimits& limits) {
-  Reader rd{source, limits};
+struct CaseFile {
+  const std::string& text;
+  const std::string& path;
+};
+
+CertificateCheck check_plain(const json& cert, const std::string& source, const InputLimits& limits,
+                             const CaseFile* case_file, const std::string& case_source_suffix,
+                             std::optional<std::size_t>* facet_count = nullptr) {
+  CertificateReader rd{source, limits};
   rd.number_limits.max_number_digits = std::max<std::size_t>(100000, limits.max_number_digits);
   if (!cert.is_object() || rd.text(rd.at(cert, "format", ""), "/format") != "wrenchcert-certificate")
     throw InputError(source, "/format", "expected \"wrenchcert-certificate\"");
-  if (rd.number(rd.at(cert, "format_version", ""), "/format_version") != 1)
-    throw InputError(source, "/format_version", "expected format version 1");
+  if (rd.number(rd.at(cert, "format_version", ""), "/format_version") != kCertificateFormatVersion)
+    throw InputError(source, "/format_version",
+                     "expected format version " + std::to_string(kCertificateFormatVersion) +
+                         " (the only version this checker knows)");
+  rd.only(cert, "", {"format", "format_version", "tool_version", "case", "internal_force", "stability"});
+  if (cert.contains("tool_version")) rd.text(cert["tool_version"], "/tool_version");  // informational
   const json& cs = rd.at(cert, "case", "");
+  rd.only(cs, "/case", {"source", "text", "sha256"});
+  if (cs.contains("source")) rd.text(cs["source"], "/case/source");  // informational
   const std::string text = rd.text(rd.at(cs, "text", "/case"), "/case/text");
   const std::string hash = rd.text(rd.at(cs, "sha256", "/case"), "/case/sha256");
   CertificateCheck out;
   try {
+    if (case_file) {
+      // Bound to a file on disk: its bytes hash to the stated SHA-256, and it
+      // parses to the same JSON document as the embedded text.
+      const std::string file_hash = sha256_hex(case_file->text);
+      require(file_hash == hash, "/case",
+              "the case file " + case_file->path + " has SHA-256 " + file_hash + ", the certificate states " + hash);
+      bool same = false;
+      try {
+        same = parse_json_exact(case_file->text, case_file->path) == parse_json_exact(text, source + "#/case/text");
+      } catch (const InputError&) {
+        same = false;
+      }
+      require(same, "/case", "the case file " + case_file->path + " does not parse to the embedded case");
+    }
     require(sha256_hex(text) == hash, "/case/sha256", "the SHA-256 of the embedded case text is " + sha256_hex(text));
-    Checker ck{rd, parse_case(text, source + "#/case/text", limits), {}, {}};
+    Checker ck{rd, parse_case(text, source + "#" + case_source_suffix + "/case/text", limits), {}, {}, false, std::nullopt};
     ck.data = wrench_data(ck.model);
-    ck.verified.push_back("case \"" + ck.model.name + "\": SHA-256 " + hash.substr(0, 16) + "... matches the embedded text");
+    ck.verified.push_back("case \"" + ck.model.name + "\": SHA-256 " + hash.substr(0, 16) + "... matches the embedded text" +
+                          (case_file ? " and the case file " + case_file->path : ""));
     ck.internal_force(rd.at(cert, "internal_force", ""));
     if (ck.data.has_stability) ck.stability(rd.at(cert, "stability", ""));
     else require(!cert.contains("stability"), "/stability", "the case has no stability data (matrix mode without W)");
     out.ok = true;
     out.verified = std::move(ck.verified);
-  } catch (const Failed& f) {
-    out.ok = false;
-    out.failed_claim = f.claim;
-    out.message = f.message;
+    out.z_exact = ck.z_exact || !ck.data.has_stability;
+    if (facet_count) *facet_count = ck.proven_facet_count;
+  } catch (const CertificateFailure& f) {
+    out = failed(f.claim, f.message);
+  }
+  out.case_binding = case_file ? CaseBinding::case_file : CaseBinding::embedded_only;
+  if (case_file) out.case_file = case_file->path;
+  return out;
+}
+
+std::uint64_t fnv1a64(const std::string& bytes) {  // docs/crosscheck.md: case_hash of a reference
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 0x100000001b3ull;
+  }
+  return h;
+}
+
+// A reference file (docs/crosscheck.md): its embedded certificate is checked,
+// and the reference's own verdicts and exact values must equal what it proves.
+CertificateCheck check_reference(const json& ref, const std::string& source, const InputLimits& limits,
+                                 const CaseFile* case_file) {
+  CertificateReader rd{source, limits};
+  if (rd.number(rd.at(ref, "format_version", ""), "/format_version") != 1)
+    throw InputError(source, "/format_version", "expected reference format version 1");
+  rd.only(ref, "", {"format", "format_version", "tool_version", "case", "case_name", "case_hash", "stability", "facets",
+                    "internal_force", "quantities", "certificate"});
+  const json& cert = rd.at(ref, "certificate", "");
+  std::optional<std::size_t> facet_count;
+  CertificateCheck out;
+  try {  // pointers into the embedded certificate are re-rooted at /certificate
+    out = check_plain(cert, source, limits, case_file, "/certificate", &facet_count);
+  } catch (const InputError& e) {
+    if (e.file() != source) throw;  // inside the embedded case text: already named by file
+    throw InputError(e.file(), "/certificate" + e.json_path(), e.expected());
+  }
+  if (!out.ok) {
+    out.failed_claim = "/certificate" + out.failed_claim;
+    out.reference = true;
+    return out;
+  }
+  out.reference = true;
+  try {
+    const std::string text = cert["case"]["text"].get<std::string>();
+    const json& ch = rd.at(ref, "case_hash", "");
+    rd.only(ch, "/case_hash", {"algorithm", "hex", "bytes"});
+    require(rd.text(rd.at(ch, "algorithm", "/case_hash"), "/case_hash/algorithm") == "fnv1a-64", "/case_hash/algorithm",
+            "expected fnv1a-64");
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a64(text)));
+    require(rd.text(rd.at(ch, "hex", "/case_hash"), "/case_hash/hex") == buf, "/case_hash/hex",
+            std::string("the FNV-1a 64 of the certificate's case text is ") + buf);
+    require(rd.number(rd.at(ch, "bytes", "/case_hash"), "/case_hash/bytes") == Rational(static_cast<long>(text.size())),
+            "/case_hash/bytes", "the certificate's case text has " + std::to_string(text.size()) + " bytes");
+    const Model model = parse_case(text, source + "#/certificate/case/text", limits);
+    require(rd.text(rd.at(ref, "case_name", ""), "/case_name") == model.name, "/case_name",
+            "the certificate's case is named \"" + model.name + "\"");
+    const std::string iv = cert["internal_force"]["verdict"].get<std::string>();
+    const json& ri = rd.at(ref, "internal_force", "");
+    rd.only(ri, "/internal_force", {"verdict"});
+    require(rd.text(rd.at(ri, "verdict", "/internal_force"), "/internal_force/verdict") == iv, "/internal_force/verdict",
+            "the certificate proves " + iv);
+    const json& q = rd.at(ref, "quantities", "");
+    rd.only(q, "/quantities", {"stability.verdict", "z", "z_squared", "z1", "z1_squared", "facets", "internal_force.verdict"});
+    require(rd.text(rd.at(q, "internal_force.verdict", "/quantities"), "/quantities/internal_force.verdict") == iv,
+            "/quantities/internal_force.verdict", "the certificate proves " + iv);
+    if (cert.contains("stability")) {
+      const json& cs = cert["stability"];
+      const std::string sv = cs["verdict"].get<std::string>();
+      require(rd.text(rd.at(rd.at(ref, "stability", ""), "verdict", "/stability"), "/stability/verdict") == sv,
+              "/stability/verdict", "the certificate proves " + sv);
+      require(rd.text(rd.at(q, "stability.verdict", "/quantities"), "/quantities/stability.verdict") == sv,
+              "/quantities/stability.verdict", "the certificate proves " + sv);
+      // Exact squares the certificate proves (z only when not a bound).
+      for (auto [key, qk] : {std::pair{"z", "z_squared"}, std::pair{"z1", "z1_squared"}}) {
+        if (!cs.contains(key) || !q.contains(qk)) continue;
+        const json& c = cs[key];
+        if (c.contains("bound")) continue;
+        if (c.contains("infinite")) {
+          require(q[qk] == "inf", std::string("/quantities/") + qk, "the certificate proves +inf");
+        } else if (c.contains("squared") && q[qk].is_string()) {
+          require(rd.number(q[qk], std::string("/quantities/") + qk) == rd.number(c["squared"], "/certificate"),
+                  std::string("/quantities/") + qk, "the certificate proves " + c["squared"].get<std::string>());
+        }
+      }
+    }
+    if (facet_count) {
+      require(rd.number(rd.at(q, "facets", "/quantities"), "/quantities/facets") == Rational(static_cast<long>(*facet_count)),
+              "/quantities/facets", "the certificate proves " + std::to_string(*facet_count) + " facets");
+      require(rd.number(rd.at(ref, "facets", ""), "/facets") == Rational(static_cast<long>(*facet_count)), "/facets",
+              "the certificate proves " + std::to_string(*facet_count) + " facets");
+    }
+    out.verified.push_back("reference file: case hash, case name and verdicts match the certificate" +
+                           std::string(facet_count ? ", and the facet count" : "") + "; decimals not checked");
+  } catch (const CertificateFailure& f) {
+    out = failed(f.claim, f.message);
+    out.reference = true;
+    out.case_binding = case_file ? CaseBinding::case_file : CaseBinding::embedded_only;
+    if (case_file) out.case_file = case_file->path;
   }
   return out;
 }
 
-CertificateCheck check_certificate_file(const std::string& path, const InputLimits& limits) {
+CertificateCheck dispatch(const json& doc, const std::string& source, const InputLimits& limits, const CaseFile* cf) {
+  if (doc.is_object() && doc.contains("format") && doc["format"] == "wrenchcert-reference")
+    return check_reference(doc, source, limits, cf);
+  return check_plain(doc, source, limits, cf, "");
+}
+
+std::string read_certificate_text(const std::string& path, const InputLimits& limits) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot read the certificate file");
   std::stringstream ss;
   ss << in.rdbuf();
-  const std::string text = ss.str();
+  std::string text = ss.str();
   if (text.size() / 16 > limits.max_file_bytes)
     throw InputError(path, "", "certificate is larger than 16 * --max-file-bytes");
-  return check_certificate(parse_json_exact(text, path), path, limits);
+  return text;
+}
+
+}  // namespace
+
+CertificateCheck check_certificate(const json& cert, const std::string& source, const InputLimits& limits) {
+  return dispatch(cert, source, limits, nullptr);
+}
+
+CertificateCheck check_certificate_against_case(const json& cert, const std::string& source,
+                                                const std::string& case_text, const std::string& case_path,
+                                                const InputLimits& limits) {
+  if (case_text.size() > limits.max_file_bytes) throw InputError(case_path, "", "case file larger than --max-file-bytes");
+  const CaseFile cf{case_text, case_path};
+  return dispatch(cert, source, limits, &cf);
+}
+
+CertificateCheck check_certificate_file(const std::string& path, const InputLimits& limits) {
+  return check_certificate(parse_json_exact(read_certificate_text(path, limits), path), path, limits);
+}
+
+CertificateCheck check_certificate_file_against_case(const std::string& path, const std::string& case_path,
+                                                     const InputLimits& limits) {
+  std::ifstream in(case_path, std::ios::binary);
+  if (!in) throw InputError(case_path, "", "cannot read the case file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return check_certificate_against_case(parse_json_exact(read_certificate_text(path, limits), path), path, ss.str(),
+                                        case_path, limits);
 }
 
 }  // namespace wrenchcert

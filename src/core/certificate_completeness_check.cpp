@@ -1,0 +1,256 @@
+// Completeness of a stable certificate's facet list (docs/certificates.md#completeness).
+//
+// Homogenise: C = cone{(p, 1) : listed points} + cone{(r, 0) : listed rays}
+// + span{(l, 0) : listed lineality}, a cone in R^(n+1) inside the cone of P.
+// A listed facet a.w <= b is the valid inequality (-a, b).x >= 0 of C; its
+// tight set T_f (the listed generators with equality) spans the face
+// C n {(-a, b).x = 0}.  Ranks are taken modulo the listed lineality L:
+// rank_L(S) = rank(S u L) - dim L.  The list (plus the face at infinity,
+// t >= 0, when it is a facet) is proven to be every facet of C by ridge
+// closure, recursively one dimension lower (`complete` below); then C, being
+// full-dimensional, is the intersection of those half-spaces, so every w
+// satisfying the listed inequalities has (w, 1) in C, i.e. w in P.
+#include "core/certificate_completeness_check.h"
+
+#include "wrenchcert/linalg.h"
+
+#include <algorithm>
+#include <map>
+
+namespace wrenchcert::internal {
+
+namespace {
+
+using json = nlohmann::json;
+
+// Exact rank over Q of integer vectors: rows kept in echelon order (each row
+// zero at the pivots of the rows before it), content removed after every
+// step so the entries stay short.  Integer arithmetic only.
+class Basis {
+ public:
+  explicit Basis(std::size_t dim) : dim_(dim) {}
+  /// Adds v if it is independent of the rows; returns whether it was.
+  bool add(std::vector<Integer> v) {
+    for (std::size_t i = 0; i < rows_.size(); ++i) {
+      const std::size_t c = pivots_[i];
+      if (sgn(v[c]) == 0) continue;
+      const Integer f = v[c], p = rows_[i][c];
+      for (std::size_t k = 0; k < dim_; ++k) v[k] = p * v[k] - f * rows_[i][k];
+      normalise(v);
+    }
+    std::size_t c = 0;
+    while (c < dim_ && sgn(v[c]) == 0) ++c;
+    if (c == dim_) return false;
+    rows_.push_back(std::move(v));
+    pivots_.push_back(c);
+    return true;
+  }
+  std::size_t rank() const { return rows_.size(); }
+
+ private:
+  static void normalise(std::vector<Integer>& v) {
+    Integer g = 0;
+    for (const auto& x : v) mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), x.get_mpz_t());
+    if (g > 1)
+      for (auto& x : v) mpz_divexact(x.get_mpz_t(), x.get_mpz_t(), g.get_mpz_t());
+  }
+  std::size_t dim_;
+  std::vector<std::vector<Integer>> rows_;
+  std::vector<std::size_t> pivots_;
+};
+
+// v scaled by a positive integer to integer entries (ranks do not change).
+std::vector<Integer> integer_scaled(const RVec& v) {
+  Integer l = 1;
+  for (const auto& q : v) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), q.get_den().get_mpz_t());
+  std::vector<Integer> out;
+  out.reserve(v.size());
+  for (const auto& q : v) out.push_back(q.get_num() * (l / q.get_den()));
+  return out;
+}
+
+using Face = std::vector<int>;  // a tight set: sorted indices of listed generators
+
+struct Faces {
+  const std::vector<std::vector<Integer>>& hom;  // homogenised generators, integer-scaled
+  const Basis& lineality;                        // the listed lineality basis
+  std::size_t ell;
+
+  int rank_l(const Face& s) const {
+    Basis b = lineality;
+    for (int i : s) b.add(hom[static_cast<std::size_t>(i)]);
+    return static_cast<int>(b.rank() - ell);
+  }
+
+  // `list`: distinct tight sets of faces of a face F of quotient dimension k
+  // (rank_L(F) = k, |T_F| = size_F), each of quotient dimension k - 1, i.e.
+  // facets of F.  True only if they are *all* the facets of F.  Reasons:
+  //  * k = 1: F/L is a ray (it has a facet), whose only facet is L;
+  //  * k = 2: a 2-dimensional cone has at most two facets;
+  //  * |T_F| = k: T_F is independent modulo L, so F is L plus a simplicial
+  //    cone with exactly k facets (drop one generator each);
+  //  * otherwise ridge closure: the facet-ridge graph of a cone with
+  //    k - dim(lineality) >= 2 is connected and every ridge lies in exactly
+  //    two facets, so a nonempty list in which every facet of every member f
+  //    (a ridge of F) is f n g for another member g is every facet.  That
+  //    the faces f n g of dimension k - 2 are all of f's facets is the same
+  //    question one dimension lower.  (If F has more lineality than L it
+  //    has at most one facet, and a nonempty list is again complete.)
+  bool complete(const std::vector<Face>& list, int k, std::size_t size_f) const {
+    if (k <= 0) return list.empty();
+    if (k == 1) return list.size() == 1;
+    if (k == 2) return list.size() == 2;
+    if (size_f == static_cast<std::size_t>(k)) return list.size() == static_cast<std::size_t>(k);
+    if (list.size() < static_cast<std::size_t>(k)) return false;  // a pointed k-cone has >= k facets
+    // Generator -> members through it, so f n g needs no all-pairs scan.
+    std::map<int, std::vector<std::size_t>> incident;
+    for (std::size_t f = 0; f < list.size(); ++f)
+      for (int i : list[f]) incident[i].push_back(f);
+    std::vector<int> shared(list.size(), 0);
+    std::vector<std::size_t> touched;
+    for (std::size_t f = 0; f < list.size(); ++f) {
+      const Face& F = list[f];
+      // A member with k - 1 generators is independent (its rank is k - 1):
+      // every subset of it has rank equal to its size.
+      const bool simplicial = F.size() == static_cast<std::size_t>(k - 1);
+      touched.clear();
+      for (int i : F)
+        for (std::size_t o : incident[i])
+          if (o != f && shared[o]++ == 0) touched.push_back(o);
+      std::vector<Face> ridges;
+      for (std::size_t o : touched) {
+        const int common = shared[o];
+        shared[o] = 0;
+        if (common < k - 2) continue;
+        Face r;
+        std::set_intersection(F.begin(), F.end(), list[o].begin(), list[o].end(), std::back_inserter(r));
+        // f n g is a proper face of f (distinct facets), so rank_L <= k - 2.
+        if (simplicial ? common == k - 2 : rank_l(r) == k - 2) ridges.push_back(std::move(r));
+      }
+      std::sort(ridges.begin(), ridges.end());
+      ridges.erase(std::unique(ridges.begin(), ridges.end()), ridges.end());
+      if (ridges.empty() || !complete(ridges, k - 1, F.size())) return false;
+    }
+    return true;
+  }
+};
+
+}  // namespace
+
+ProvenFacets check_completeness(const json& node, const std::string& path, const CertificateReader& rd,
+                                const WrenchData& data, const WitnessCheckers& w) {
+  rd.only(node, path, {"generators", "lineality", "facets", "face_at_infinity"});
+  const std::size_t n = static_cast<std::size_t>(data.n), N = n + 1;
+  ProvenFacets out;
+
+  // Generators: each proven a point of P, a free column, or a ray of P.
+  const std::string pg = path + "/generators";
+  const json& gens = rd.array(rd.at(node, "generators", path), pg);
+  std::vector<RVec> g;            // the wrench of each generator
+  std::vector<bool> is_point;
+  std::vector<std::vector<Integer>> hom;
+  for (std::size_t i = 0; i < gens.size(); ++i) {
+    const std::string pi = pg + "/" + std::to_string(i);
+    const json& e = gens[i];
+    if (!e.is_object()) throw InputError(rd.source, pi, "expected a point, a ray or {\"free_column\": index}");
+    RVec v;
+    bool point = false;
+    if (e.contains("point")) {
+      v = w.membership(e, pi);
+      point = true;
+    } else if (e.contains("direction")) {
+      v = w.ray(e, pi);
+    } else if (e.contains("free_column")) {
+      rd.only(e, pi, {"free_column"});
+      v = data.free[rd.index(e["free_column"], pi + "/free_column", data.free.size())].wrench;
+    } else {
+      throw InputError(rd.source, pi, "expected a point, a ray or {\"free_column\": index}");
+    }
+    RVec h = v;
+    h.push_back(point ? Rational(1) : Rational(0));
+    hom.push_back(integer_scaled(h));
+    g.push_back(std::move(v));
+    is_point.push_back(point);
+  }
+  out.generators = g.size();
+
+  // Lineality: pairs +l, -l of proven rays, linearly independent.
+  const std::string pl = path + "/lineality";
+  const json& lin = rd.array(rd.at(node, "lineality", path), pl);
+  if (lin.size() % 2) throw InputError(rd.source, pl, "expected pairs of rays +l, -l");
+  Basis lb(N);
+  std::vector<RVec> ls;
+  for (std::size_t i = 0; i < lin.size(); i += 2) {
+    const std::string pi = pl + "/" + std::to_string(i), pj = pl + "/" + std::to_string(i + 1);
+    RVec l = w.ray(lin[i], pi), m = w.ray(lin[i + 1], pj);
+    require(m == Rational(-1) * l, pj, "the direction is not the negative of the one before it");
+    RVec h = l;
+    h.push_back(0);
+    require(lb.add(integer_scaled(h)), pi, "the lineality directions are linearly dependent");
+    ls.push_back(std::move(l));
+  }
+  out.lineality = ls.size();
+  const Faces faces{hom, lb, ls.size()};
+
+  // Full dimension: the generators and L span R^(n+1) (a stable P is full-dimensional).
+  Face all(g.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  const int k = static_cast<int>(N - ls.size());
+  require(faces.rank_l(all) == k, pg,
+          "the generators and the lineality do not span R^(n+1): rank_L = " + std::to_string(faces.rank_l(all)) +
+              ", expected " + std::to_string(k));
+
+  // Facets: valid on P, tight sets as stated, each of quotient rank k - 1.
+  const std::string pf = path + "/facets";
+  const json& fs = rd.array(rd.at(node, "facets", path), pf);
+  std::vector<Face> list;
+  std::map<Face, std::size_t> seen;
+  for (std::size_t f = 0; f < fs.size(); ++f) {
+    const std::string pi = pf + "/" + std::to_string(f);
+    auto [a, b] = w.valid_inequality(fs[f], pi, "tight");
+    require(!is_zero(a), pi + "/a", "a = 0 (the face at infinity is not listed; it is derived)");
+    require(b > 0, pi + "/b", "b must be positive (the origin is interior)");
+    for (std::size_t j = 0; j < ls.size(); ++j)  // implied by validity on +-l; stated for the reader
+      require(dot(a, ls[j]) == 0, pi + "/a", "a . l != 0 for lineality direction " + std::to_string(j));
+    Face tight;
+    for (std::size_t i = 0; i < g.size(); ++i)
+      if (is_point[i] ? dot(a, g[i]) == b : dot(a, g[i]) == 0) tight.push_back(static_cast<int>(i));
+    const json& st = rd.array(rd.at(fs[f], "tight", pi), pi + "/tight");
+    Face stated;
+    for (std::size_t j = 0; j < st.size(); ++j)
+      stated.push_back(static_cast<int>(rd.index(st[j], pi + "/tight/" + std::to_string(j), g.size())));
+    require(stated == tight, pi + "/tight",
+            "the generators with equality are [" + [&] {
+              std::string s;
+              for (int i : tight) s += (s.empty() ? "" : ", ") + std::to_string(i);
+              return s;
+            }() + "], not the stated list");
+    const int r = faces.rank_l(tight);
+    require(r == k - 1, pi + "/tight",
+            "not a facet: its tight set has rank_L " + std::to_string(r) + ", expected D - 1 = " + std::to_string(k - 1));
+    auto [it, fresh] = seen.emplace(tight, f);
+    require(fresh, pi, "the same facet as /facets/" + std::to_string(it->second));
+    list.push_back(std::move(tight));
+    out.facets.emplace_back(std::move(a), b);
+  }
+
+  // The face at infinity, t >= 0 (tight set: the rays), when it is a facet.
+  Face rays;
+  for (std::size_t i = 0; i < g.size(); ++i)
+    if (!is_point[i]) rays.push_back(static_cast<int>(i));
+  out.face_at_infinity = faces.rank_l(rays) == k - 1;
+  require(rd.boolean(rd.at(node, "face_at_infinity", path), path + "/face_at_infinity") == out.face_at_infinity,
+          path + "/face_at_infinity",
+          std::string("the rays ") + (out.face_at_infinity ? "do" : "do not") + " span a facet at infinity");
+  if (out.face_at_infinity) {
+    require(!seen.count(rays), path + "/face_at_infinity", "a listed facet has the tight set of the face at infinity");
+    list.push_back(rays);
+  }
+
+  require(faces.complete(list, k, g.size()), pf,
+          "the facet list is not closed under ridges: some ridge of a listed facet lies on no other listed "
+          "facet, so the list is not all of P's facets");
+  return out;
+}
+
+}  // namespace wrenchcert::internal
