@@ -52,7 +52,9 @@ add_library(wrenchcert_core STATIC
   src/core/linalg.cpp
   src/core/model.cpp
   src/core/pyramid.cpp
+  src/core/exact_json.cpp
   src/core/case_io.cpp
+  src/core/io.cpp
   src/core/certificate_check.cpp)
 wrenchcert_layer(wrenchcert_core)
 target_link_libraries(wrenchcert_core PUBLIC nlohmann_json::nlohmann_json ${GMPXX_LIBRARY} ${GMP_LIBRARY})
@@ -95,7 +97,9 @@ target_include_directories(wrenchcert_tools PRIVATE ${GLPK_INCLUDE_DIR})
 
 # --- draw: pictures.  Cairo is private to it.
 add_library(wrenchcert_draw STATIC
-  src/draw/draw.cpp)
+  src/draw/canvas.cpp
+  src/draw/sweep_maps.cpp
+  src/draw/polyhedron_picture.cpp)
 wrenchcert_layer(wrenchcert_draw)
 target_link_libraries(wrenchcert_draw PUBLIC wrenchcert_tools PRIVATE PkgConfig::CAIRO)
 

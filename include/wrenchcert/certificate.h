@@ -23,11 +23,12 @@ namespace wrenchcert {
 /// error (std::logic_error), never a silently wrong certificate.
 nlohmann::json make_certificate(const Model& model, const Analysis& analysis, const std::string& case_text);
 
-/// As above, reading the case text from model.source (the file the case was
-/// loaded from).  Throws InputError if that file cannot be read.
+/// As above with model.source_text, the text the case was parsed from (it
+/// is never read a second time).
 nlohmann::json make_certificate(const Model& model, const Analysis& analysis);
 
-/// Write make_certificate(...) to `path` (throws InputError if unwritable).
+/// Write make_certificate(...) to `path` atomically (temporary file and
+/// rename, docs/robustness.md#outputs); throws OutputError if that fails.
 void write_certificate_file(const std::string& path, const Model& model, const Analysis& analysis);
 
 }  // namespace wrenchcert

@@ -1,4 +1,6 @@
-// Pictures (Cairo; SVG or PNG chosen by the file extension).
+// Pictures (Cairo), rendered into memory: the functions return the bytes of
+// an SVG or PNG file and write nothing; callers write them (the CLI through
+// its atomic writer, docs/robustness.md#outputs).
 //
 // Doubles appear here only to place ink: every vertex is computed exactly
 // and converted at the end (docs/sweep.md#pictures).
@@ -18,21 +20,25 @@ struct DrawOptions {
   int height = 720;
 };
 
+enum class PictureFormat { svg, png };
+
+/// The format a picture path asks for: ".svg" or ".png".  Throws
+/// UsageError(path, ...) for any other name.
+PictureFormat picture_format_for_path(const std::string& path);
+
 /// Verdict map over the parameter plane: grid cells coloured by the
 /// combined verdict "stability / internal force", refined boundary
 /// intervals (their midpoints) on top, labelled axes, a legend.
-/// Throws InputError if the file cannot be written or the extension is
-/// neither .svg nor .png.
-void draw_verdict_map(const SweepResult& r, const std::string& path, const DrawOptions& options = {});
+std::string draw_verdict_map(const SweepResult& r, PictureFormat format, const DrawOptions& options = {});
 /// Heat map of z (diverging colours, +inf and infeasible marked apart).
-void draw_z_map(const SweepResult& r, const std::string& path, const DrawOptions& options = {});
+std::string draw_z_map(const SweepResult& r, PictureFormat format, const DrawOptions& options = {});
 
 /// The polyhedron of possible wrenches of a planar case in (fx, fy, m),
 /// isometric view, truncated to default_box: the origin, the nearest facet
 /// highlighted, the inscribed ellipsoid of radius z in the inertia metric
 /// (projected outline) and the z1 cross-polytope (±z1 l_i).
-/// Throws InputError for spatial or matrix-mode cases or an unwritable file.
-void draw_polyhedron(const Model& model, const Analysis& analysis, const std::string& path,
-                     const DrawOptions& options = {});
+/// Throws InputError for spatial or matrix-mode cases.
+std::string draw_polyhedron(const Model& model, const Analysis& analysis, PictureFormat format,
+                            const DrawOptions& options = {});
 
 }  // namespace wrenchcert

@@ -48,7 +48,8 @@ struct Fixture {
 /// "tolerance"?}]} or, when the name ends in .csv, CSV with the header
 /// case,quantity,value[,tolerance].  Throws InputError (file, JSON path or
 /// "line N/column") on anything malformed, e.g. an unknown quantity, a
-/// verdict with a tolerance, a negative tolerance.
+/// verdict with a tolerance, a negative tolerance.  "-" reads standard input
+/// (JSON; its relative case paths are relative to the working directory).
 std::vector<Fixture> load_fixtures(const std::string& path);
 
 struct FixtureOutcome {

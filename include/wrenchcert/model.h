@@ -55,7 +55,11 @@ struct KnownWrench {
 struct Model {
   std::string name;
   std::string description;
-  std::string source;          ///< file path the case was read from
+  std::string source;          ///< file path the case was read from ("<stdin>" for "-")
+  /// The exact text the case was parsed from, read once: certificates and
+  /// reference files embed and hash it, so a file replaced after reading
+  /// cannot make them disagree with the analysis.
+  std::string source_text;
   int dimension = 0;           ///< d: 2 or 3; 0 in matrix mode
   int wrench_dim = 0;          ///< n: 3, 6, or the matrix row count
   RVec center_of_mass, reference_point, gravity_direction;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "wrenchcert/analyze.h"
+#include "wrenchcert/exact_json.h"  // exact_vector, formerly declared here
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -16,8 +17,5 @@ struct ReportOptions {
 /// Exact values are rational strings ("p/q"); decimals are rounded from them.
 nlohmann::json to_json(const Model& model, const Analysis& analysis, const ReportOptions& options = {});
 std::string to_text(const Model& model, const Analysis& analysis, const ReportOptions& options = {});
-
-/// Exact rational vector as JSON strings.
-nlohmann::json exact_vector(const RVec& v);
 
 }  // namespace wrenchcert

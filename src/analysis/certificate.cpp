@@ -4,16 +4,15 @@
 #include "wrenchcert/certificate.h"
 
 #include "wrenchcert/case_io.h"
+#include "wrenchcert/exact_json.h"
 #include "wrenchcert/certificate_check.h"
 #include "hull/exact_lp.h"
 #include "analysis/nearest_facet.h"
 #include "hull/float_guidance.h"
-#include "wrenchcert/report.h"
+#include "core/io.h"
 
-#include <fstream>
 #include <limits>
 #include <sstream>
-#include <stdexcept>
 
 namespace wrenchcert {
 
@@ -24,9 +23,7 @@ namespace {
 
 using json = nlohmann::json;
 
-[[noreturn]] void internal_failure(const std::string& what) {
-  throw std::logic_error("wrenchcert internal error: certificate: " + what);
-}
+[[noreturn]] void internal_failure(const std::string& what) { internal_error("certificate", what); }
 
 json exact_matrix(const RMat& m) {
   json a = json::array();
@@ -263,14 +260,6 @@ json stability_section(const Model& model, const WrenchData& d, const Polyhedron
   internal_failure("unknown verdict");
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot read the case file to embed it in the certificate");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 }  // namespace
 
 json make_certificate(const Model& model, const Analysis& a, const std::string& case_text) {
@@ -311,15 +300,11 @@ json make_certificate(const Model& model, const Analysis& a, const std::string& 
 }
 
 json make_certificate(const Model& model, const Analysis& analysis) {
-  return make_certificate(model, analysis, read_file(model.source));
+  return make_certificate(model, analysis, model.source_text);
 }
 
 void write_certificate_file(const std::string& path, const Model& model, const Analysis& analysis) {
-  std::string text = make_certificate(model, analysis).dump(2) + "\n";
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw InputError(path, "", "cannot open the certificate file for writing");
-  out << text;
-  if (!out) throw InputError(path, "", "cannot write the certificate file");
+  internal::write_file_atomic(path, make_certificate(model, analysis).dump(2) + "\n");
 }
 
 }  // namespace wrenchcert

@@ -1,8 +1,14 @@
-// Command-line plumbing shared by the subcommands (src/cli_*.cpp).  Each
+// Command-line plumbing shared by the subcommands (src/cli/cmd_*.cpp).  Each
 // subcommand file registers itself with WRENCHCERT_COMMAND; main() parses and
 // dispatches.  This is CLI glue only: the library has no global state.
+//
+// Every command reads its inputs and writes its outputs through the I/O
+// layer (src/core/io.h): inputs read once, bounded, "-" for standard input;
+// every output path registered in an OutputPlan and validated before any
+// computing; files written atomically; standard output written checked.
 #pragma once
 
+#include "core/io.h"
 #include "wrenchcert/case_io.h"
 
 #include <CLI/CLI.hpp>
@@ -14,13 +20,15 @@
 namespace wrenchcert::cli {
 
 /// Process exit codes (documented in README.md#exit-codes).
+/// Each error kind of wrenchcert/error.h has its code.
 enum class ExitCode : int {
   ok = 0,              ///< analysis done (any verdict); check / verification passed
-  bad_input = 2,       ///< the case, certificate or fixture file is invalid (message on stderr)
-  internal_error = 3,  ///< an internal invariant failed: a bug, please report
+  bad_input = 2,       ///< InputError: a case, certificate, spec or fixture file is invalid or unreadable
+  internal_error = 3,  ///< InternalError or any other exception: a bug, please report
   check_failed = 4,    ///< `check`: the certificate does not hold
   mismatch = 5,        ///< `crosscheck` / `verify-fixtures`: some result disagrees
-  usage = 64,          ///< bad command line
+  usage = 64,          ///< UsageError, CLI11 parse errors: bad command line, unusable output path, output = input
+  output_error = 74,   ///< OutputError: writing an output failed (the OS's reason on stderr)
 };
 inline int code(ExitCode c) { return static_cast<int>(c); }
 
@@ -32,8 +40,9 @@ struct Common {
 };
 
 /// A subcommand: `setup` adds it to the app and returns the sub-app; `run`
-/// executes it after parsing and returns the exit code.  InputError thrown
-/// by run becomes ExitCode::bad_input; any other exception internal_error.
+/// executes it after parsing and returns the exit code.  main() maps the
+/// exceptions run throws to exit codes (ExitCode) and flushes standard
+/// output, checked, after run returns.
 struct Command {
   std::string name;
   int order = 100;  ///< position in --help
@@ -42,6 +51,16 @@ struct Command {
 };
 
 std::vector<Command>& registry();
+
+/// Read a case ("-": standard input) once, with the limits, and register it
+/// as an input of `plan`; the Model keeps its text (Model::source_text).
+Model read_case(const std::string& path, const InputLimits& limits, internal::OutputPlan& plan);
+
+/// Validators for option values (a bad value is exit 64, before any work).
+/// A non-negative decimal integer that fits `long long` and is at most `max`.
+CLI::Validator non_negative_integer(unsigned long long max);
+/// A finite number >= 0.
+CLI::Validator finite_non_negative();
 
 struct Registrar {
   explicit Registrar(Command c) { registry().push_back(std::move(c)); }

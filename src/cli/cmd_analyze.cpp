@@ -6,7 +6,6 @@
 
 #include <unistd.h>
 
-#include <fstream>
 #include <iostream>
 
 namespace wrenchcert::cli {
@@ -20,7 +19,10 @@ struct AnalyzeArgs {
 } args;
 
 int run_analyze() {
-  Model model = load_case(args.case_path, args.common->limits);
+  internal::OutputPlan plan;
+  Model model = read_case(args.case_path, args.common->limits, plan);
+  if (!args.certificate.empty()) plan.add_output("--certificate", args.certificate);
+  plan.validate();
   AnalyzeOptions options;
   if (isatty(STDERR_FILENO)) {
     // Stage lines on a terminal only, overwritten in place; stdout stays clean.
@@ -33,8 +35,9 @@ int run_analyze() {
   ro.digits = args.digits;
   // Build all output first: on any error nothing partial is printed.
   std::string out = args.json ? to_json(model, a, ro).dump(2) + "\n" : to_text(model, a, ro);
-  if (!args.certificate.empty()) write_certificate_file(args.certificate, model, a);
-  std::cout << out;
+  if (!args.certificate.empty())
+    internal::write_file_atomic(args.certificate, make_certificate(model, a).dump(2) + "\n");
+  internal::write_stdout(out);
   return code(ExitCode::ok);
 }
 
@@ -43,7 +46,7 @@ WRENCHCERT_COMMAND(Command{
     [](CLI::App& app, Common& common) {
       args.common = &common;
       CLI::App* sub = app.add_subcommand("analyze", "analyse a case: polyhedron, stability measure, internal force");
-      sub->add_option("CASE", args.case_path, "case file (JSON, docs/case-format.md)")->required();
+      sub->add_option("CASE", args.case_path, "case file (JSON, docs/case-format.md; - for standard input)")->required();
       sub->add_flag("--json", args.json, "print JSON instead of the readable report");
       sub->add_option("--certificate", args.certificate, "also write a checkable certificate (docs/certificates.md)");
       sub->add_option("--digits", args.digits, "significant digits of decimals")->check(CLI::Range(15, 1000))->capture_default_str();

@@ -5,8 +5,6 @@
 #include "wrenchcert/fixtures.h"
 
 #include <filesystem>
-#include <fstream>
-#include <iostream>
 #include <set>
 #include <sstream>
 
@@ -27,38 +25,33 @@ struct VerifyArgs {
   Common* common = nullptr;
 } verify_args;
 
-std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "a readable case file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 int run_certify() {
-  // Everything is computed before the first file is written.
-  std::vector<std::pair<std::string, std::string>> files;  // path, content
+  // Every case is read once and every output path validated (the directory
+  // created if missing) before anything is computed; everything is computed
+  // before the first file is written.
+  internal::refuse_stdin_twice(certify_args.cases);
+  internal::OutputPlan plan;
+  plan.add_output_directory("--out", certify_args.out);
+  std::vector<std::pair<std::string, Model>> todo;  // output path, model
   std::set<std::string> stems;
   for (const auto& p : certify_args.cases) {
-    Model m = load_case(p, certify_args.common->limits);
-    std::string bytes = read_bytes(p);
-    Analysis a = analyze(m);
-    std::string stem = fs::path(p).stem().string();
+    Model m = read_case(p, certify_args.common->limits, plan);
+    std::string stem = p == "-" ? std::string("stdin") : fs::path(p).stem().string();
     if (!stems.insert(stem).second)
-      throw InputError(p, "", "case files with distinct names (two cases would write " + stem + ".reference.json)");
-    files.emplace_back((fs::path(certify_args.out) / (stem + ".reference.json")).string(),
-                       reference_json(m, a, bytes).dump(2) + "\n");
+      throw UsageError(p, "case files need distinct names (two cases would write " + stem + ".reference.json)");
+    std::string path = (fs::path(certify_args.out) / (stem + ".reference.json")).string();
+    plan.add_output("--out", path);
+    todo.emplace_back(std::move(path), std::move(m));
   }
-  std::error_code ec;
-  fs::create_directories(certify_args.out, ec);
-  if (ec) throw InputError(certify_args.out, "", "a directory that can be created (" + ec.message() + ")");
+  plan.validate();
+  std::vector<std::pair<std::string, std::string>> files;  // path, content
+  for (const auto& [path, m] : todo) files.emplace_back(path, reference_json(m, analyze(m), m.source_text).dump(2) + "\n");
+  std::string report;
   for (const auto& [path, text] : files) {
-    std::ofstream out(path, std::ios::binary);
-    if (!out) throw InputError(path, "", "a writable reference file");
-    out << text;
-    if (!out) throw InputError(path, "", "a writable reference file");
-    std::cout << "wrote " << path << "\n";
+    internal::write_file_atomic(path, text);
+    report += "wrote " + path + "\n";
   }
+  internal::write_stdout(report);
   return code(ExitCode::ok);
 }
 
@@ -86,10 +79,10 @@ int run_verify() {
     j["fixtures"] = list;
     j["passed"] = outcomes.size() - failed;
     j["failed"] = failed;
-    std::cout << j.dump(2) << "\n";
+    internal::write_stdout(j.dump(2) + "\n");
   } else {
     o << outcomes.size() << " fixture(s): " << outcomes.size() - failed << " passed, " << failed << " failed\n";
-    std::cout << o.str();
+    internal::write_stdout(o.str());
   }
   return code(failed ? ExitCode::mismatch : ExitCode::ok);
 }
@@ -99,7 +92,7 @@ WRENCHCERT_COMMAND(Command{
     [](CLI::App& app, Common& common) {
       certify_args.common = &common;
       CLI::App* sub = app.add_subcommand("certify", "write exact reference answers (DIR/<case>.reference.json)");
-      sub->add_option("CASE", certify_args.cases, "case files (JSON, docs/case-format.md)")->required();
+      sub->add_option("CASE", certify_args.cases, "case files (JSON, docs/case-format.md; - for standard input)")->required();
       sub->add_option("--out", certify_args.out, "output directory (created if missing)")->required();
       common.add_limit_options(sub);
       return sub;
@@ -111,7 +104,7 @@ WRENCHCERT_COMMAND(Command{
     [](CLI::App& app, Common& common) {
       verify_args.common = &common;
       CLI::App* sub = app.add_subcommand("verify-fixtures", "check a test suite's expected answers against the exact analysis");
-      sub->add_option("FIXTURES", verify_args.fixtures, "fixtures file (JSON, or CSV case,quantity,value,tolerance)")->required();
+      sub->add_option("FIXTURES", verify_args.fixtures, "fixtures file (JSON, or CSV case,quantity,value,tolerance; - for JSON on standard input)")->required();
       sub->add_flag("--json", verify_args.json, "print JSON instead of text");
       common.add_limit_options(sub);
       return sub;

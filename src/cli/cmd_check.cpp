@@ -23,8 +23,9 @@ int run_check() {
     return code(ExitCode::check_failed);
   }
   if (!check_args.quiet) {
-    std::cout << "certificate " << check_args.certificate << " holds (checked with exact rational arithmetic):\n";
-    for (const auto& line : r.verified) std::cout << "  ok  " << line << "\n";
+    std::string out = "certificate " + check_args.certificate + " holds (checked with exact rational arithmetic):\n";
+    for (const auto& line : r.verified) out += "  ok  " + line + "\n";
+    internal::write_stdout(out);
   }
   return code(ExitCode::ok);
 }
@@ -34,7 +35,7 @@ WRENCHCERT_COMMAND(Command{
     [](CLI::App& app, Common& common) {
       check_args.common = &common;
       CLI::App* sub = app.add_subcommand("check", "verify a certificate written by `analyze --certificate` (docs/certificates.md)");
-      sub->add_option("CERT", check_args.certificate, "certificate file (JSON)")->required();
+      sub->add_option("CERT", check_args.certificate, "certificate file (JSON; - for standard input)")->required();
       sub->add_flag("--quiet", check_args.quiet, "print nothing when the certificate holds");
       common.add_limit_options(sub);
       return sub;

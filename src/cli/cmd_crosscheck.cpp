@@ -21,8 +21,10 @@ int run_crosscheck() {
   CrosscheckOptions opt;
   opt.tolerance = args.tolerance;
   // Load every case first: bad input anywhere means exit 2 and no output.
+  internal::refuse_stdin_twice(args.cases);
+  internal::OutputPlan plan;  // no output files: standard output only
   std::vector<Model> models;
-  for (const auto& p : args.cases) models.push_back(load_case(p, args.common->limits));
+  for (const auto& p : args.cases) models.push_back(read_case(p, args.common->limits, plan));
   std::vector<CrosscheckResult> results;
   for (const auto& m : models) results.push_back(crosscheck(m, analyze(m), opt));
   bool all = true;
@@ -46,7 +48,7 @@ int run_crosscheck() {
     out += std::to_string(results.size()) + " case(s), " + std::to_string(mismatched) + " mismatch(es), " +
            std::to_string(borderline) + " borderline (tolerance " + tol_text + ")\n";
   }
-  std::cout << out;
+  internal::write_stdout(out);
   return code(all ? ExitCode::ok : ExitCode::mismatch);
 }
 
@@ -55,10 +57,10 @@ WRENCHCERT_COMMAND(Command{
     [](CLI::App& app, Common& common) {
       args.common = &common;
       CLI::App* sub = app.add_subcommand("crosscheck", "compare the exact analysis with the floating-point (GLPK) LPs");
-      sub->add_option("CASE", args.cases, "case files (JSON, docs/case-format.md)")->required();
+      sub->add_option("CASE", args.cases, "case files (JSON, docs/case-format.md; - for standard input)")->required();
       sub->add_flag("--json", args.json, "print a JSON list instead of text");
       sub->add_option("--tolerance", args.tolerance, "agreement / borderline tolerance")
-          ->check(CLI::NonNegativeNumber)->capture_default_str();
+          ->check(finite_non_negative())->capture_default_str();
       common.add_limit_options(sub);
       return sub;
     },

@@ -2,8 +2,6 @@
 #include "cli/cli.h"
 #include "wrenchcert/draw.h"
 
-#include <iostream>
-
 namespace wrenchcert::cli {
 namespace {
 
@@ -14,13 +12,17 @@ struct DrawArgs {
 } args;
 
 int run_draw() {
-  Model model = load_case(args.case_path, args.common->limits);
+  internal::OutputPlan plan;
+  Model model = read_case(args.case_path, args.common->limits, plan);
+  const PictureFormat format = picture_format_for_path(args.out);
+  plan.add_output("--out", args.out);
+  plan.validate();
   Analysis a = analyze(model);
   DrawOptions o;
   o.width = args.width;
   o.height = args.height;
-  draw_polyhedron(model, a, args.out, o);
-  std::cout << "wrote " << args.out << "\n";
+  internal::write_file_atomic(args.out, draw_polyhedron(model, a, format, o));
+  internal::write_stdout("wrote " + args.out + "\n");
   return code(ExitCode::ok);
 }
 
@@ -29,7 +31,7 @@ WRENCHCERT_COMMAND(Command{
     [](CLI::App& app, Common& common) {
       args.common = &common;
       CLI::App* sub = app.add_subcommand("draw", "draw a planar case's polyhedron of possible wrenches (SVG or PNG)");
-      sub->add_option("CASE", args.case_path, "planar case file (JSON)")->required();
+      sub->add_option("CASE", args.case_path, "planar case file (JSON; - for standard input)")->required();
       sub->add_option("--out", args.out, "output picture, .svg or .png")->required();
       sub->add_option("--width", args.width, "picture width")->check(CLI::Range(400, 8000))->capture_default_str();
       sub->add_option("--height", args.height, "picture height")->check(CLI::Range(300, 8000))->capture_default_str();

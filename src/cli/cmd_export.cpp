@@ -2,8 +2,6 @@
 #include "cli/cli.h"
 #include "wrenchcert/export.h"
 
-#include <fstream>
-#include <iostream>
 #include <map>
 
 namespace wrenchcert::cli {
@@ -16,17 +14,15 @@ struct ExportArgs {
 } args;
 
 int run_export() {
-  Model model = load_case(args.case_path, args.common->limits);
+  internal::OutputPlan plan;
+  Model model = read_case(args.case_path, args.common->limits, plan);
+  const bool to_stdout = args.out.empty() || args.out == "-";
+  if (!to_stdout) plan.add_output("--out", args.out);
+  plan.validate();
   Analysis a = analyze(model);
   std::string text = export_polyhedron(model, a, args.format);
-  if (args.out.empty() || args.out == "-") {
-    std::cout << text;
-    return code(ExitCode::ok);
-  }
-  std::ofstream f(args.out, std::ios::binary);
-  if (!f) throw InputError(args.out, "", "cannot open the file for writing");
-  f << text;
-  if (!f) throw InputError(args.out, "", "cannot write the file");
+  if (to_stdout) internal::write_stdout(text);
+  else internal::write_file_atomic(args.out, text);
   return code(ExitCode::ok);
 }
 
@@ -35,10 +31,10 @@ WRENCHCERT_COMMAND(Command{
     [](CLI::App& app, Common& common) {
       args.common = &common;
       CLI::App* sub = app.add_subcommand("export", "export P: cddlib/lrs .ext (V) / .ine (H), or an OFF mesh (planar, box-truncated)");
-      sub->add_option("CASE", args.case_path, "case file (JSON)")->required();
+      sub->add_option("CASE", args.case_path, "case file (JSON; - for standard input)")->required();
       std::map<std::string, ExportFormat> formats{{"ext", ExportFormat::ext}, {"ine", ExportFormat::ine}, {"off", ExportFormat::off}};
       sub->add_option("--format", args.format, "ext, ine or off")->required()->transform(CLI::CheckedTransformer(formats, CLI::ignore_case));
-      sub->add_option("--out", args.out, "output file (default: standard output)");
+      sub->add_option("--out", args.out, "output file (default or -: standard output)");
       common.add_limit_options(sub);
       return sub;
     },

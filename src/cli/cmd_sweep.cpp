@@ -1,4 +1,8 @@
-// `wrenchcert sweep SPEC.json [-j N] [--out PREFIX] [--width W] [--map FILE] [--zmap FILE]`
+// `wrenchcert sweep SPEC [-j N] [--out PREFIX] [--width W] [--map FILE] [--zmap FILE]`
+//
+// Writes only what it is asked for (docs/sweep.md#outputs): --out PREFIX
+// writes PREFIX.json and PREFIX.csv, --map and --zmap the pictures; with none
+// of them the JSON goes to standard output.
 #include "cli/cli.h"
 #include "wrenchcert/draw.h"
 #include "wrenchcert/sweep.h"
@@ -6,33 +10,46 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <fstream>
-#include <iostream>
 
 namespace wrenchcert::cli {
 namespace {
 
 struct SweepArgs {
-  std::string spec_path, out = "sweep", width, map, zmap;
+  std::string spec_path, out, width, map, zmap;
+  CLI::Option* out_option = nullptr;
   int jobs = 0, digits = 17;
   bool quiet = false;
   Common* common = nullptr;
 } args;
 
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary);
-  if (!f) throw InputError(path, "", "cannot open the file for writing");
-  f << text;
-  if (!f) throw InputError(path, "", "cannot write the file");
-}
-
 int run_sweep_command() {
-  SweepSpec spec = load_sweep_spec(args.spec_path);
+  internal::OutputPlan plan;
+  // The spec is read here (not by load_sweep_spec) so that its identity
+  // joins the plan and "-" works.
+  internal::InputBytes in = internal::read_input(args.spec_path, args.common->limits.max_file_bytes);
+  plan.add_input(in);
+  SweepSpec spec = parse_sweep_spec(in.bytes, in.name);
+  const bool files = args.out_option->count() > 0;
+  if (files && args.out.empty()) throw UsageError("--out", "an empty prefix (it would write .json and .csv)");
+  if (files) {
+    plan.add_output("--out", args.out + ".json");
+    plan.add_output("--out", args.out + ".csv");
+  }
+  std::optional<PictureFormat> map_format, zmap_format;
+  if (!args.map.empty()) {
+    map_format = picture_format_for_path(args.map);
+    plan.add_output("--map", args.map);
+  }
+  if (!args.zmap.empty()) {
+    zmap_format = picture_format_for_path(args.zmap);
+    plan.add_output("--zmap", args.zmap);
+  }
   if (!args.width.empty()) {
     auto w = parse_rational(args.width);
-    if (!w || !(*w > 0) || *w > 1) throw InputError("--width", "", "expected a relative width in (0, 1], e.g. 1e-9");
+    if (!w || !(*w > 0) || *w > 1) throw UsageError("--width", "expected a relative width in (0, 1], e.g. 1e-9, got \"" + args.width + "\"");
     spec.refine_width = *w;
   }
+  plan.validate();
   SweepOptions opt;
   opt.jobs = args.jobs;
   opt.limits = args.common->limits;
@@ -51,16 +68,26 @@ int run_sweep_command() {
   if (opt.progress) std::fprintf(stderr, "\r%70s\r", "");
   // Everything is computed before anything is written.
   std::string json_text = sweep_to_json(r, args.digits).dump(2) + "\n";
-  std::string csv = sweep_to_csv(r, args.digits);
-  write_file(args.out + ".json", json_text);
-  write_file(args.out + ".csv", csv);
-  if (!args.map.empty()) draw_verdict_map(r, args.map);
-  if (!args.zmap.empty()) draw_z_map(r, args.zmap);
-  std::cout << "sweep: " << r.grid.size() << " grid points, " << r.boundaries.size() << " boundary intervals, "
-            << r.analyses << " analyses; wrote " << args.out << ".json, " << args.out << ".csv";
-  if (!args.map.empty()) std::cout << ", " << args.map;
-  if (!args.zmap.empty()) std::cout << ", " << args.zmap;
-  std::cout << "\n";
+  if (!files && !map_format && !zmap_format) {
+    internal::write_stdout(json_text);
+    return code(ExitCode::ok);
+  }
+  std::string csv = files ? sweep_to_csv(r, args.digits) : std::string();
+  std::string map = map_format ? draw_verdict_map(r, *map_format) : std::string();
+  std::string zmap = zmap_format ? draw_z_map(r, *zmap_format) : std::string();
+  std::string wrote;
+  auto put = [&](const std::string& path, const std::string& bytes) {
+    internal::write_file_atomic(path, bytes);
+    wrote += (wrote.empty() ? "" : ", ") + path;
+  };
+  if (files) {
+    put(args.out + ".json", json_text);
+    put(args.out + ".csv", csv);
+  }
+  if (map_format) put(args.map, map);
+  if (zmap_format) put(args.zmap, zmap);
+  internal::write_stdout("sweep: " + std::to_string(r.grid.size()) + " grid points, " + std::to_string(r.boundaries.size()) +
+                         " boundary intervals, " + std::to_string(r.analyses) + " analyses; wrote " + wrote + "\n");
   return code(ExitCode::ok);
 }
 
@@ -69,9 +96,9 @@ WRENCHCERT_COMMAND(Command{
     [](CLI::App& app, Common& common) {
       args.common = &common;
       CLI::App* sub = app.add_subcommand("sweep", "sweep a case template over 1 or 2 parameters, refine verdict boundaries exactly (docs/sweep.md)");
-      sub->add_option("SPEC", args.spec_path, "sweep spec (JSON: template, parameters, refine_width)")->required();
+      sub->add_option("SPEC", args.spec_path, "sweep spec (JSON: template, parameters, refine_width; - for standard input)")->required();
       sub->add_option("-j,--jobs", args.jobs, "worker threads (default: hardware concurrency)")->check(CLI::Range(0, 1024));
-      sub->add_option("--out", args.out, "output prefix: writes PREFIX.json and PREFIX.csv")->capture_default_str();
+      args.out_option = sub->add_option("--out", args.out, "output prefix: writes PREFIX.json and PREFIX.csv (without --out, --map or --zmap the JSON goes to standard output)");
       sub->add_option("--width", args.width, "boundary width relative to the parameter range (overrides refine_width; default 1e-9)");
       sub->add_option("--map", args.map, "also draw the verdict map (.svg or .png)");
       sub->add_option("--zmap", args.zmap, "also draw the heat map of z (.svg or .png)");

@@ -7,10 +7,11 @@
 #include "wrenchcert/certificate_check.h"
 
 #include "wrenchcert/case_io.h"
+#include "core/io.h"
 
 #include <algorithm>
 #include <cstdint>
-#include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace wrenchcert {
@@ -424,14 +425,11 @@ CertificateCheck check_certificate(const json& cert, const std::string& source, 
 }
 
 CertificateCheck check_certificate_file(const std::string& path, const InputLimits& limits) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot read the certificate file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
-  if (text.size() / 16 > limits.max_file_bytes)
-    throw InputError(path, "", "certificate is larger than 16 * --max-file-bytes");
-  return check_certificate(parse_json_exact(text, path), path, limits);
+  // A certificate embeds its case and the proofs: 16 times the case limit.
+  const std::size_t cap = std::numeric_limits<std::size_t>::max() / 16;
+  const std::size_t max_bytes = limits.max_file_bytes > cap ? std::numeric_limits<std::size_t>::max() : 16 * limits.max_file_bytes;
+  internal::InputBytes in = internal::read_input(path, max_bytes, "16 * --max-file-bytes");
+  return check_certificate(parse_json_exact(in.bytes, in.name), in.name, limits);
 }
 
 }  // namespace wrenchcert

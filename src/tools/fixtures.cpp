@@ -1,6 +1,7 @@
 #include "wrenchcert/fixtures.h"
 
 #include "wrenchcert/certificate.h"
+#include "core/io.h"
 
 #include <algorithm>
 #include <cctype>
@@ -71,16 +72,6 @@ std::string lower(std::string s) {
 bool is_inf_text(const std::string& s) {
   std::string l = lower(s);
   return l == "inf" || l == "+inf" || l == "infinity" || l == "+infinity";
-}
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "a readable fixtures file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  std::string text = ss.str();
-  if (text.size() > (16u << 20)) throw InputError(path, "", "a fixtures file of at most 16 MiB");
-  return text;
 }
 
 std::string resolve(const std::string& fixtures_path, const std::string& case_text) {
@@ -285,9 +276,9 @@ void compare_measure(FixtureOutcome& o, const SignedMeasure& m, bool squared) {
 }  // namespace
 
 std::vector<Fixture> load_fixtures(const std::string& path) {
-  std::string text = read_file(path);
+  internal::InputBytes in = internal::read_input(path, 16u << 20, "the 16 MiB limit of fixtures files");
   std::string ext = lower(fs::path(path).extension().string());
-  return ext == ".csv" ? load_csv(path, text) : load_json(path, text);
+  return ext == ".csv" ? load_csv(in.name, in.bytes) : load_json(in.name, in.bytes);
 }
 
 FixtureOutcome check_fixture(const Fixture& f, const Model& model, const Analysis& a) {

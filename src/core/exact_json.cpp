@@ -1,0 +1,253 @@
+// Exact JSON (docs/case-format.md#numbers): parsing that never turns a number
+// into a double, and exact rationals read from and written to JSON.
+#include "wrenchcert/exact_json.h"
+
+#include <set>
+#include <sstream>
+#include <string_view>
+
+namespace wrenchcert {
+
+using nlohmann::json;
+
+namespace {
+
+// SAX handler building a DOM in which non-integer numbers keep their text.
+class ExactDomBuilder : public nlohmann::json_sax<json> {
+ public:
+  explicit ExactDomBuilder(std::string source) : source_(std::move(source)) {}
+  json root;
+  std::string error, error_path;
+
+  // JSON pointer of the container being filled (for messages).
+  std::string here() const {
+    std::string p;
+    for (const auto& step : path_) p += step;
+    return p;
+  }
+
+  bool null() override { return put(json(nullptr)); }
+  bool boolean(bool v) override { return put(json(v)); }
+  bool number_integer(number_integer_t v) override { return put(json(v)); }
+  bool number_unsigned(number_unsigned_t v) override { return put(json(v)); }
+  bool number_float(number_float_t, const string_t& s) override { return put(json(s)); }
+  bool string(string_t& s) override { return put(json(s)); }
+  bool binary(binary_t&) override { return fail("binary values are not JSON"); }
+  bool start_object(std::size_t) override {
+    if (stack_.size() >= kMaxDepth) return too_deep();
+    std::string step = next_step();
+    if (!put(json::object())) return false;
+    path_.push_back(step);
+    stack_.push_back(last_);
+    keys_.emplace_back();
+    return true;
+  }
+  bool key(string_t& k) override {
+    if (!keys_.back().insert(k).second) {
+      error_path = here() + "/" + k;
+      return fail("duplicate key \"" + k + "\" (each field may appear once)");
+    }
+    key_ = k;
+    return true;
+  }
+  bool end_object() override { stack_.pop_back(); keys_.pop_back(); path_.pop_back(); return true; }
+  bool start_array(std::size_t) override {
+    if (stack_.size() >= kMaxDepth) return too_deep();
+    std::string step = next_step();
+    if (!put(json::array())) return false;
+    path_.push_back(step);
+    stack_.push_back(last_);
+    keys_.emplace_back();
+    return true;
+  }
+  bool end_array() override { stack_.pop_back(); keys_.pop_back(); path_.pop_back(); return true; }
+  bool parse_error(std::size_t pos, const std::string&, const nlohmann::detail::exception& ex) override {
+    error_path = here();
+    std::ostringstream os;
+    os << "malformed JSON near byte " << pos << " (" << ex.what() << ")";
+    return fail(os.str());
+  }
+
+ private:
+  bool fail(std::string m) { error = std::move(m); return false; }
+  bool put(json v) {
+    if (stack_.empty()) {
+      root = std::move(v);
+      last_ = &root;
+      return true;
+    }
+    json* parent = stack_.back();
+    if (parent->is_object()) {
+      last_ = &((*parent)[key_] = std::move(v));
+    } else {
+      parent->push_back(std::move(v));
+      last_ = &parent->back();
+    }
+    return true;
+  }
+  // No valid case nests deeper than a few levels; refusing deep nesting up
+  // front keeps every later (recursive) use of the tree within the stack.
+  static constexpr std::size_t kMaxDepth = 64;
+  bool too_deep() {
+    error_path = here();
+    return fail("JSON nested deeper than " + std::to_string(kMaxDepth) + " levels");
+  }
+  // The pointer step of the next value: "/key" in an object, "/index" in an array.
+  std::string next_step() const {
+    if (stack_.empty()) return "";
+    const json* parent = stack_.back();
+    return parent->is_object() ? "/" + key_ : "/" + std::to_string(parent->size());
+  }
+  std::string source_;
+  std::vector<std::string> path_;
+  std::vector<json*> stack_;
+  std::vector<std::set<std::string>> keys_;
+  json* last_ = nullptr;
+  std::string key_;
+};
+
+// JSON number token grammar (RFC 8259): -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?
+bool is_json_number(std::string_view t) {
+  std::size_t i = 0;
+  auto digits = [&] {
+    std::size_t s = i;
+    while (i < t.size() && t[i] >= '0' && t[i] <= '9') ++i;
+    return i > s;
+  };
+  if (i < t.size() && t[i] == '-') ++i;
+  if (i < t.size() && t[i] == '0') ++i;
+  else if (!digits()) return false;
+  if (i < t.size() && t[i] == '.') {
+    ++i;
+    if (!digits()) return false;
+  }
+  if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+    ++i;
+    if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+    if (!digits()) return false;
+  }
+  return i == t.size();
+}
+
+// Quote every well-formed non-integer (or huge) number literal in a value
+// position, so that the
+// JSON library hands its exact text to us and never converts it to a double
+// (which would also refuse literals beyond the double range, such as 1e400).
+// Strings, keys and malformed tokens are left untouched for the parser to
+// judge, so the transformation accepts exactly the same documents.
+std::string quote_number_literals(const std::string& text) {
+  std::string out;
+  out.reserve(text.size() + text.size() / 8);
+  std::vector<char> stack;  // '{' or '['
+  bool expect_key = false;
+  for (std::size_t i = 0; i < text.size();) {
+    char ch = text[i];
+    if (ch == '"') {  // copy a string verbatim, honouring escapes
+      std::size_t j = i + 1;
+      while (j < text.size() && text[j] != '"') j += text[j] == '\\' ? 2 : 1;
+      j = std::min(j + 1, text.size());
+      out.append(text, i, j - i);
+      i = j;
+      expect_key = false;
+      continue;
+    }
+    if (ch == '-' || (ch >= '0' && ch <= '9')) {
+      std::size_t j = i;
+      while (j < text.size() && (std::isdigit(static_cast<unsigned char>(text[j])) || text[j] == '-' || text[j] == '+' ||
+                                 text[j] == '.' || text[j] == 'e' || text[j] == 'E'))
+        ++j;
+      std::string_view tok(text.data() + i, j - i);
+      // Integers that surely fit 64 bits stay JSON integers (read exactly by
+      // the library); every other literal becomes a string of its text.
+      bool small_integer = tok.find_first_of(".eE") == std::string_view::npos && tok.size() <= 18;
+      if (!expect_key && !small_integer && is_json_number(tok)) {
+        out += '"';
+        out.append(tok);
+        out += '"';
+      } else {
+        out.append(tok);
+      }
+      i = j;
+      continue;
+    }
+    if (ch == ' ' || ch == '\t' || ch == '\n' || ch == '\r') {
+      out += ch;
+      ++i;
+      continue;
+    }
+    if (ch == '{' || ch == '[') stack.push_back(ch);
+    if ((ch == '}' || ch == ']') && !stack.empty()) stack.pop_back();
+    expect_key = (ch == '{') || (ch == ',' && !stack.empty() && stack.back() == '{');
+    out += ch;
+    ++i;
+  }
+  return out;
+}
+
+
+}  // namespace
+
+std::string describe_json(const json& v) {
+  // Containers are described, not dumped: dump() recurses, and hostile
+  // input may nest 10^5 levels deep.
+  if (v.is_array()) return "an array of " + std::to_string(v.size()) + " entries";
+  if (v.is_object()) return "an object with " + std::to_string(v.size()) + " fields";
+  std::string s = v.dump();
+  if (s.size() > 60) s = s.substr(0, 57) + "...";
+  return s;
+}
+
+nlohmann::json parse_json_exact(const std::string& text, const std::string& source) {
+  ExactDomBuilder b(source);
+  bool ok = json::sax_parse(quote_number_literals(text), &b, json::input_format_t::json, /*strict=*/true);
+  if (!ok || !b.error.empty()) throw InputError(source, b.error_path, b.error.empty() ? "malformed JSON" : b.error);
+  return std::move(b.root);  // no copy: copying recurses through the tree
+}
+
+Rational read_rational(const json& node, const std::string& source, const std::string& path, const InputLimits& limits) {
+  const char* what = "expected a number (a JSON number or a string such as \"0.25\" or \"-3/10\")";
+  if (node.is_number_integer()) {
+    if (node.is_number_unsigned()) return Rational(Integer(std::to_string(node.get<std::uint64_t>())));
+    return Rational(Integer(std::to_string(node.get<std::int64_t>())));
+  }
+  if (!node.is_string()) throw InputError(source, path, std::string(what) + ", got " + describe_json(node));
+  const std::string& s = node.get_ref<const std::string&>();
+  // Resource limits first, so the message names the limit rather than the syntax.
+  // Digits are counted per part of a fraction, as parse_rational bounds them.
+  std::size_t digits = 0, part_digits = 0, exp_start = std::string::npos;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    char ch = s[i];
+    if (ch == 'e' || ch == 'E') exp_start = i + 1;
+    else if (ch == '/') exp_start = std::string::npos, part_digits = 0;
+    else if (ch >= '0' && ch <= '9' && exp_start == std::string::npos) digits = std::max(digits, ++part_digits);
+    else if (ch >= '0' && ch <= '9' && exp_start != std::string::npos) {
+      // exponent digits: bound the exponent's magnitude, not its length
+      std::size_t j = i;
+      while (j < s.size() && s[j] >= '0' && s[j] <= '9') ++j;
+      std::string e = s.substr(i, j - i);
+      while (e.size() > 1 && e[0] == '0') e.erase(0, 1);
+      if (e.size() > 9 || std::stoul(e) > limits.max_number_digits)
+        throw InputError(source, path, "number's exponent " + s.substr(exp_start, j - exp_start).substr(0, 20) +
+                                           " exceeds the limit of " + std::to_string(limits.max_number_digits) +
+                                           " (--max-digits)");
+      i = j - 1;
+    }
+  }
+  if (digits > limits.max_number_digits)
+    throw InputError(source, path, "number has " + std::to_string(digits) + " digits, more than the limit of " +
+                                       std::to_string(limits.max_number_digits) + " (--max-digits)");
+  auto q = parse_rational(s, limits.max_number_digits);
+  if (!q) throw InputError(source, path, std::string(what) + ", got \"" + s.substr(0, 40) + "\"");
+  return *q;
+}
+
+RVec read_exact_vector(const json& node, const std::string& source, const std::string& path, const InputLimits& limits) {
+  if (!node.is_array()) throw InputError(source, path, "expected an array of numbers, got " + describe_json(node));
+  RVec v;
+  v.reserve(node.size());
+  for (std::size_t i = 0; i < node.size(); ++i)
+    v.push_back(read_rational(node[i], source, path + "/" + std::to_string(i), limits));
+  return v;
+}
+
+}  // namespace wrenchcert

@@ -1,0 +1,98 @@
+#include "draw/canvas.h"
+
+#include <cairo-svg.h>
+
+#include <cmath>
+#include <cstdio>
+
+namespace wrenchcert {
+
+namespace {
+
+bool ends_with(const std::string& s, const std::string& e) {
+  return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
+}
+
+}  // namespace
+
+PictureFormat picture_format_for_path(const std::string& path) {
+  if (ends_with(path, ".svg")) return PictureFormat::svg;
+  if (ends_with(path, ".png")) return PictureFormat::png;
+  throw UsageError(path, "a picture must end in .svg or .png");
+}
+
+namespace internal {
+
+namespace {
+
+// Cairo's stream callback: append to the std::string behind `closure`.
+cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+}  // namespace
+
+Canvas::Canvas(PictureFormat format, int w, int h) : format_(format) {
+  surface_ = format == PictureFormat::svg ? cairo_svg_surface_create_for_stream(append_bytes, &bytes_, w, h)
+                                          : cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
+  if (cairo_surface_status(surface_) != CAIRO_STATUS_SUCCESS) {
+    std::string why = cairo_status_to_string(cairo_surface_status(surface_));
+    cairo_surface_destroy(surface_);
+    internal_error("draw", "cannot create a " + std::to_string(w) + " x " + std::to_string(h) + " picture: " + why);
+  }
+  cr = cairo_create(surface_);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+}
+
+Canvas::~Canvas() {
+  if (cr) cairo_destroy(cr);
+  if (surface_) cairo_surface_destroy(surface_);
+}
+
+std::string Canvas::finish() {
+  cairo_destroy(cr);
+  cr = nullptr;
+  cairo_status_t st = CAIRO_STATUS_SUCCESS;
+  if (format_ == PictureFormat::png) st = cairo_surface_write_to_png_stream(surface_, append_bytes, &bytes_);
+  cairo_surface_finish(surface_);  // an SVG surface writes its document now
+  if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_status(surface_);
+  cairo_surface_destroy(surface_);
+  surface_ = nullptr;
+  if (st != CAIRO_STATUS_SUCCESS) internal_error("draw", std::string("cannot encode the picture: ") + cairo_status_to_string(st));
+  return std::move(bytes_);
+}
+
+void Canvas::text(double x, double y, const std::string& s, double size, double align, double valign) {
+  cairo_set_font_size(cr, size);
+  cairo_text_extents_t ext;
+  cairo_text_extents(cr, s.c_str(), &ext);
+  cairo_move_to(cr, x - align * ext.x_advance, y + valign * ext.height);
+  cairo_show_text(cr, s.c_str());
+}
+
+std::vector<double> ticks(double lo, double hi, int target) {
+  double span = hi - lo;
+  if (!(span > 0)) return {lo};
+  double raw = span / target, mag = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = mag;
+  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
+    if (raw <= m * mag) {
+      step = m * mag;
+      break;
+    }
+  std::vector<double> out;
+  for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + step * 1e-9; t += step) out.push_back(std::abs(t) < step * 1e-9 ? 0 : t);
+  return out;
+}
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+}  // namespace internal
+}  // namespace wrenchcert

@@ -1,0 +1,289 @@
+// The parameter-plane pictures of a sweep (docs/sweep.md#pictures): the
+// verdict map and the heat map of z.
+#include "draw/canvas.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace wrenchcert {
+
+using internal::Canvas;
+using internal::fmt;
+using internal::ticks;
+
+namespace {
+
+struct PlotFrame {
+  double x0, y0, w, h;          // plot rectangle (y0 = top)
+  double px_lo, px_hi, py_lo, py_hi;
+  double X(double v) const { return x0 + (v - px_lo) / (px_hi - px_lo) * w; }
+  double Y(double v) const { return y0 + h - (v - py_lo) / (py_hi - py_lo) * h; }
+};
+
+PlotFrame frame_for(const SweepResult& r, const DrawOptions& o) {
+  PlotFrame f;
+  f.x0 = 80;
+  f.y0 = 50;
+  f.w = o.width - f.x0 - 260;
+  f.h = o.height - f.y0 - 70;
+  f.px_lo = to_double(r.parameters[0].from);
+  f.px_hi = to_double(r.parameters[0].to);
+  if (r.parameters.size() == 2) {
+    f.py_lo = to_double(r.parameters[1].from);
+    f.py_hi = to_double(r.parameters[1].to);
+  } else {
+    f.py_lo = 0;
+    f.py_hi = 1;
+  }
+  return f;
+}
+
+// The cell of grid point (i0, i1): halfway to its neighbours, clipped.
+std::array<double, 4> cell_rect(const SweepResult& r, const PlotFrame& f, int i0, int i1) {
+  auto edges = [](const SweepParameter& p, int i) {
+    double v = to_double(p.value(i)), step = to_double((p.to - p.from) / (p.steps - 1));
+    return std::make_pair(i == 0 ? v : v - step / 2, i == p.steps - 1 ? v : v + step / 2);
+  };
+  auto [xa, xb] = edges(r.parameters[0], i0);
+  double ya = f.py_lo, yb = f.py_hi;
+  if (r.parameters.size() == 2) std::tie(ya, yb) = edges(r.parameters[1], i1);
+  return {f.X(xa), f.Y(yb), f.X(xb) - f.X(xa), f.Y(ya) - f.Y(yb)};
+}
+
+void draw_axes(Canvas& c, const SweepResult& r, const PlotFrame& f, const std::string& title) {
+  cairo_t* cr = c.cr;
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_set_line_width(cr, 1.2);
+  cairo_rectangle(cr, f.x0, f.y0, f.w, f.h);
+  cairo_stroke(cr);
+  for (double t : ticks(f.px_lo, f.px_hi)) {
+    cairo_move_to(cr, f.X(t), f.y0 + f.h);
+    cairo_line_to(cr, f.X(t), f.y0 + f.h + 6);
+    cairo_stroke(cr);
+    c.text(f.X(t), f.y0 + f.h + 20, fmt(t), 12, 0.5);
+  }
+  c.text(f.x0 + f.w / 2, f.y0 + f.h + 45, r.parameters[0].name, 15, 0.5);
+  if (r.parameters.size() == 2) {
+    for (double t : ticks(f.py_lo, f.py_hi)) {
+      cairo_move_to(cr, f.x0, f.Y(t));
+      cairo_line_to(cr, f.x0 - 6, f.Y(t));
+      cairo_stroke(cr);
+      c.text(f.x0 - 9, f.Y(t), fmt(t), 12, 1, 0.5);
+    }
+    cairo_save(cr);
+    cairo_move_to(cr, f.x0 - 55, f.y0 + f.h / 2);
+    cairo_rotate(cr, -M_PI / 2);
+    cairo_set_font_size(cr, 15);
+    cairo_text_extents_t ext;
+    cairo_text_extents(cr, r.parameters[1].name.c_str(), &ext);
+    cairo_rel_move_to(cr, -ext.x_advance / 2, 0);
+    cairo_show_text(cr, r.parameters[1].name.c_str());
+    cairo_restore(cr);
+  }
+  c.text(f.x0, f.y0 - 18, title, 16);
+}
+
+std::array<double, 3> stability_colour(const std::string& s) {
+  if (s == "stable") return {0.45, 0.78, 0.45};
+  if (s == "unstable_equilibrium") return {0.98, 0.84, 0.35};
+  if (s == "non_equilibrium") return {0.93, 0.45, 0.40};
+  if (s == "infeasible") return {0.62, 0.62, 0.62};
+  return {0.85, 0.85, 0.92};  // n/a
+}
+
+std::string combined(const SweepSample& s) { return stability_label(s) + " / internal force " + internal_force_label(s); }
+
+int stability_rank(const std::string& s) {
+  static const char* order[] = {"stable", "unstable_equilibrium", "non_equilibrium", "infeasible", "n/a"};
+  for (int i = 0; i < 5; ++i)
+    if (s == order[i]) return i;
+  return 5;
+}
+
+void fill_cell(Canvas& c, const SweepSample& s) {
+  auto col = stability_colour(stability_label(s));
+  c.rgb(col);
+  cairo_fill_preserve(c.cr);
+  if (s.internal_force == InternalForceVerdict::may) {
+    // Hatching marks "internal force may be generated" on top of the stability colour.
+    cairo_save(c.cr);
+    cairo_clip(c.cr);
+    double x1, y1, x2, y2;
+    cairo_clip_extents(c.cr, &x1, &y1, &x2, &y2);
+    cairo_set_source_rgba(c.cr, 0.15, 0.2, 0.55, 0.55);
+    cairo_set_line_width(c.cr, 1.3);
+    for (double t = std::floor((x1 + y1) / 8) * 8; t < x2 + y2 + 8; t += 8) {
+      cairo_move_to(c.cr, t - y1, y1);
+      cairo_line_to(c.cr, t - y2, y2);
+    }
+    cairo_stroke(c.cr);
+    cairo_restore(c.cr);
+  } else {
+    cairo_new_path(c.cr);
+  }
+}
+
+void boundary_marker(Canvas& c, double x, double y, BoundaryKind k) {
+  cairo_t* cr = c.cr;
+  if (k == BoundaryKind::stability) {
+    cairo_arc(cr, x, y, 3.2, 0, 2 * M_PI);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_fill(cr);
+  } else {
+    cairo_move_to(cr, x, y - 4.2);
+    cairo_line_to(cr, x + 4.2, y);
+    cairo_line_to(cr, x, y + 4.2);
+    cairo_line_to(cr, x - 4.2, y);
+    cairo_close_path(cr);
+    cairo_set_source_rgb(cr, 0.85, 0.1, 0.75);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgb(cr, 0.3, 0, 0.25);
+    cairo_set_line_width(cr, 0.8);
+    cairo_stroke(cr);
+  }
+}
+
+std::pair<double, double> boundary_point(const SweepResult& r, const PlotFrame& f, const Boundary& b) {
+  double mid = to_double((b.lo + b.hi) / 2);
+  double x = b.axis == 0 ? mid : to_double(b.fixed[0]);
+  double y = r.parameters.size() == 2 ? (b.axis == 1 ? mid : to_double(b.fixed[1])) : (f.py_lo + f.py_hi) / 2;
+  return {f.X(x), f.Y(y)};
+}
+
+template <class FillCell>
+void draw_cells(Canvas& c, const SweepResult& r, const PlotFrame& f, FillCell fill) {
+  const int s1 = r.parameters.size() == 2 ? r.parameters[1].steps : 1;
+  for (int i0 = 0; i0 < r.parameters[0].steps; ++i0)
+    for (int i1 = 0; i1 < s1; ++i1) {
+      auto rc = cell_rect(r, f, i0, i1);
+      cairo_rectangle(c.cr, rc[0], rc[1], rc[2], rc[3]);
+      fill(r.at(i0, i1));
+    }
+}
+
+}  // namespace
+
+std::string draw_verdict_map(const SweepResult& r, PictureFormat format, const DrawOptions& o) {
+  Canvas c(format, o.width, o.height);
+  PlotFrame f = frame_for(r, o);
+  cairo_set_antialias(c.cr, CAIRO_ANTIALIAS_NONE);  // no seams between cells
+  draw_cells(c, r, f, [&](const SweepSample& s) { fill_cell(c, s); });
+  cairo_set_antialias(c.cr, CAIRO_ANTIALIAS_DEFAULT);
+  // Stability dots on top of the (larger) internal-force diamonds: both stay visible where they coincide.
+  for (BoundaryKind k : {BoundaryKind::internal_force, BoundaryKind::stability})
+    for (const auto& b : r.boundaries)
+      if (b.kind == k) {
+        auto [x, y] = boundary_point(r, f, b);
+        boundary_marker(c, x, y, b.kind);
+      }
+  draw_axes(c, r, f, "verdict map (" + std::to_string(r.grid.size()) + " grid points, " +
+                         std::to_string(r.boundaries.size()) + " certified boundaries)");
+  // Legend: the combinations present, in a fixed order.
+  std::set<std::pair<int, std::string>> present;
+  std::map<std::string, const SweepSample*> example;
+  for (const auto& s : r.grid) {
+    present.insert({stability_rank(stability_label(s)) * 2 + (s.internal_force == InternalForceVerdict::may), combined(s)});
+    example[combined(s)] = &s;
+  }
+  double lx = f.x0 + f.w + 20, ly = f.y0 + 10;
+  cairo_set_source_rgb(c.cr, 0, 0, 0);
+  c.text(lx, ly, "legend", 14);
+  ly += 14;
+  for (const auto& [rank, name] : present) {
+    (void)rank;
+    cairo_rectangle(c.cr, lx, ly, 22, 16);
+    fill_cell(c, *example[name]);
+    cairo_rectangle(c.cr, lx, ly, 22, 16);
+    cairo_set_source_rgb(c.cr, 0.3, 0.3, 0.3);
+    cairo_set_line_width(c.cr, 0.6);
+    cairo_stroke(c.cr);
+    const SweepSample& s = *example[name];
+    cairo_set_source_rgb(c.cr, 0, 0, 0);
+    c.text(lx + 30, ly + 8, stability_label(s), 11, 0, 0.2);
+    c.text(lx + 30, ly + 21, "internal force: " + internal_force_label(s), 10, 0, 0.2);
+    ly += 36;
+  }
+  ly += 6;
+  boundary_marker(c, lx + 11, ly, BoundaryKind::stability);
+  cairo_set_source_rgb(c.cr, 0, 0, 0);
+  c.text(lx + 30, ly, "stability boundary", 11, 0, 0.4);
+  ly += 22;
+  boundary_marker(c, lx + 11, ly, BoundaryKind::internal_force);
+  cairo_set_source_rgb(c.cr, 0, 0, 0);
+  c.text(lx + 30, ly, "internal-force boundary", 11, 0, 0.4);
+  ly += 18;
+  c.text(lx, ly + 12, "markers: exact intervals of", 10);
+  c.text(lx, ly + 26, "relative width " + to_decimal(r.refine_width, 3), 10);
+  return c.finish();
+}
+
+std::string draw_z_map(const SweepResult& r, PictureFormat format, const DrawOptions& o) {
+  Canvas c(format, o.width, o.height);
+  PlotFrame f = frame_for(r, o);
+  double zmax = 0;
+  auto zval = [](const SweepSample& s) {  // for colour only
+    return s.z.sign * std::sqrt(std::max(0.0, to_double(*s.z.squared)));
+  };
+  auto finite = [](const SweepSample& s) {
+    return s.has_stability && s.stability != Verdict::infeasible && !s.z.infinite && s.z.squared.has_value();
+  };
+  for (const auto& s : r.grid)
+    if (finite(s)) zmax = std::max(zmax, std::abs(zval(s)));
+  if (zmax == 0) zmax = 1;
+  auto colour = [&](double z) -> std::array<double, 3> {
+    double t = std::clamp(z / zmax, -1.0, 1.0);
+    if (t >= 0) return {1 - 0.25 * t, 1 - 0.8 * t, 1 - 0.85 * t};  // white -> red
+    return {1 + 0.85 * t, 1 + 0.6 * t, 1 + 0.1 * t};               // white -> blue
+  };
+  cairo_set_antialias(c.cr, CAIRO_ANTIALIAS_NONE);
+  draw_cells(c, r, f, [&](const SweepSample& s) {
+    if (finite(s)) c.rgb(colour(zval(s)));
+    else if (s.has_stability && s.z.infinite) c.rgb({0.45, 0.05, 0.1});
+    else c.rgb({0.6, 0.6, 0.6});
+    cairo_fill(c.cr);
+  });
+  cairo_set_antialias(c.cr, CAIRO_ANTIALIAS_DEFAULT);
+  for (const auto& b : r.boundaries)
+    if (b.kind == BoundaryKind::stability) {
+      auto [x, y] = boundary_point(r, f, b);
+      boundary_marker(c, x, y, b.kind);
+    }
+  draw_axes(c, r, f, "stability measure z (exact at each grid point; colour rounded)");
+  // Colour bar.
+  double lx = f.x0 + f.w + 30, top = f.y0 + 20, hgt = 240;
+  for (int i = 0; i < 120; ++i) {
+    double z = zmax * (1 - 2.0 * i / 119);
+    c.rgb(colour(z));
+    cairo_rectangle(c.cr, lx, top + hgt * i / 120, 24, hgt / 120 + 0.6);
+    cairo_fill(c.cr);
+  }
+  cairo_set_source_rgb(c.cr, 0, 0, 0);
+  cairo_set_line_width(c.cr, 0.8);
+  cairo_rectangle(c.cr, lx, top, 24, hgt);
+  cairo_stroke(c.cr);
+  c.text(lx + 32, top, fmt(zmax), 11, 0, 0.4);
+  c.text(lx + 32, top + hgt / 2, "0", 11, 0, 0.4);
+  c.text(lx + 32, top + hgt, fmt(-zmax), 11, 0, 0.4);
+  c.text(lx, top - 10, "z", 14);
+  double ly = top + hgt + 30;
+  auto swatch = [&](const std::array<double, 3>& colour_of, const std::string& label) {
+    c.rgb(colour_of);
+    cairo_rectangle(c.cr, lx, ly, 24, 16);
+    cairo_fill(c.cr);
+    cairo_set_source_rgb(c.cr, 0, 0, 0);
+    c.text(lx + 32, ly + 8, label, 11, 0, 0.4);
+    ly += 26;
+  };
+  swatch({0.45, 0.05, 0.1}, "z = +inf (P = whole space)");
+  swatch({0.6, 0.6, 0.6}, "infeasible / no z");
+  ly += 4;
+  boundary_marker(c, lx + 12, ly, BoundaryKind::stability);
+  cairo_set_source_rgb(c.cr, 0, 0, 0);
+  c.text(lx + 32, ly, "stability boundary", 11, 0, 0.4);
+  return c.finish();
+}
+
+}  // namespace wrenchcert
