@@ -10,8 +10,11 @@ add_subdirectory(oracle)
 # qhull and no LP solver.
 add_executable(wrenchcert_core_tests
   core/rational_test.cpp
-  core/pyramid_test.cpp)
+  core/pyramid_test.cpp
+  core/io_test.cpp)
 target_link_libraries(wrenchcert_core_tests PRIVATE wrenchcert::core GTest::gtest GTest::gtest_main)
+# io_test reaches the internal I/O layer (src/core/io.h).
+target_include_directories(wrenchcert_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(wrenchcert_core_tests PRIVATE WRENCHCERT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(wrenchcert_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
@@ -20,6 +23,7 @@ gtest_discover_tests(wrenchcert_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEO
 add_executable(wrenchcert_tests
   bad_input_test.cpp
   cases_test.cpp
+  cli_io_test.cpp
   certificate_test.cpp
   crosscheck_test.cpp
   degeneracy_test.cpp

@@ -4,10 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 using namespace wrenchcert;
 
@@ -42,14 +39,6 @@ void expect_closed_convex(const BoxedPolytope& B) {
     }
   }
   EXPECT_EQ(static_cast<long>(B.vertices.size()) - static_cast<long>(edges.size()) + static_cast<long>(B.faces.size()), 2);
-}
-
-std::string head(const std::string& path, std::size_t n) {
-  std::ifstream in(path, std::ios::binary);
-  std::string s(n, '\0');
-  in.read(s.data(), static_cast<std::streamsize>(n));
-  s.resize(static_cast<std::size_t>(in.gcount()));
-  return s;
 }
 
 }  // namespace
@@ -111,16 +100,12 @@ TEST(TruncateToBox, SeedCaseFacetsAndDefaultBox) {
   EXPECT_EQ(facets_seen.size(), a.polyhedron->facets.size());
 }
 
-TEST(Draw, WritesSvgAndPng) {
+TEST(Draw, RendersSvgAndPngBytes) {
   Model m = load_case(std::string(WRENCHCERT_SOURCE_DIR) + "/cases/seed/seed_force_controlled.json");
   Analysis a = analyze(m);
-  std::string dir = testing::TempDir();
-  draw_polyhedron(m, a, dir + "/wrenchcert_draw.png");
-  draw_polyhedron(m, a, dir + "/wrenchcert_draw.svg");
-  EXPECT_EQ(head(dir + "/wrenchcert_draw.png", 8), std::string("\x89PNG\r\n\x1a\n", 8));
-  EXPECT_NE(head(dir + "/wrenchcert_draw.svg", 200).find("<svg"), std::string::npos);
-  EXPECT_THROW(draw_polyhedron(m, a, dir + "/wrenchcert_draw.jpg"), InputError);
-  EXPECT_THROW(draw_polyhedron(m, a, "/nonexistent-dir/x.png"), InputError);
+  // The PNG signature (PNG spec, section 5.2) and an SVG root element.
+  EXPECT_EQ(draw_polyhedron(m, a, PictureFormat::png).substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  EXPECT_NE(draw_polyhedron(m, a, PictureFormat::svg).substr(0, 200).find("<svg"), std::string::npos);
 
   SweepSpec spec = parse_sweep_spec(
       R"J({"template": {"dimension": 2, "object": {"weight": 1},
@@ -131,8 +116,14 @@ TEST(Draw, WritesSvgAndPng) {
           "refine_width": "1/64"})J",
       "spec");
   SweepResult r = run_sweep(spec);
-  draw_verdict_map(r, dir + "/wrenchcert_map.png");
-  draw_z_map(r, dir + "/wrenchcert_zmap.svg");
-  EXPECT_EQ(head(dir + "/wrenchcert_map.png", 4), std::string("\x89PNG", 4));
-  EXPECT_NE(head(dir + "/wrenchcert_zmap.svg", 200).find("<svg"), std::string::npos);
+  EXPECT_EQ(draw_verdict_map(r, PictureFormat::png).substr(0, 4), std::string("\x89PNG", 4));
+  EXPECT_NE(draw_z_map(r, PictureFormat::svg).substr(0, 200).find("<svg"), std::string::npos);
+}
+
+TEST(Draw, FormatComesFromTheExtension) {
+  EXPECT_EQ(picture_format_for_path("a/b.svg"), PictureFormat::svg);
+  EXPECT_EQ(picture_format_for_path("b.png"), PictureFormat::png);
+  EXPECT_THROW(picture_format_for_path("m.jpg"), UsageError);
+  EXPECT_THROW(picture_format_for_path("png"), UsageError);
+  EXPECT_THROW(picture_format_for_path("x.svg.txt"), UsageError);
 }
