@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
+struct CliRun {
   int status = -1;
   std::string out, err;
 };
@@ -57,19 +57,19 @@ class CliIo : public ::testing::Test {
 
   // `shell` runs in work/ under sh; "$W" is the binary.  Its stdout and
   // stderr go to files outside work/ unless the command redirects them.
-  Run sh(const std::string& shell) const {
+  CliRun sh(const std::string& shell) const {
     const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
     std::ofstream(dir_ / "cmd.sh") << "cd \"" << (dir_ / "work").string() << "\" || exit 99\nW=\"" << WRENCHCERT_CLI
                                    << "\"\n" << shell << "\n";
     std::string cmd = "sh \"" + (dir_ / "cmd.sh").string() + "\" >\"" + out.string() + "\" 2>\"" + err.string() + "\"";
     int rc = std::system(cmd.c_str());
-    Run r;
+    CliRun r;
     r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
     r.out = slurp(out);
     r.err = slurp(err);
     return r;
   }
-  Run cli(const std::string& args) const { return sh("exec \"$W\" " + args); }
+  CliRun cli(const std::string& args) const { return sh("exec \"$W\" " + args); }
   std::vector<std::string> listing() const {
     std::vector<std::string> out;
     for (const auto& e : fs::directory_iterator(dir_ / "work")) out.push_back(e.path().filename().string());
@@ -81,7 +81,7 @@ class CliIo : public ::testing::Test {
   std::string case_bytes_;
 };
 
-void expect_refused(const Run& r, const std::string& needle) {
+void expect_refused(const CliRun& r, const std::string& needle) {
   EXPECT_EQ(r.status, 64) << r.err;
   EXPECT_EQ(r.out, "") << "stdout must stay empty on an error";
   EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
@@ -108,7 +108,7 @@ TEST_F(CliIo, OutputThatIsAnInputIsRefusedUnderEveryName) {
 }
 
 TEST_F(CliIo, WritingToAFullDeviceFails) {
-  Run r = sh("exec \"$W\" analyze c.json >/dev/full");
+  CliRun r = sh("exec \"$W\" analyze c.json >/dev/full");
   EXPECT_EQ(r.status, 74) << r.err;
   EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
   r = sh("exec \"$W\" export c.json --format ine >/dev/full");
@@ -124,12 +124,12 @@ TEST_F(CliIo, WritingToAFullDeviceFails) {
 }
 
 TEST_F(CliIo, FileSizeLimitKeepsThePreviousGoodFile) {
-  Run good = cli("analyze c.json --certificate cert.json");
+  CliRun good = cli("analyze c.json --certificate cert.json");
   ASSERT_EQ(good.status, 0) << good.err;
   const std::string before = slurp(work("cert.json"));
   ASSERT_GT(before.size(), 2048u);  // larger than the limit below, so the write must fail
   // ulimit -f counts 512-byte blocks in POSIX sh: 2 blocks = 1 KiB.
-  Run r = sh("ulimit -f 2 && exec \"$W\" analyze c.json --certificate cert.json");
+  CliRun r = sh("ulimit -f 2 && exec \"$W\" analyze c.json --certificate cert.json");
   EXPECT_EQ(r.status, 74) << r.err;
   EXPECT_NE(r.err.find("File too large"), std::string::npos) << r.err;
   EXPECT_EQ(r.out, "");
@@ -138,14 +138,14 @@ TEST_F(CliIo, FileSizeLimitKeepsThePreviousGoodFile) {
 }
 
 TEST_F(CliIo, CaseFromStandardInputPipeFifoAndDevFd) {
-  Run file = cli("analyze c.json --json");
+  CliRun file = cli("analyze c.json --json");
   ASSERT_EQ(file.status, 0) << file.err;
   // The same analysis; only the name of the source differs.
   auto renamed = [](std::string s, const std::string& from, const std::string& to) {
     for (std::size_t p = s.find(from); p != std::string::npos; p = s.find(from, p + to.size())) s.replace(p, from.size(), to);
     return s;
   };
-  Run r = sh("cat c.json | exec \"$W\" analyze - --json");
+  CliRun r = sh("cat c.json | exec \"$W\" analyze - --json");
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out, renamed(file.out, "\"c.json\"", "\"<stdin>\""));
   r = sh("exec \"$W\" analyze - --json < c.json");
@@ -162,7 +162,7 @@ TEST_F(CliIo, CaseFromStandardInputPipeFifoAndDevFd) {
 }
 
 TEST_F(CliIo, EveryReaderTakesStandardInput) {
-  Run r = sh("cat c.json | exec \"$W\" export - --format ine");
+  CliRun r = sh("cat c.json | exec \"$W\" export - --format ine");
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out, cli("export c.json --format ine").out);
   r = sh("cat c.json | exec \"$W\" crosscheck - --json");
@@ -190,7 +190,7 @@ TEST_F(CliIo, EveryReaderTakesStandardInput) {
 
 TEST_F(CliIo, ReadErrorsSayWhat) {
   fs::create_directories(work("sub"));
-  Run r = cli("analyze sub");
+  CliRun r = cli("analyze sub");
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.out, "");
   EXPECT_NE(r.err.find("sub: is a directory"), std::string::npos) << r.err;
@@ -210,7 +210,7 @@ TEST_F(CliIo, OutputPathsAreCheckedBeforeComputing) {
   expect_refused(cli("sweep spec.sweep -q --out nodir/P"), "does not exist");
   expect_refused(cli("sweep spec.sweep -q --out P --zmap nodir/z.png"), "does not exist");
   EXPECT_FALSE(fs::exists(work("P.json")));
-  expect_refused(cli("sweep spec.sweep -q --out P --map P.json"), "named twice");
+  expect_refused(cli("sweep spec.sweep -q --out P --map m.svg --zmap ./m.svg"), "named twice");
   expect_refused(cli("draw c.json --out nodir/p.png"), "does not exist");
   expect_refused(cli("draw c.json --out p.jpg"), ".svg or .png");
   expect_refused(cli("export c.json --format ext --out nodir/x.ext"), "does not exist");
@@ -220,7 +220,7 @@ TEST_F(CliIo, OutputPathsAreCheckedBeforeComputing) {
   std::ofstream(work("plainfile")) << "x";
   expect_refused(cli("certify c.json --out plainfile"), "not a directory");
   // Only what was asked for: --map alone writes the map, no PREFIX files.
-  Run r = cli("sweep spec.sweep -q --map m.png");
+  CliRun r = cli("sweep spec.sweep -q --map m.png");
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(fs::exists(work("m.png")));
   EXPECT_FALSE(fs::exists(work("sweep.json")));
@@ -234,7 +234,7 @@ TEST_F(CliIo, BadOptionValuesAreUsageErrors) {
         "crosscheck c.json --tolerance nan", "crosscheck c.json --tolerance -1", "draw c.json --out p.png --width 10",
         "analyze c.json --no-such-flag", "analyze"}) {
     SCOPED_TRACE(args);
-    Run r = cli(args);
+    CliRun r = cli(args);
     EXPECT_EQ(r.status, 64) << r.err;
     EXPECT_EQ(r.out, "");
     EXPECT_FALSE(r.err.empty());
