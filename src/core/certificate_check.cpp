@@ -11,11 +11,12 @@
 #include "core/certificate_completeness_check.h"
 #include "core/certificate_reader.h"
 #include "wrenchcert/case_io.h"
+#include "core/io.h"
 
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
-#include <fstream>
+#include <limits>
 #include <optional>
 #include <sstream>
 
@@ -676,15 +677,12 @@ CertificateCheck dispatch(const json& doc, const std::string& source, const Inpu
   return check_plain(doc, source, limits, cf, "");
 }
 
-std::string read_certificate_text(const std::string& path, const InputLimits& limits) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot read the certificate file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string text = ss.str();
-  if (text.size() / 16 > limits.max_file_bytes)
-    throw InputError(path, "", "certificate is larger than 16 * --max-file-bytes");
-  return text;
+// A certificate embeds its case and the proofs: up to 16 times the case limit.
+internal::InputBytes read_certificate(const std::string& path, const InputLimits& limits) {
+  const std::size_t cap = std::numeric_limits<std::size_t>::max() / 16;
+  const std::size_t max_bytes =
+      limits.max_file_bytes > cap ? std::numeric_limits<std::size_t>::max() : 16 * limits.max_file_bytes;
+  return internal::read_input(path, max_bytes, "16 * --max-file-bytes");
 }
 
 }  // namespace
@@ -702,17 +700,15 @@ CertificateCheck check_certificate_against_case(const json& cert, const std::str
 }
 
 CertificateCheck check_certificate_file(const std::string& path, const InputLimits& limits) {
-  return check_certificate(parse_json_exact(read_certificate_text(path, limits), path), path, limits);
+  internal::InputBytes in = read_certificate(path, limits);
+  return check_certificate(parse_json_exact(in.bytes, in.name), in.name, limits);
 }
 
 CertificateCheck check_certificate_file_against_case(const std::string& path, const std::string& case_path,
                                                      const InputLimits& limits) {
-  std::ifstream in(case_path, std::ios::binary);
-  if (!in) throw InputError(case_path, "", "cannot read the case file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return check_certificate_against_case(parse_json_exact(read_certificate_text(path, limits), path), path, ss.str(),
-                                        case_path, limits);
+  internal::InputBytes in = read_certificate(path, limits);
+  internal::InputBytes c = internal::read_input(case_path, limits.max_file_bytes, "--max-file-bytes");
+  return check_certificate_against_case(parse_json_exact(in.bytes, in.name), in.name, c.bytes, c.name, limits);
 }
 
 }  // namespace wrenchcert

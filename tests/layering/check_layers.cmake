@@ -44,7 +44,7 @@ set(RANK_top 6)
 # The layer of each public header include/wrenchcert/<name>.h.  Keep it
 # current: a public header missing here is itself a violation.  version.h is
 # generated at configure time (it is not in the source tree).
-set(PUBLIC_core rational linalg model pyramid case_io error exact_json io validate version certificate_check)
+set(PUBLIC_core rational linalg model pyramid case_io error exact_json input_limits io validate version certificate_check)
 set(PUBLIC_hull polyhedron box_truncation)
 set(PUBLIC_analysis stability internal_force analyze report certificate)
 set(PUBLIC_tools crosscheck fixtures sweep export)
