@@ -61,6 +61,7 @@ add_library(wrenchcert::core ALIAS wrenchcert_core)
 # --- hull: the exact polyhedron.  CGAL, qhull and GLPK stay private to it.
 add_library(wrenchcert_hull STATIC
   src/hull/polyhedron.cpp
+  src/hull/cgal_hull.cpp
   src/hull/filtered_hull.cpp
   src/hull/exact_lp.cpp
   src/hull/origin_in_hull.cpp
@@ -88,7 +89,10 @@ add_library(wrenchcert_tools STATIC
   src/tools/seed_float_lp.cpp
   src/tools/fixtures.cpp
   src/tools/export.cpp
-  src/tools/sweep.cpp)
+  src/tools/sweep_expression.cpp
+  src/tools/sweep_spec.cpp
+  src/tools/sweep_run.cpp
+  src/tools/sweep_output.cpp)
 wrenchcert_layer(wrenchcert_tools)
 target_link_libraries(wrenchcert_tools PUBLIC wrenchcert_analysis PRIVATE Eigen3::Eigen ${GLPK_LIBRARY})
 target_include_directories(wrenchcert_tools PRIVATE ${GLPK_INCLUDE_DIR})

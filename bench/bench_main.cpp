@@ -19,6 +19,7 @@
 #include "wrenchcert/analyze.h"
 #include "wrenchcert/case_io.h"
 #include "wrenchcert/certificate.h"
+#include "wrenchcert/report.h"
 #include "tools/seed_float_lp.h"
 
 #include <benchmark/benchmark.h>
@@ -156,7 +157,7 @@ CheckRow check_family(const wb::FamilySpec& f, bool canonical, bool time_all, do
   row.verdict = wc::to_string(a.stability->verdict);
   const auto& z1 = a.stability->z1;
   if (z1.infinite) row.z1_exact = "inf";
-  else if (z1.squared) row.z1_exact = z1.decimal(7);
+  else if (z1.squared) row.z1_exact = wc::measure_decimal(z1, 7);
 
   t0 = std::chrono::steady_clock::now();
   wc::FloatLpResult lp = wc::float_z1(p.fdata);

@@ -4,6 +4,7 @@
 // none was produced by wrenchcert.
 #include "wrenchcert/analyze.h"
 #include "wrenchcert/case_io.h"
+#include "wrenchcert/report.h"
 
 #include <gtest/gtest.h>
 
@@ -32,7 +33,7 @@ void expect_measure(const SignedMeasure& m, const nlohmann::json& ex, const char
     return;
   }
   EXPECT_FALSE(m.infinite) << what;
-  ASSERT_TRUE(m.squared.has_value()) << what << ": " << m.note;
+  ASSERT_TRUE(m.squared.has_value()) << what << ": " << measure_note(m.basis);
   EXPECT_EQ(*m.squared, *parse_rational(sq)) << what << ": got " << to_string(*m.squared) << ", expected " << sq;
 }
 

@@ -59,11 +59,11 @@ void check(const std::string& json, const Expect& e, const std::string& what) {
     EXPECT_EQ(s.z.infinite, e.infinite);
   }
   if (e.z2) {
-    ASSERT_TRUE(s.z.squared.has_value()) << s.z.note;
+    ASSERT_TRUE(s.z.squared.has_value()) << measure_note(s.z.basis);
     EXPECT_EQ(*s.z.squared, *e.z2) << "z^2 = " << to_string(*s.z.squared) << ", expected " << to_string(*e.z2);
   }
   if (e.z1sq) {
-    ASSERT_TRUE(s.z1.squared.has_value()) << s.z1.note;
+    ASSERT_TRUE(s.z1.squared.has_value()) << measure_note(s.z1.basis);
     EXPECT_EQ(*s.z1.squared, *e.z1sq) << "z1^2 = " << to_string(*s.z1.squared) << ", expected " << to_string(*e.z1sq);
   }
   if (e.facets >= 0) {

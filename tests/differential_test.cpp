@@ -18,6 +18,7 @@
 // 1; .ci/sanitize sets it lower for the ASan run).
 #include "wrenchcert/analyze.h"
 #include "wrenchcert/case_io.h"
+#include "wrenchcert/report.h"
 
 #include <gtest/gtest.h>
 
@@ -254,7 +255,7 @@ std::string verdict_of(const oracle::Measure& z) {
 
 std::string measure_str(const SignedMeasure& m) {
   if (m.infinite) return "+inf";
-  return "sign " + std::to_string(m.sign) + " squared " + (m.squared ? to_string(*m.squared) : "(none: " + m.note + ")");
+  return "sign " + std::to_string(m.sign) + " squared " + (m.squared ? to_string(*m.squared) : "(none: " + std::string(measure_note(m.basis)) + ")");
 }
 
 // Compare one case; returns "" or a description of every disagreement.

@@ -176,13 +176,14 @@ TEST(InternalForceHull, EveryHullRouteAgreesOnTheSqueezeThreshold) {
     InternalForceResult alone = judge_internal_force(m, wrench_data(m));
     EXPECT_EQ(a.internal_force.verdict, alone.verdict) << mu;
     EXPECT_EQ(a.internal_force.hull_may, alone.hull_may) << mu;
-    EXPECT_FALSE(a.internal_force.hull_method.empty());
+    // Without P the hull side cannot have used P's facets.
+    EXPECT_NE(alone.hull_method, InternalForceHullMethod::polyhedron_facets) << mu;
   }
   // Below the threshold with P available, P's facets decide on the hull side.
   Model m = parse_case(squeeze("0.3", "1"), "<route test>");
   Analysis a = analyze(m);
   ASSERT_EQ(a.internal_force.verdict, InternalForceVerdict::never);
-  EXPECT_NE(a.internal_force.hull_method.find("facet normals of P"), std::string::npos) << a.internal_force.hull_method;
+  EXPECT_EQ(a.internal_force.hull_method, InternalForceHullMethod::polyhedron_facets);
 }
 
 TEST(InternalForceHull, PFacetsAreNotUsedWhenW0IsNotAmongItsRays) {

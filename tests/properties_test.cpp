@@ -278,9 +278,10 @@ TEST(Properties, HullRoutesAgreeOnPlanarTasks) {
     EXPECT_EQ(a.vertices, b.vertices);
     EXPECT_EQ(a.vertices, c.vertices);
     if (!a.empty && a.dimension == 3 && a.lineality.empty() && !a.facets.empty()) {
-      EXPECT_NE(b.construction.find("convex_hull_3"), std::string::npos) << b.construction;
+      EXPECT_EQ(b.construction.route, HullRoute::cgal_convex_hull_3);
+      EXPECT_EQ(c.construction.route, HullRoute::cgal_triangulation_dd);
     }
-    filtered += a.construction.find("qhull candidates") != std::string::npos;
+    filtered += a.construction.route == HullRoute::qhull_verified;
   }
   EXPECT_GT(filtered, 50);  // the filtered route was really exercised
 }

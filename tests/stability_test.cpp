@@ -4,6 +4,7 @@
 #include "wrenchcert/analyze.h"
 #include "analysis/nearest_facet.h"
 #include "wrenchcert/case_io.h"
+#include "wrenchcert/report.h"
 
 #include <gtest/gtest.h>
 
@@ -23,10 +24,11 @@ TEST(Stability, SeedWeakestDirections) {
   EXPECT_EQ(f.b, Rational(67, 20));
   // z: dq = -a / |a| = (3, 5, 17) / sqrt(323) ~ (0.17, 0.28, 0.95) as in the seed.
   EXPECT_EQ(s.weakest_direction, (RVec{3, 5, 17}));
-  ASSERT_EQ(s.weakest_direction_unit.size(), 3u);
-  EXPECT_EQ(s.weakest_direction_unit[0].substr(0, 5), "0.166");  // 3/sqrt(323) = 0.16692...
-  EXPECT_EQ(s.weakest_direction_unit[1].substr(0, 5), "0.278");  // 5/sqrt(323) = 0.27820...
-  EXPECT_EQ(s.weakest_direction_unit[2].substr(0, 5), "0.945");  // 17/sqrt(323) = 0.94590...
+  const std::vector<std::string> unit = weakest_direction_decimals(m, s);
+  ASSERT_EQ(unit.size(), 3u);
+  EXPECT_EQ(unit[0].substr(0, 5), "0.166");  // 3/sqrt(323) = 0.16692...
+  EXPECT_EQ(unit[1].substr(0, 5), "0.278");  // 5/sqrt(323) = 0.27820...
+  EXPECT_EQ(unit[2].substr(0, 5), "0.945");  // 17/sqrt(323) = 0.94590...
   // z1: the pure moment axis [0 0 1] (the binding vertex of the cross-polytope is +t e_3 ... signed as dq).
   EXPECT_EQ(s.weakest_direction_z1, (RVec{0, 0, 1}));
   EXPECT_EQ(*s.z1.value, Rational(67, 340));
@@ -34,6 +36,49 @@ TEST(Stability, SeedWeakestDirections) {
   EXPECT_EQ(s.contact_motion[0], ContactMotion::slides);
   EXPECT_EQ(s.contact_motion[1], ContactMotion::slides);
   EXPECT_EQ(s.contact_motion[2], ContactMotion::force_controlled);
+}
+
+namespace {
+
+// x / sqrt(q) rounded to `digits` significant digits, for a value in
+// [0.1, 1): computed here with GMP's integer square root alone, independently
+// of the library's decimal code.  floor(x 10^(d+1) / sqrt(q)) is
+// isqrt(floor(x^2 10^(2d+2) / q)); adding 5 and dropping the last digit
+// rounds half up (never a tie: the value is irrational).
+std::string unit_component(long x, long q, int digits) {
+  mpz_class scale;
+  mpz_ui_pow_ui(scale.get_mpz_t(), 10, static_cast<unsigned long>(2 * (digits + 1)));
+  mpz_class y = mpz_class(x * x) * scale / mpz_class(q);
+  mpz_class r;
+  mpz_sqrt(r.get_mpz_t(), y.get_mpz_t());
+  mpz_class rounded = (r + 5) / 10;
+  return "0." + rounded.get_str();
+}
+
+}  // namespace
+
+TEST(Stability, WeakestDirectionHasTheRequestedDigits) {
+  // The report prints the unit weakest direction with the digits asked for,
+  // like z (it once printed 17 whatever --digits said).  Seed: M = I and the
+  // direction (3, 5, 17), so the unit vector is (3, 5, 17) / sqrt(323).
+  Model m = load_case(std::string(WRENCHCERT_SOURCE_DIR) + "/cases/seed/seed_force_controlled.json");
+  Analysis a = analyze(m);
+  const StabilityResult& s = *a.stability;
+  ASSERT_EQ(s.weakest_direction, (RVec{3, 5, 17}));
+  for (int digits : {17, 30, 45}) {
+    std::vector<std::string> expect;
+    for (long x : {3L, 5L, 17L}) {
+      expect.push_back(unit_component(x, 323, digits));
+      ASSERT_EQ(expect.back().size(), static_cast<std::size_t>(digits) + 2) << "no carry, one leading zero";
+    }
+    EXPECT_EQ(weakest_direction_decimals(m, s, digits), expect) << digits;
+    const std::string text = to_text(m, a, ReportOptions{digits});
+    const std::string line =
+        "weakest direction (unit twist, metric M): [" + expect[0] + ", " + expect[1] + ", " + expect[2] + "]";
+    EXPECT_NE(text.find(line), std::string::npos) << "digits " << digits << ", want " << line << "\n" << text;
+  }
+  // Spot check of the helper against a 50-digit decimal computation: 3/sqrt(323) = 0.166924465222397168...
+  EXPECT_EQ(unit_component(3, 323, 17), "0.16692446522239717");
 }
 
 TEST(Stability, NonEquilibriumIsASignedDistanceNotASentinel) {

@@ -163,7 +163,7 @@ TEST(Sweep, TumblingBoundariesContainTheAnalyticBoundary) {
                                                  r.parameters[static_cast<std::size_t>(b.axis)].from);
     EXPECT_LT(b.lo, b.hi);
     EXPECT_LE(b.hi - b.lo, target);
-    EXPECT_NE(b.lo_verdict, b.hi_verdict);
+    EXPECT_NE(verdict_label(b.lo_sample, b.kind), verdict_label(b.hi_sample, b.kind));
     std::vector<Rational> lo = b.fixed, hi = b.fixed;
     lo[static_cast<std::size_t>(b.axis)] = b.lo;
     hi[static_cast<std::size_t>(b.axis)] = b.hi;
@@ -171,11 +171,11 @@ TEST(Sweep, TumblingBoundariesContainTheAnalyticBoundary) {
       ++internal;
       EXPECT_NE(tumbling_may(lo[0], lo[1]), tumbling_may(hi[0], hi[1]))
           << "interval [" << to_string(b.lo) << ", " << to_string(b.hi) << "] along " << b.axis;
-      EXPECT_EQ(b.lo_verdict == "may", tumbling_may(lo[0], lo[1]));
+      EXPECT_EQ(b.lo_sample.internal_force == InternalForceVerdict::may, tumbling_may(lo[0], lo[1]));
     } else {
       // Certified: re-evaluate both ends from scratch.
-      EXPECT_EQ(stability_label(sample_at(spec, lo)), b.lo_verdict);
-      EXPECT_EQ(stability_label(sample_at(spec, hi)), b.hi_verdict);
+      EXPECT_EQ(stability_label(sample_at(spec, lo)), stability_label(b.lo_sample));
+      EXPECT_EQ(stability_label(sample_at(spec, hi)), stability_label(b.hi_sample));
     }
   }
   // 3. Every analytic change between grid neighbours has its interval.

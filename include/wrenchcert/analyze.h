@@ -14,7 +14,6 @@ namespace wrenchcert {
 
 struct AnalyzeOptions {
   HullOptions hull;
-  StabilityOptions stability;
   /// Called with a short description as each stage starts (e.g. to show
   /// progress on a terminal); empty = silent.  Never affects results.
   std::function<void(const std::string& stage)> progress;
@@ -28,7 +27,7 @@ struct Analysis {
 };
 
 /// Build P, decide stability and internal force, exactly.
-/// Throws std::logic_error only on an internal invariant failure.
+/// Throws InternalError (a std::logic_error) only on an internal invariant failure.
 Analysis analyze(const Model& model, const AnalyzeOptions& options = {});
 
 /// The tool's version string.

@@ -5,7 +5,6 @@
 #include "wrenchcert/model.h"
 #include "wrenchcert/polyhedron.h"
 
-#include <string>
 #include <vector>
 
 namespace wrenchcert {
@@ -20,6 +19,14 @@ struct ContactForce {
   RVec force;         ///< f = C k (geometry mode)
 };
 
+/// How method 2 (the exact hull) decided (the report words it:
+/// hull_method_text in report.h).
+enum class InternalForceHullMethod {
+  polyhedron_facets,  ///< never: P's exact facet normals span wrench space and W0's columns are rays of P
+  cone_facets,        ///< never: exactly verified facets of cone(W0) (qhull proposals) spanning wrench space
+  point_location      ///< exact point location of the origin in conv(W0 columns)
+};
+
 struct InternalForceResult {
   InternalForceVerdict verdict = InternalForceVerdict::never;
   std::vector<WrenchColumn> columns;  ///< W0
@@ -30,11 +37,11 @@ struct InternalForceResult {
   std::vector<ContactForce> forces;   ///< may: per contact, contacts with nonzero share
   bool lp_may = false;                ///< method 1: exact LP feasibility
   bool hull_may = false;              ///< method 2: origin in conv(W0 columns), exact hull
-  std::string hull_method;            ///< how method 2 decided (for the report)
+  InternalForceHullMethod hull_method = InternalForceHullMethod::point_location;  ///< how method 2 decided
   std::vector<int> zero_columns;      ///< columns of W0 that are zero (degenerate input)
 };
 
-/// Decide and certify.  Throws std::logic_error if the two methods disagree
+/// Decide and certify.  Throws InternalError (a std::logic_error) if the two methods disagree
 /// (an internal error: never hidden).  If P (built from the same data) is
 /// given and its rays include every nonzero W0 column, P's exactly verified
 /// facet normals are valid inequalities of cone(W0); when they span R^n they

@@ -8,6 +8,7 @@
 #include "wrenchcert/rational.h"
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace wrenchcert {
@@ -76,5 +77,12 @@ RVec rounded_unit_sum(const std::vector<RVec>& vectors, long scale = 1024);
 /// Scale v by a positive rational so that its entries are coprime integers
 /// (the canonical representative of the ray through v).  v = 0 stays 0.
 RVec primitive_integer(const RVec& v);
+
+/// The components of the unit vector d / sqrt(d^T M d) in the metric M, as
+/// decimals rounded to `significant` significant digits.  Each is rounded
+/// from its sign and its exact square d_i^2 / (d^T M d) (sqrt_to_decimal):
+/// no floating point.  Empty d gives an empty list; throws
+/// std::domain_error if d^T M d <= 0 for a nonempty d.
+std::vector<std::string> unit_decimals(const RVec& d, const RMat& metric, int significant = 17);
 
 }  // namespace wrenchcert

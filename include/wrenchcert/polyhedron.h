@@ -16,8 +16,8 @@
 
 #include "wrenchcert/model.h"
 
+#include <cstddef>
 #include <optional>
-#include <string>
 #include <vector>
 
 namespace wrenchcert {
@@ -57,6 +57,23 @@ struct HullOptions {
   HullMethod method = HullMethod::automatic;
 };
 
+/// Which route produced P's H-representation (the report words it:
+/// construction_text in report.h).
+enum class HullRoute {
+  empty,                  ///< a force-controlled contact cannot realise its torque: no hull
+  no_facets,              ///< the quotient cone is one ray: P is an affine subspace
+  qhull_verified,         ///< qhull candidates, each verified exactly, completeness by ridge closure
+  cgal_convex_hull_3,     ///< CGAL convex_hull_3 (Epeck) on the 3-D slice
+  cgal_triangulation_dd   ///< CGAL dD Triangulation (Epeck_d) on the slice
+};
+
+/// How the hull was computed: the route and the dimensions it worked in.
+struct HullConstruction {
+  HullRoute route = HullRoute::empty;
+  std::size_t lineality_dimension = 0;  ///< dimension of the lineality space quotiented out
+  std::size_t slice_dimension = 0;      ///< dimension of the slice of the pointed quotient cone
+};
+
 struct Polyhedron {
   int n = 0;                                ///< wrench-space dimension
   bool empty = false;                       ///< a force-controlled contact cannot realise its torque
@@ -70,7 +87,7 @@ struct Polyhedron {
   bool whole_space() const { return !empty && facets.empty() && equations.empty(); }
   /// Vertices of P (points that are extreme), when P is pointed.
   std::vector<int> vertices;
-  std::string construction;                 ///< how the hull was computed, for the report
+  HullConstruction construction;            ///< how the hull was computed
 };
 
 /// Vertices and extreme rays of { k in R^s : A k = tau, k >= 0 } (exact,

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace wrenchcert {
 
@@ -16,6 +17,23 @@ struct ReportOptions {
 /// Exact values are rational strings ("p/q"); decimals are rounded from them.
 nlohmann::json to_json(const Model& model, const Analysis& analysis, const ReportOptions& options = {});
 std::string to_text(const Model& model, const Analysis& analysis, const ReportOptions& options = {});
+
+/// The words for what results record as enums: the JSON fields
+/// "polyhedron.construction", "z.note" / "z1.note" and
+/// "internal_force.methods.hull_method" and the text report use these, and
+/// so does every other output that names a route or a basis.
+std::string construction_text(const HullConstruction& construction);
+const char* measure_note(MeasureBasis basis);
+const char* hull_method_text(InternalForceHullMethod method);
+
+/// A measure as decimal text: "inf", "unavailable" (no exact square), or
+/// sign * sqrt(squared) rounded to `significant` digits from the exact square.
+std::string measure_decimal(const SignedMeasure& m, int significant = 17);
+
+/// The weakest direction of z as a unit twist in the inertia metric
+/// (model.inertia), `significant` digits per component; empty when the
+/// result has no weakest direction.
+std::vector<std::string> weakest_direction_decimals(const Model& model, const StabilityResult& s, int significant = 17);
 
 /// Exact rational vector as JSON strings.
 nlohmann::json exact_vector(const RVec& v);

@@ -81,15 +81,14 @@ const char* to_string(BoundaryKind k);
 
 /// A certified boundary: along parameter `axis`, with the other parameter
 /// fixed, the verdict of `kind` at lo differs from the verdict at hi; both
-/// were computed exactly at exactly these values.
+/// were computed exactly at exactly these values (verdict_label names them).
 struct Boundary {
   BoundaryKind kind = BoundaryKind::stability;
   int axis = 0;                       ///< the bisected parameter
   std::vector<int> cell;              ///< grid index of the lower neighbour
   std::vector<Rational> fixed;        ///< parameter values; entry `axis` unused (= lo)
   Rational lo, hi;
-  std::string lo_verdict, hi_verdict;
-  SweepSample lo_sample, hi_sample;
+  SweepSample lo_sample, hi_sample;   ///< the analyses at lo and hi
 };
 
 struct SweepOptions {
@@ -118,6 +117,8 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options = {});
 /// The verdict strings used in outputs and for boundary detection.
 std::string stability_label(const SweepSample& s);
 std::string internal_force_label(const SweepSample& s);
+/// The label of the verdict of `kind` (stability_label or internal_force_label).
+std::string verdict_label(const SweepSample& s, BoundaryKind kind);
 
 /// Deterministic outputs (same spec, same bytes, whatever the thread count).
 nlohmann::json sweep_to_json(const SweepResult& r, int digits = 17);

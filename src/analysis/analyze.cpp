@@ -15,7 +15,7 @@ Analysis analyze(const Model& model, const AnalyzeOptions& options) {
           std::to_string(a.data.force_controlled.size()) + " force-controlled contacts)");
     a.polyhedron = build_polyhedron(a.data, options.hull);
     stage("stability measure over " + std::to_string(a.polyhedron->facets.size()) + " facets");
-    a.stability = analyze_stability(model, a.data, *a.polyhedron, options.stability);
+    a.stability = analyze_stability(model, a.data, *a.polyhedron);
   }
   stage("internal force (" + std::to_string(a.data.w0.size()) + " columns of W0)");
   a.internal_force = judge_internal_force(model, a.data, a.polyhedron ? &*a.polyhedron : nullptr);

@@ -5,6 +5,7 @@
 
 #include "wrenchcert/case_io.h"
 #include "wrenchcert/certificate_check.h"
+#include "wrenchcert/error.h"
 #include "hull/exact_lp.h"
 #include "analysis/nearest_facet.h"
 #include "hull/float_guidance.h"
@@ -13,7 +14,6 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
-#include <stdexcept>
 
 namespace wrenchcert {
 
@@ -23,10 +23,6 @@ using namespace internal;
 namespace {
 
 using json = nlohmann::json;
-
-[[noreturn]] void internal_failure(const std::string& what) {
-  throw std::logic_error("wrenchcert internal error: certificate: " + what);
-}
 
 json exact_matrix(const RMat& m) {
   json a = json::array();
@@ -47,7 +43,7 @@ json combination(const WrenchData& d, const RVec& target, bool homogeneous) {
   json out;
   out[homogeneous ? "direction" : "point"] = exact_vector(target);
   if (nv == 0) {  // P = {q_known}
-    if (!(homogeneous ? is_zero(target) : target == d.q_known)) internal_failure("point not in P");
+    if (!(homogeneous ? is_zero(target) : target == d.q_known)) internal_error("combination", "point not in P");
     out["k"] = json::array();
     out["k_parts"] = json::array();
     return out;
@@ -82,7 +78,7 @@ json combination(const WrenchData& d, const RVec& target, bool homogeneous) {
   } else {
     s = solve_program(p);
   }
-  if (s.status != ProgramStatus::optimal) internal_failure("membership program infeasible");
+  if (s.status != ProgramStatus::optimal) internal_error("combination", "membership program infeasible");
   out["k"] = exact_vector(RVec(s.x.begin(), s.x.begin() + static_cast<long>(F)));
   json parts = json::array();
   off = F;
@@ -114,13 +110,13 @@ json valid_inequality(const WrenchData& d, const RVec& a, const Rational& b) {
         p.add_row(fc.A.column(e), Relation::greater_equal, ga);
       }
       ProgramSolution s = solve_program(p);
-      if (s.status != ProgramStatus::optimal) internal_failure("valid-inequality dual program not optimal");
+      if (s.status != ProgramStatus::optimal) internal_error("valid_inequality", "valid-inequality dual program not optimal");
       y = s.x;
     }
     bound += dot(fc.tau, y);
     ys.push_back(exact_vector(y));
   }
-  if (bound > b) internal_failure("inequality is not valid on P");
+  if (bound > b) internal_error("valid_inequality", "inequality is not valid on P");
   return json{{"a", exact_vector(a)}, {"b", to_string(b)}, {"y", ys}};
 }
 
@@ -149,7 +145,7 @@ json stable_proof(const Model& model, const WrenchData& d, const Polyhedron& P, 
   // Cross-polytope: K = the z1 factor when rational (certifies z1), else I.
   const bool certifies_z1 = r.z1_factor.has_value();
   const RMat K = certifies_z1 ? *r.z1_factor : RMat::identity(n);
-  if (P.facets.empty()) internal_failure("stable with no facet");
+  if (P.facets.empty()) internal_error("stable_proof", "stable with no facet");
   // t = min over facets of b / max_i |a . K e_i|, the facet chosen with integer comparisons.
   const std::size_t binding = facet_minimising(P, FacetWeight::cross_polytope, K);
   Rational most = 0;
@@ -158,7 +154,7 @@ json stable_proof(const Model& model, const WrenchData& d, const Polyhedron& P, 
     if (v > most) most = v;
   }
   const Rational t = P.facets[binding].b / most;
-  if (certifies_z1 && !(r.z1.squared && *r.z1.squared == t * t)) internal_failure("z1 differs from the cross-polytope radius");
+  if (certifies_z1 && !(r.z1.squared && *r.z1.squared == t * t)) internal_error("stable_proof", "z1 differs from the cross-polytope radius");
   json verts = json::array();
   for (std::size_t i = 0; i < 2 * n; ++i)
     verts.push_back(combination(d, Rational(i % 2 ? -t : t) * K.column(i / 2), false));
@@ -192,7 +188,7 @@ json z1_non_equilibrium(const WrenchData& d, const Polyhedron& P, const Stabilit
     p.add_row(std::move(row), Relation::greater_equal, 0);
   }
   ProgramSolution sol = solve_program(p);
-  if (sol.status != ProgramStatus::optimal) internal_failure("z1 dual program not optimal");
+  if (sol.status != ProgramStatus::optimal) internal_error("z1_non_equilibrium", "z1 dual program not optimal");
   RVec sv(sol.x.begin(), sol.x.begin() + static_cast<long>(n));
   Rational v = sol.x[n];
   RVec a(n);  // a = -K^-T s
@@ -213,7 +209,7 @@ json stability_section(const Model& model, const WrenchData& d, const Polyhedron
       const ForceControlledPart* part = nullptr;
       for (const auto& fc : d.force_controlled)
         if (fc.contact == r.infeasible_contact) part = &fc;
-      if (!part) internal_failure("infeasible contact is not force-controlled");
+      if (!part) internal_error("stability_section", "infeasible contact is not force-controlled");
       const std::size_t joints = part->A.rows;
       Program p;  // min tau.y s.t. A^T y >= 0, -1 <= y <= 1
       p.variables = joints;
@@ -222,7 +218,7 @@ json stability_section(const Model& model, const WrenchData& d, const Polyhedron
       p.objective = part->tau;
       for (std::size_t e = 0; e < part->A.cols; ++e) p.add_row(part->A.column(e), Relation::greater_equal, 0);
       ProgramSolution sol = solve_program(p);
-      if (sol.status != ProgramStatus::optimal || sol.value >= 0) internal_failure("no Farkas vector for the infeasible contact");
+      if (sol.status != ProgramStatus::optimal || sol.value >= 0) internal_error("stability_section", "no Farkas vector for the infeasible contact");
       s["contact"] = r.infeasible_contact;
       s["contact_name"] = model.contacts[static_cast<std::size_t>(r.infeasible_contact)].name;
       s["farkas_y"] = exact_vector(sol.x);
@@ -260,7 +256,7 @@ json stability_section(const Model& model, const WrenchData& d, const Polyhedron
       return s;
     }
   }
-  internal_failure("unknown verdict");
+  internal_error("stability_section", "unknown verdict");
 }
 
 std::string read_file(const std::string& path) {
@@ -306,7 +302,7 @@ json make_certificate(const Model& model, const Analysis& a, const std::string& 
   unlimited.max_joints = std::numeric_limits<std::size_t>::max() / 32;
   unlimited.max_edges = std::numeric_limits<int>::max() / 32;
   CertificateCheck chk = check_certificate(parse_json_exact(c.dump(), "certificate"), "certificate", unlimited);
-  if (!chk.ok) internal_failure("self-check failed at " + chk.failed_claim + ": " + chk.message);
+  if (!chk.ok) internal_error("make_certificate", "self-check failed at " + chk.failed_claim + ": " + chk.message);
   return c;
 }
 

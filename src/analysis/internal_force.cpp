@@ -6,7 +6,7 @@
 #include "hull/float_guidance.h"
 #include "wrenchcert/polyhedron.h"
 
-#include <stdexcept>
+#include "wrenchcert/error.h"
 
 namespace wrenchcert {
 
@@ -102,7 +102,7 @@ InternalForceResult judge_internal_force(const Model& model, const WrenchData& d
     }
   }
   if (!a_feasible && !b_feasible)
-    throw std::logic_error("wrenchcert internal error: Gordan alternative violated (neither LP feasible)");
+    internal_error("judge_internal_force", "Gordan alternative violated (neither LP feasible)");
   r.lp_may = a_feasible;
 
   // Method 2, exact hull: is the origin in the convex hull of the columns?
@@ -110,17 +110,17 @@ InternalForceResult judge_internal_force(const Model& model, const WrenchData& d
   // hull-side proof; without one, or for "may", the hull point location decides.
   if (!r.lp_may && polyhedron && pointed_by_polyhedron_facets(*polyhedron, r.columns, data.n)) {
     r.hull_may = false;
-    r.hull_method = "never: the exact facet normals of P span wrench space and W0's columns are rays of P";
+    r.hull_method = InternalForceHullMethod::polyhedron_facets;
   } else if (!r.lp_may && origin_outside_hull_by_facets(pts, y, data.n)) {
     r.hull_may = false;
-    r.hull_method = "never: exactly verified facets of cone(W0) (qhull proposals) whose normals span wrench space";
+    r.hull_method = InternalForceHullMethod::cone_facets;
   } else {
     r.hull_may = origin_in_convex_hull(pts, data.n);
-    r.hull_method = "exact point location of the origin in conv(W0 columns)";
+    r.hull_method = InternalForceHullMethod::point_location;
   }
   if (r.hull_may != r.lp_may)
-    throw std::logic_error(std::string("wrenchcert internal error: internal-force methods disagree (LP: ") +
-                           (r.lp_may ? "may" : "never") + ", hull: " + (r.hull_may ? "may" : "never") + ")");
+    internal_error("judge_internal_force", std::string("the internal-force methods disagree (LP: ") +
+                                               (r.lp_may ? "may" : "never") + ", hull: " + (r.hull_may ? "may" : "never") + ")");
 
   // Re-check the certificate with plain arithmetic before reporting it.
   if (r.lp_may) {
@@ -129,11 +129,11 @@ InternalForceResult judge_internal_force(const Model& model, const WrenchData& d
     RVec sum(n);
     Rational total = 0;
     for (std::size_t j = 0; j < m; ++j) {
-      if (k[j] < 0) throw std::logic_error("wrenchcert internal error: negative internal-force multiplier");
+      if (k[j] < 0) internal_error("judge_internal_force", "negative internal-force multiplier");
       sum = sum + k[j] * r.columns[j].wrench;
       total += k[j];
     }
-    if (!is_zero(sum) || total != 1) throw std::logic_error("wrenchcert internal error: internal-force certificate fails");
+    if (!is_zero(sum) || total != 1) internal_error("judge_internal_force", "the internal-force certificate fails");
     if (!model.matrix_mode) {
       for (std::size_t c = 0; c < model.contacts.size(); ++c) {
         const Contact& ct = model.contacts[c];
@@ -154,7 +154,7 @@ InternalForceResult judge_internal_force(const Model& model, const WrenchData& d
     r.verdict = InternalForceVerdict::never;
     r.y = y;
     for (const auto& c : r.columns)
-      if (dot(y, c.wrench) <= 0) throw std::logic_error("wrenchcert internal error: Gordan certificate fails");
+      if (dot(y, c.wrench) <= 0) internal_error("judge_internal_force", "the Gordan certificate fails");
   }
   return r;
 }

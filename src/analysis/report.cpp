@@ -12,6 +12,67 @@ json exact_vector(const RVec& v) {
   return a;
 }
 
+std::string construction_text(const HullConstruction& c) {
+  switch (c.route) {
+    case HullRoute::empty: return "empty: a force-controlled contact cannot realise its torque";
+    case HullRoute::no_facets:
+    case HullRoute::qhull_verified:
+    case HullRoute::cgal_convex_hull_3:
+    case HullRoute::cgal_triangulation_dd: break;
+  }
+  std::string s = "exact hull of the homogenised cone, quotient by a " + std::to_string(c.lineality_dimension) +
+                  "-dimensional lineality space, sliced in dimension " + std::to_string(c.slice_dimension);
+  switch (c.route) {
+    case HullRoute::qhull_verified:
+      return s + " (qhull candidates, each facet verified exactly, completeness proved by ridge closure)";
+    case HullRoute::cgal_convex_hull_3: return s + " (CGAL convex_hull_3, Epeck)";
+    case HullRoute::cgal_triangulation_dd: return s + " (CGAL dD Triangulation, Epeck_d)";
+    case HullRoute::empty:
+    case HullRoute::no_facets: break;
+  }
+  return s;
+}
+
+const char* measure_note(MeasureBasis b) {
+  switch (b) {
+    case MeasureBasis::not_computed: return "";
+    case MeasureBasis::empty_polyhedron: return "P is empty: no measure";
+    case MeasureBasis::whole_space: return "P is all of wrench space";
+    case MeasureBasis::facets_metric: return "min over facets of b^2 / (a^T M a)";
+    case MeasureBasis::facets_cross_polytope: return "min over facets of b^2 / max_i (a . l_i)^2";
+    case MeasureBasis::no_rational_factor:
+      return "unavailable: the inertia has no rational factor K (give object.inertia_factor)";
+    case MeasureBasis::origin_on_facet: return "the origin lies on a facet of P";
+    case MeasureBasis::lower_dimensional_with_origin: return "P is lower-dimensional and contains the origin";
+    case MeasureBasis::nearest_point_qp: return "minus the distance from the origin to P, by an exact QP (CGAL QP solver)";
+    case MeasureBasis::nearest_point_lp: return "minus min over P of |K^-1 Q|_1, by an exact LP";
+    case MeasureBasis::irrational_weights:
+      return "unavailable: |K^-1 Q|_1 has irrational weights for this inertia (give object.inertia_factor); the sign is exact";
+  }
+  return "?";
+}
+
+const char* hull_method_text(InternalForceHullMethod m) {
+  switch (m) {
+    case InternalForceHullMethod::polyhedron_facets:
+      return "never: the exact facet normals of P span wrench space and W0's columns are rays of P";
+    case InternalForceHullMethod::cone_facets:
+      return "never: exactly verified facets of cone(W0) (qhull proposals) whose normals span wrench space";
+    case InternalForceHullMethod::point_location: return "exact point location of the origin in conv(W0 columns)";
+  }
+  return "?";
+}
+
+std::string measure_decimal(const SignedMeasure& m, int significant) {
+  if (m.infinite) return "inf";
+  if (!m.squared) return "unavailable";
+  return sqrt_to_decimal(*m.squared, m.sign, significant);
+}
+
+std::vector<std::string> weakest_direction_decimals(const Model& model, const StabilityResult& s, int significant) {
+  return unit_decimals(s.weakest_direction, model.inertia, significant);
+}
+
 namespace {
 
 std::string contact_label(const Model& m, int c) {
@@ -37,11 +98,11 @@ json measure_json(const SignedMeasure& m, int digits) {
   } else {
     j["squared"] = m.squared ? json(to_string(*m.squared)) : json(nullptr);
     j["exact"] = m.value ? json(to_string(*m.value)) : json(nullptr);
-    std::string d = m.decimal(digits);
+    std::string d = measure_decimal(m, digits);
     j["decimal"] = decimal_number(d);
     j["decimal_text"] = d;
   }
-  j["note"] = m.note;
+  j["note"] = measure_note(m.basis);
   return j;
 }
 
@@ -74,8 +135,8 @@ std::string fmt_strs(const std::vector<std::string>& v) {
 
 std::string measure_text(const SignedMeasure& m, int digits) {
   if (m.infinite) return "+inf";
-  if (!m.squared) return std::string("unavailable (sign ") + std::to_string(m.sign) + "): " + m.note;
-  std::string s = m.decimal(digits);
+  if (!m.squared) return std::string("unavailable (sign ") + std::to_string(m.sign) + "): " + measure_note(m.basis);
+  std::string s = measure_decimal(m, digits);
   if (m.value) s += "  (exactly " + to_string(*m.value) + ")";
   else s += "  (" + std::string(m.sign < 0 ? "-" : "") + "sqrt(" + to_string(*m.squared) + "))";
   return s;
@@ -131,7 +192,7 @@ json to_json(const Model& model, const Analysis& a, const ReportOptions& options
       for (const auto& e : P.equations) eq.push_back({{"normal", exact_vector(e.a)}, {"offset", to_string(e.b)}});
       pj["equations"] = eq;
     }
-    pj["construction"] = P.construction;
+    pj["construction"] = construction_text(P.construction);
     j["polyhedron"] = pj;
   } else {
     j["polyhedron"] = nullptr;
@@ -145,7 +206,7 @@ json to_json(const Model& model, const Analysis& a, const ReportOptions& options
     sj["z"] = measure_json(s.z, digits);
     sj["z1"] = measure_json(s.z1, digits);
     json wd = json::array();
-    for (const auto& d : s.weakest_direction_unit) wd.push_back(decimal_number(d));
+    for (const auto& d : weakest_direction_decimals(model, s, digits)) wd.push_back(decimal_number(d));
     sj["weakest_direction"] = wd;
     sj["weakest_direction_exact"] = exact_vector(s.weakest_direction);
     sj["weakest_direction_z1"] = exact_vector(s.weakest_direction_z1);
@@ -192,7 +253,7 @@ json to_json(const Model& model, const Analysis& a, const ReportOptions& options
     cert["y"] = exact_vector(f.y);
   }
   ij["certificate"] = cert;
-  ij["methods"] = {{"lp", f.lp_may ? "may" : "never"}, {"hull", f.hull_may ? "may" : "never"}, {"hull_method", f.hull_method}};
+  ij["methods"] = {{"lp", f.lp_may ? "may" : "never"}, {"hull", f.hull_may ? "may" : "never"}, {"hull_method", hull_method_text(f.hull_method)}};
   json cols = json::array();
   for (const auto& c : f.columns)
     cols.push_back({{"contact", contact_label(model, c.contact)}, {"edge", c.edge}, {"wrench", exact_vector(c.wrench)}});
@@ -252,8 +313,8 @@ std::string to_text(const Model& model, const Analysis& a, const ReportOptions& 
       if (s.z.squared && !s.z.infinite) o << "       z^2 = " << to_string(*s.z.squared) << "\n";
       o << "  z1 = " << measure_text(s.z1, digits) << "   (the seed's LP measure)\n";
       if (s.z1.squared && !s.z1.infinite) o << "       z1^2 = " << to_string(*s.z1.squared) << "\n";
-      if (!s.weakest_direction_unit.empty())
-        o << "  weakest direction (unit twist, metric M): " << fmt_strs(s.weakest_direction_unit) << "\n";
+      if (!s.weakest_direction.empty())
+        o << "  weakest direction (unit twist, metric M): " << fmt_strs(weakest_direction_decimals(model, s, digits)) << "\n";
       if (!s.weakest_direction_z1.empty() && !is_zero(s.weakest_direction_z1))
         o << "  weakest direction for z1: " << fmt_vec(s.weakest_direction_z1) << "\n";
       if (s.nearest_point) o << "  nearest point of P to the origin: " << fmt_vec(*s.nearest_point) << "\n";

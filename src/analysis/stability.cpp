@@ -3,7 +3,7 @@
 #include "hull/exact_lp.h"
 #include "analysis/nearest_facet.h"
 
-#include <stdexcept>
+#include "wrenchcert/error.h"
 
 namespace wrenchcert {
 
@@ -28,12 +28,6 @@ const char* to_string(ContactMotion m) {
     case ContactMotion::force_controlled: return "force_controlled";
   }
   return "?";
-}
-
-std::string SignedMeasure::decimal(int significant) const {
-  if (infinite) return "inf";
-  if (!squared) return "unavailable";
-  return sqrt_to_decimal(*squared, sign, significant);
 }
 
 namespace {
@@ -86,16 +80,8 @@ ProgramSolution nearest_point_program(const Polyhedron& P, const RMat* metric_in
     }
   }
   ProgramSolution s = solve_program(p);
-  if (s.status != ProgramStatus::optimal) throw std::logic_error("wrenchcert internal error: nearest-point program not optimal");
+  if (s.status != ProgramStatus::optimal) internal_error("nearest_point_program", "the nearest-point program is not optimal");
   return s;
-}
-
-std::vector<std::string> unit_decimal(const RVec& d, const RMat& metric, int digits) {
-  // d / sqrt(d^T M d), each component printed from the exact square.
-  Rational norm2 = quad(metric, d);
-  std::vector<std::string> out;
-  for (const auto& x : d) out.push_back(sqrt_to_decimal(x * x / norm2, sgn(x), digits));
-  return out;
 }
 
 // Squared binding value max_i (a . l_i)^2 with l_i = K e_i (or a_i^2 M_ii for diagonal M),
@@ -128,7 +114,7 @@ bool is_diagonal(const RMat& m) {
 }  // namespace
 
 std::size_t internal::facet_minimising(const Polyhedron& P, FacetWeight weight, const RMat& matrix) {
-  if (P.facets.empty()) throw std::logic_error("wrenchcert internal error: facet_minimising without facets");
+  if (P.facets.empty()) internal_error("facet_minimising", "called without facets");
   const std::size_t n = matrix.rows;
   // The matrix scaled to integers (a positive factor changes every w alike).
   Integer l = 1;
@@ -185,16 +171,14 @@ std::size_t internal::facet_minimising(const Polyhedron& P, FacetWeight weight, 
   return best;
 }
 
-StabilityResult analyze_stability(const Model& model, const WrenchData& data, const Polyhedron& P,
-                                  const StabilityOptions& options) {
+StabilityResult analyze_stability(const Model& model, const WrenchData& data, const Polyhedron& P) {
   (void)data;
   StabilityResult r;
   const std::size_t n = static_cast<std::size_t>(P.n);
-  const int digits = options.decimal_digits;
   if (P.empty) {
     r.verdict = Verdict::infeasible;
     r.infeasible_contact = P.empty_contact;
-    r.z.note = r.z1.note = "P is empty: no measure";
+    r.z.basis = r.z1.basis = MeasureBasis::empty_polyhedron;
     return r;
   }
   const RMat& M = model.inertia;
@@ -207,7 +191,7 @@ StabilityResult analyze_stability(const Model& model, const WrenchData& data, co
     r.verdict = Verdict::stable;
     r.z.sign = r.z1.sign = 1;
     r.z.infinite = r.z1.infinite = true;
-    r.z.note = r.z1.note = "P is all of wrench space";
+    r.z.basis = r.z1.basis = MeasureBasis::whole_space;
     return r;
   }
 
@@ -259,16 +243,15 @@ StabilityResult analyze_stability(const Model& model, const WrenchData& data, co
       r.weakest_direction_z1[bnd.axis] = -bnd.sign;
     }
     r.z = measure_from_squared(1, best);
-    r.z.note = "min over facets of b^2 / (a^T M a)";
+    r.z.basis = MeasureBasis::facets_metric;
     if (best1) {
       r.z1 = measure_from_squared(1, *best1);
-      r.z1.note = "min over facets of b^2 / max_i (a . l_i)^2";
+      r.z1.basis = MeasureBasis::facets_cross_polytope;
     } else {
       r.z1.sign = 1;
-      r.z1.note = "unavailable: the inertia has no rational factor K (give object.inertia_factor)";
+      r.z1.basis = MeasureBasis::no_rational_factor;
     }
     r.weakest_direction = Rational(-1) * nearest.a;
-    r.weakest_direction_unit = unit_decimal(r.weakest_direction, M, digits);
     fill_motion(nearest);
     return r;
   }
@@ -277,7 +260,8 @@ StabilityResult analyze_stability(const Model& model, const WrenchData& data, co
     r.verdict = Verdict::unstable_equilibrium;
     r.z = measure_from_squared(0, 0);
     r.z1 = measure_from_squared(0, 0);
-    r.z.note = r.z1.note = P.equations.empty() ? "the origin lies on a facet of P" : "P is lower-dimensional and contains the origin";
+    r.z.basis = r.z1.basis =
+        P.equations.empty() ? MeasureBasis::origin_on_facet : MeasureBasis::lower_dimensional_with_origin;
     for (std::size_t i = 0; i < P.facets.size(); ++i)
       if (P.facets[i].b == 0) {
         r.nearest_facet = r.nearest_facet_z1 = static_cast<int>(i);
@@ -296,7 +280,6 @@ StabilityResult analyze_stability(const Model& model, const WrenchData& data, co
       r.weakest_direction = primitive_integer(r.weakest_direction);
       r.weakest_direction_z1 = RVec(n);
     }
-    r.weakest_direction_unit = unit_decimal(r.weakest_direction, M, digits);
     return r;
   }
 
@@ -305,18 +288,17 @@ StabilityResult analyze_stability(const Model& model, const WrenchData& data, co
   RVec q(s.x.begin(), s.x.begin() + static_cast<long>(n));
   r.nearest_point = q;
   r.z = measure_from_squared(-1, quad(Minv, q));
-  r.z.note = "minus the distance from the origin to P, by an exact QP (CGAL QP solver)";
+  r.z.basis = MeasureBasis::nearest_point_qp;
   r.weakest_direction = Minv * q;
-  r.weakest_direction_unit = unit_decimal(r.weakest_direction, M, digits);
   if (r.z1_factor) {
     RMat kinv = inverse(*r.z1_factor);
     ProgramSolution s1 = nearest_point_program(P, nullptr, &kinv);
     r.nearest_point_z1 = RVec(s1.x.begin(), s1.x.begin() + static_cast<long>(n));
     r.z1 = measure_from_squared(-1, s1.value * s1.value);
-    r.z1.note = "minus min over P of |K^-1 Q|_1, by an exact LP";
+    r.z1.basis = MeasureBasis::nearest_point_lp;
   } else {
     r.z1.sign = -1;
-    r.z1.note = "unavailable: |K^-1 Q|_1 has irrational weights for this inertia (give object.inertia_factor); the sign is exact";
+    r.z1.basis = MeasureBasis::irrational_weights;
   }
   return r;
 }

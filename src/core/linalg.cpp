@@ -309,4 +309,13 @@ RVec rounded_unit_sum(const std::vector<RVec>& vectors, long scale) {
   return sum;
 }
 
+std::vector<std::string> unit_decimals(const RVec& d, const RMat& metric, int significant) {
+  std::vector<std::string> out;
+  if (d.empty()) return out;
+  const Rational norm2 = dot(d, metric * d);
+  if (norm2 <= 0) throw std::domain_error("unit_decimals: d^T M d is not positive");
+  for (const auto& x : d) out.push_back(sqrt_to_decimal(x * x / norm2, sgn(x), significant));
+  return out;
+}
+
 }  // namespace wrenchcert

@@ -1,4 +1,5 @@
 #include "wrenchcert/draw.h"
+#include "wrenchcert/report.h"
 
 #include <cairo-svg.h>
 #include <cairo.h>
@@ -604,11 +605,11 @@ void draw_polyhedron(const Model& model, const Analysis& a, const std::string& p
     cv.text(lx, ly, std::string("verdict: ") + to_string(a.stability->verdict), 12);
     ly += 18;
     if (a.stability->verdict != Verdict::infeasible) {
-      std::string z = a.stability->z.decimal(6);
+      std::string z = measure_decimal(a.stability->z, 6);
       if (a.stability->z.squared) z += "  (z^2 = " + to_string(*a.stability->z.squared) + ")";
       cv.text(lx, ly, "z = " + z, 11);
       ly += 16;
-      cv.text(lx, ly, "z1 = " + a.stability->z1.decimal(6), 11);
+      cv.text(lx, ly, "z1 = " + measure_decimal(a.stability->z1, 6), 11);
       ly += 16;
     }
   }

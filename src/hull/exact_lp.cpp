@@ -2,6 +2,8 @@
 #define CGAL_USE_GMPXX 1
 #include "hull/exact_lp.h"
 
+#include "wrenchcert/error.h"
+
 #include <CGAL/gmpxx.h>
 #include <CGAL/QP_functions.h>
 #include <CGAL/QP_models.h>
@@ -104,7 +106,7 @@ ProgramSolution solve_program(const Program& p) {
     out.status = ProgramStatus::unbounded;
     return out;
   }
-  if (!s.is_optimal()) throw std::runtime_error("solve_program: CGAL QP solver returned no status");
+  if (!s.is_optimal()) internal_error("solve_program", "the CGAL QP solver returned no status");
   out.status = ProgramStatus::optimal;
   out.x.reserve(nv);
   for (auto it = s.variable_values_begin(); it != s.variable_values_end(); ++it) {

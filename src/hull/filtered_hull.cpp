@@ -1,5 +1,6 @@
 #include "hull/filtered_hull.h"
 
+#include "wrenchcert/error.h"
 #include "wrenchcert/linalg.h"
 
 #include <CGAL/Interval_nt.h>
@@ -91,7 +92,7 @@ void enclose(const Integer& z, double& lo, double& hi) {
 }
 
 Integer integer_of(const Rational& q) {
-  if (q.get_den() != 1) throw std::logic_error("wrenchcert internal error: FilteredSigns needs integer vectors");
+  if (q.get_den() != 1) internal_error("integer_of", "FilteredSigns needs integer vectors");
   return q.get_num();
 }
 
@@ -103,7 +104,7 @@ FilteredSigns::FilteredSigns(const std::vector<RVec>& vectors) {
   hi_.resize(vectors.size() * dim_);
   exact_.reserve(vectors.size());
   for (std::size_t i = 0; i < vectors.size(); ++i) {
-    if (vectors[i].size() != dim_) throw std::logic_error("wrenchcert internal error: FilteredSigns lengths differ");
+    if (vectors[i].size() != dim_) internal_error("FilteredSigns::FilteredSigns", "the vectors' lengths differ");
     std::vector<Integer> row;
     row.reserve(dim_);
     for (std::size_t k = 0; k < dim_; ++k) {
@@ -115,7 +116,7 @@ FilteredSigns::FilteredSigns(const std::vector<RVec>& vectors) {
 }
 
 void FilteredSigns::signs(const RVec& a, std::vector<int>& out) const {
-  if (a.size() != dim_) throw std::logic_error("wrenchcert internal error: FilteredSigns normal has the wrong length");
+  if (a.size() != dim_) internal_error("FilteredSigns::signs", "the normal has the wrong length");
   std::vector<Integer> ai;
   ai.reserve(dim_);
   for (std::size_t k = 0; k < dim_; ++k) ai.push_back(integer_of(a[k]));
@@ -123,7 +124,7 @@ void FilteredSigns::signs(const RVec& a, std::vector<int>& out) const {
 }
 
 void FilteredSigns::signs(const std::vector<Integer>& ai, std::vector<int>& out) const {
-  if (ai.size() != dim_) throw std::logic_error("wrenchcert internal error: FilteredSigns normal has the wrong length");
+  if (ai.size() != dim_) internal_error("FilteredSigns::signs", "the normal has the wrong length");
   std::vector<double> alo(dim_), ahi(dim_);
   for (std::size_t k = 0; k < dim_; ++k) enclose(ai[k], alo[k], ahi[k]);
   out.assign(exact_.size(), 0);
@@ -181,7 +182,7 @@ ModVectors::ModVectors(const std::vector<RVec>& vectors) {
 
 void ModVectors::add(const RVec& x) {
   if (v.empty()) dim = x.size();
-  if (x.size() != dim) throw std::logic_error("wrenchcert internal error: ModVectors lengths differ");
+  if (x.size() != dim) internal_error("ModVectors::add", "the vectors' lengths differ");
   Integer l = 1;
   for (const auto& q : x) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), q.get_den().get_mpz_t());
   std::vector<std::uint64_t> row;

@@ -1,55 +1,19 @@
-// CGAL translation unit: the dD triangulation templates live here only.
-#define CGAL_USE_GMPXX 1
 #include "wrenchcert/polyhedron.h"
 
+#include "hull/cgal_hull.h"
 #include "hull/exact_lp.h"
 #include "hull/filtered_hull.h"
 #include "hull/float_guidance.h"
-
-#include <CGAL/gmpxx.h>
-#include <CGAL/Epeck_d.h>
-#include <CGAL/Triangulation.h>
-#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/convex_hull_3.h>
-#include <CGAL/Spatial_sort_traits_adapter_d.h>
-#include <CGAL/property_map.h>
-#include <CGAL/spatial_sort.h>
+#include "wrenchcert/error.h"
 
 #include <algorithm>
-#include <functional>
-#include <unordered_map>
-#include <map>
 #include <numeric>
-#include <stdexcept>
 
 namespace wrenchcert {
 
 // Implementation file: the internal helpers of the lower layers by name.
 using namespace internal;
 namespace {
-
-// Exact predicates (interval filter first) and exact constructions, any dimension.
-using Kernel = CGAL::Epeck_d<CGAL::Dynamic_dimension_tag>;
-using TVertex = CGAL::Triangulation_vertex<Kernel>;
-using TCell = CGAL::Triangulation_full_cell<Kernel>;
-using TDS = CGAL::Triangulation_data_structure<CGAL::Dynamic_dimension_tag, TVertex, TCell>;
-using Triangulation = CGAL::Triangulation<Kernel, TDS>;
-using KPoint = Kernel::Point_d;
-// Exact predicates and constructions in 3-D, for planar tasks' hulls.
-using Epeck3 = CGAL::Exact_predicates_exact_constructions_kernel;
-using Mesh3 = CGAL::Surface_mesh<Epeck3::Point_3>;
-
-KPoint to_point(const RVec& x) {
-  std::vector<Kernel::FT> c;
-  c.reserve(x.size());
-  for (const auto& v : x) c.emplace_back(v);
-  return KPoint(static_cast<int>(x.size()), c.begin(), c.end());
-}
-
-[[noreturn]] void invariant_failed(const std::string& what) {
-  throw std::logic_error("wrenchcert internal invariant violated in build_polyhedron: " + what);
-}
 
 // All k-subsets of {0..s-1}, lexicographic, visited by f(subset).
 template <class F>
@@ -99,131 +63,396 @@ struct ComplementProjector {
     return v - (b.transposed() * coeff);
   }
 };
+// ---------------------------------------------------------------------------
+// build_polyhedron's stages, in the order it runs them (docs/theory.md#hull).
 
+// Stage 1, V-representation: the Minkowski sum of q_known, the
+// force-controlled parts' vertex images and the free columns (as rays).
+struct VRepresentation {
+  std::vector<Generator> points, rays;
+  /// Set when a force-controlled contact cannot realise its torque: P is empty.
+  std::optional<int> infeasible_contact;
+};
 
-// Indices of `pts` in Hilbert-curve order (CGAL spatial sort, exact predicates).
-std::vector<std::size_t> spatial_order(const std::vector<KPoint>& pts) {
-  std::vector<std::size_t> order(pts.size());
-  std::iota(order.begin(), order.end(), 0);
-  using Map = CGAL::Pointer_property_map<KPoint>::const_type;
-  using Traits = CGAL::Spatial_sort_traits_adapter_d<Kernel, Map>;
-  CGAL::spatial_sort(order.begin(), order.end(), Traits(CGAL::make_property_map(pts)));
-  return order;
+VRepresentation minkowski_generators(const WrenchData& data) {
+  VRepresentation v;
+  v.points = {{true, data.q_known, {}}};
+  for (const auto& col : data.free)
+    if (!is_zero(col.wrench)) v.rays.push_back({false, col.wrench, {{col.contact, col.edge}}});
+  for (const auto& part : data.force_controlled) {
+    auto kp = nonnegative_solutions(part.A, part.tau);
+    if (!kp) {
+      v.infeasible_contact = part.contact;
+      return v;
+    }
+    std::vector<RVec> images;
+    for (const auto& x : kp->vertices) push_unique(images, part.GC * x);
+    std::vector<Generator> next;
+    for (const auto& p : v.points)
+      for (std::size_t j = 0; j < images.size(); ++j) {
+        RVec w = p.w + images[j];
+        bool seen = false;
+        for (const auto& q : next) seen = seen || q.w == w;
+        if (seen) continue;
+        Generator g{true, std::move(w), p.sources};
+        g.sources.emplace_back(part.contact, static_cast<int>(j));
+        next.push_back(std::move(g));
+      }
+    v.points = std::move(next);
+    for (std::size_t j = 0; j < kp->rays.size(); ++j) {
+      RVec w = part.GC * kp->rays[j];
+      if (!is_zero(w)) v.rays.push_back({false, std::move(w), {{part.contact, -1 - static_cast<int>(j)}}});
+    }
+  }
+  return v;
 }
 
-// Boundary facets of the convex hull of full-dimensional points in R^h
-// (h >= 1), by an exact dD triangulation: the finite faces of the infinite
-// cells are the boundary simplices; neighbours whose opposite vertex is
-// coplanar (exact orientation) belong to the same facet.  Returns, per
-// facet, the point indices of one boundary simplex (h affinely independent
-// points spanning the facet).
-std::vector<std::vector<std::size_t>> facet_simplices_dd(const std::vector<RVec>& pts, int h) {
-  Triangulation tri(h);
-  std::unordered_map<const void*, std::size_t> index_of;  // first point at each vertex
-  std::vector<KPoint> kp;
-  kp.reserve(pts.size());
-  for (const auto& p : pts) kp.push_back(to_point(p));
-  // Insert along a Hilbert curve, each time starting the walk from the last
-  // vertex: point location stays short (what Triangulation::insert(range)
-  // does, but we must keep the point -> generator correspondence).
-  std::vector<std::size_t> order = spatial_order(kp);
-  Triangulation::Full_cell_handle hint;
-  for (std::size_t i : order) {
-    auto vh = hint == Triangulation::Full_cell_handle() ? tri.insert(kp[i]) : tri.insert(kp[i], hint);
-    index_of.emplace(static_cast<const void*>(&*vh), i);
-    hint = vh->full_cell();
+// Stage 2, homogenised generators (w, 1) / (r, 0) of the cone C with
+// P = {x : (x,1) in C}.  Each is scaled to its primitive integer multiple:
+// the cone, and every sign and tight set below, are invariant under positive
+// scaling, and short integer coordinates keep the exact arithmetic (and
+// CGAL's filters) fast.
+std::vector<RVec> homogenised(const std::vector<Generator>& generators) {
+  std::vector<RVec> hom(generators.size());
+  for (std::size_t i = 0; i < generators.size(); ++i) {
+    hom[i] = generators[i].w;
+    hom[i].push_back(generators[i].is_point ? Rational(1) : Rational(0));
+    hom[i] = primitive_integer(hom[i]);
   }
-  if (tri.current_dimension() != h) invariant_failed("slice is not full-dimensional");
-  std::map<const void*, std::size_t> id;
-  std::vector<Triangulation::Full_cell_handle> cells;
-  for (auto it = tri.full_cells_begin(); it != tri.full_cells_end(); ++it)
-    if (tri.is_infinite(it)) {
-      id[static_cast<const void*>(&*it)] = cells.size();
-      cells.push_back(it);
-    }
-  std::vector<std::size_t> parent(cells.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](std::size_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  auto orientation = tri.geom_traits().orientation_d_object();
-  for (std::size_t ci = 0; ci < cells.size(); ++ci) {
-    auto ch = cells[ci];
-    int inf_index = -1;
-    std::vector<KPoint> simplex;
-    for (int j = 0; j <= h; ++j) {
-      if (tri.is_infinite(ch->vertex(j))) inf_index = j;
-      else simplex.push_back(ch->vertex(j)->point());
-    }
-    for (int j = 0; j <= h; ++j) {
-      if (j == inf_index) continue;
-      auto nb = ch->neighbor(j);
-      std::size_t ni = id.at(static_cast<const void*>(&*nb));
-      if (find(ni) == find(ci)) continue;
-      auto q = nb->vertex(ch->mirror_index(j));
-      if (tri.is_infinite(q)) invariant_failed("neighbouring hull cell opposite vertex is infinite");
-      std::vector<KPoint> pts4 = simplex;
-      pts4.push_back(q->point());
-      if (orientation(pts4.begin(), pts4.end()) == CGAL::ZERO) parent[find(ni)] = find(ci);
+  return hom;
+}
+
+// Stage 3, fast path past the lineality LP: if c = sum of the rays scaled to
+// unit 1-norm has c.r > 0 for every ray (checked exactly), the recession
+// cone is pointed, there is no lineality, and (c, 1 - min_p c.p) is a
+// slicing functional.  The candidate is rounded to small integers
+// (1024 r / |r|_1 per ray) so that the slice coordinates g / (c.g) stay
+// short.  nullopt: not proved pointed (no rays, or no separator found).
+std::optional<RVec> pointed_slicing_candidate(const VRepresentation& v) {
+  if (v.rays.empty()) return std::nullopt;
+  std::vector<RVec> ray_w;
+  for (const auto& r : v.rays) ray_w.push_back(r.w);
+  RVec cx = rounded_unit_sum(ray_w);
+  bool pointed = true;
+  for (const auto& r : v.rays) pointed = pointed && dot(cx, r.w) > 0;
+  if (!pointed) {
+    // A skewed cone can defeat the 1-norm sum: ask GLPK for a separator
+    // (rounded to integers, verified exactly inside) before the exact LPs.
+    if (auto y = float_guided_separator(ray_w)) {
+      cx = std::move(*y);
+      pointed = true;
     }
   }
-  std::vector<std::vector<std::size_t>> out;
-  for (std::size_t ci = 0; ci < cells.size(); ++ci) {
-    if (find(ci) != ci) continue;
-    std::vector<std::size_t> simplex;
-    for (int j = 0; j <= h; ++j)
-      if (!tri.is_infinite(cells[ci]->vertex(j))) simplex.push_back(index_of.at(static_cast<const void*>(&*cells[ci]->vertex(j))));
-    out.push_back(std::move(simplex));
+  if (!pointed) return std::nullopt;
+  // c_t: the smallest integer with c_x . w + c_t >= 1 at every point.
+  Rational need = 1 - dot(cx, v.points.front().w);
+  for (const auto& p : v.points) need = std::max(need, Rational(1 - dot(cx, p.w)));
+  Integer ct;
+  mpz_cdiv_q(ct.get_mpz_t(), need.get_num().get_mpz_t(), need.get_den().get_mpz_t());
+  cx.push_back(Rational(ct));
+  return cx;
+}
+
+// Stage 4, lineality space: the rays r_i with -r_i in the cone.
+struct Lineality {
+  std::vector<bool> in_lineality;  ///< per generator
+  std::vector<RVec> basis;         ///< primitive integer, in R^N (t = 0)
+};
+
+// One exact LP: maximise sum t_i, sum lambda_i r_i = 0, 0 <= t_i <= min(lambda_i, 1).
+// Because the feasible lambdas form a cone, the optimum has t_i = 1 exactly on
+// the rays that lie in the lineality space and 0 elsewhere.
+Lineality lineality_space(const VRepresentation& v, const std::vector<RVec>& hom, std::size_t n) {
+  const std::size_t R = v.rays.size(), first_ray = v.points.size(), N = n + 1;
+  Lineality lin;
+  lin.in_lineality.assign(hom.size(), false);
+  Program lp;
+  lp.variables = 2 * R;
+  for (std::size_t comp = 0; comp < n; ++comp) {
+    RVec row(2 * R);
+    for (std::size_t i = 0; i < R; ++i) row[i] = v.rays[i].w[comp];
+    lp.add_row(std::move(row), Relation::equal, 0);
+  }
+  for (std::size_t i = 0; i < R; ++i) {
+    RVec row(2 * R);
+    row[R + i] = 1;
+    row[i] = -1;
+    lp.add_row(std::move(row), Relation::less_equal, 0);
+  }
+  lp.objective = RVec(2 * R);
+  lp.lower.assign(2 * R, Rational(0));
+  lp.upper.assign(2 * R, std::nullopt);
+  for (std::size_t i = 0; i < R; ++i) {
+    lp.objective[R + i] = -1;
+    lp.upper[R + i] = Rational(1);
+  }
+  ProgramSolution sol = solve_program(lp);
+  if (sol.status != ProgramStatus::optimal) internal_error("lineality_space", "the lineality LP is not optimal");
+  {  // The witness, re-checked: sum lambda_i r_i = 0 with lambda_i >= 1 on every
+     // indicated ray proves that each of them has its negative in the cone.
+    RVec sum(n);
+    for (std::size_t i = 0; i < R; ++i) {
+      if (sol.x[i] < 0 || (sol.x[R + i] == 1 && sol.x[i] < 1))
+        internal_error("lineality_space", "the lineality LP witness is out of bounds");
+      if (sol.x[i] != 0) sum = sum + sol.x[i] * v.rays[i].w;
+    }
+    if (!is_zero(sum)) internal_error("lineality_space", "the lineality LP witness does not sum to zero");
+  }
+  std::vector<RVec> lin_rays;
+  for (std::size_t i = 0; i < R; ++i)
+    if (sol.x[R + i] == 1) {
+      lin.in_lineality[first_ray + i] = true;
+      lin_rays.push_back(hom[first_ray + i]);
+    } else if (sol.x[R + i] != 0) {
+      internal_error("lineality_space", "the lineality LP gave a fractional indicator");
+    }
+  if (!lin_rays.empty()) {
+    RMat m = RMat::from_columns(lin_rays, N).transposed();
+    auto piv = rref(m);
+    for (std::size_t i = 0; i < piv.size(); ++i) lin.basis.push_back(primitive_integer(m.row(i)));
+  }
+  return lin;
+}
+
+// Stage 5, span of the cone and the affine hull of P.
+struct AffineHull {
+  std::vector<RVec> span_perp;      ///< basis of span(C)^perp, in R^N
+  std::size_t span_dimension = 0;   ///< dim span(C) = dim P + 1
+  std::vector<Equation> equations;  ///< canonical: reduced row echelon form, primitive rows
+};
+
+AffineHull affine_hull(const std::vector<RVec>& hom, std::size_t n) {
+  const std::size_t N = n + 1;
+  AffineHull a;
+  RMat gen_rows = RMat::from_columns(hom, N).transposed();  // G x N
+  a.span_perp = null_space(gen_rows);
+  a.span_dimension = N - a.span_perp.size();
+  for (const auto& e : a.span_perp) {
+    RVec ex(e.begin(), e.end() - 1);
+    if (is_zero(ex)) internal_error("affine_hull", "an affine-hull equation has no wrench part");
+    RVec full = primitive_integer(e);
+    a.equations.push_back({RVec(full.begin(), full.end() - 1), -full.back()});
+  }
+  if (!a.equations.empty()) {  // canonical equations: reduced row echelon form of [a | b], primitive rows
+    RMat m(a.equations.size(), n + 1);
+    for (std::size_t i = 0; i < a.equations.size(); ++i) {
+      for (std::size_t j = 0; j < n; ++j) m(i, j) = a.equations[i].a[j];
+      m(i, n) = a.equations[i].b;
+    }
+    rref(m);
+    for (std::size_t i = 0; i < a.equations.size(); ++i) {
+      RVec row = primitive_integer(m.row(i));
+      a.equations[i] = {RVec(row.begin(), row.end() - 1), row.back()};
+    }
+  }
+  return a;
+}
+
+// Stage 6, quotient by the lineality space and a chart of the pointed cone:
+// the generators projected onto the complement of the lineality space,
+// written in the pivot coordinates of their span (injective there).
+struct Quotient {
+  RMat chart_rows;                  ///< rref of the nonzero projections (rows = dim)
+  std::vector<std::size_t> chart;   ///< pivot coordinates
+  std::vector<std::size_t> active;  ///< generators of the pointed cone (nonzero, not lineality)
+  std::vector<RVec> coords;         ///< per generator: its chart coordinates (active ones only)
+  std::size_t dimension() const { return chart.size(); }
+};
+
+Quotient pointed_quotient(const std::vector<RVec>& hom, const Lineality& lin, std::size_t span_dimension,
+                          std::size_t N) {
+  const std::size_t G = hom.size();
+  Quotient q;
+  ComplementProjector project(lin.basis, N);
+  std::vector<RVec> proj(G);
+  std::vector<RVec> nonzero_rows;
+  for (std::size_t i = 0; i < G; ++i) {
+    if (lin.in_lineality[i]) continue;
+    proj[i] = project(hom[i]);
+    if (!is_zero(proj[i])) nonzero_rows.push_back(proj[i]);
+  }
+  q.chart_rows = RMat::from_columns(nonzero_rows, N).transposed();
+  q.chart = rref(q.chart_rows);
+  const std::size_t dq = q.chart.size();
+  if (dq != span_dimension - lin.basis.size()) internal_error("pointed_quotient", "the quotient dimension mismatches");
+  q.coords.resize(G);
+  for (std::size_t i = 0; i < G; ++i)
+    if (!lin.in_lineality[i] && !is_zero(proj[i])) {
+      q.active.push_back(i);
+      RVec c(dq);
+      for (std::size_t k = 0; k < dq; ++k) c[k] = proj[i][q.chart[k]];
+      q.coords[i] = std::move(c);
+    }
+  return q;
+}
+
+// Stage 7, the slicing hyperplane: c with c.g >= 1 for every active generator.
+RVec slicing_functional(const Quotient& q, const std::vector<Generator>& generators,
+                        const std::optional<RVec>& c_hat, std::size_t N) {
+  const std::size_t dq = q.dimension();
+  RVec c(dq);
+  bool t_only = true;  // all active generators are points and t is a chart coordinate
+  std::size_t t_pos = dq;
+  for (std::size_t k = 0; k < dq; ++k)
+    if (q.chart[k] == N - 1) t_pos = k;
+  for (auto i : q.active) t_only = t_only && generators[i].is_point;
+  if (t_only && t_pos < dq) {
+    c[t_pos] = 1;  // points keep t = 1 through the projection
+  } else if (c_hat) {
+    // No lineality: g = sum_k g[chart[k]] row_k(rref) for g in the span, so
+    // c_hat . g = sum_k g[chart[k]] (c_hat . row_k).
+    for (std::size_t k = 0; k < dq; ++k) c[k] = dot(*c_hat, q.chart_rows.row(k));
+  } else {
+    Program lp;
+    lp.variables = dq;
+    for (auto i : q.active) lp.add_row(q.coords[i], Relation::greater_equal, 1);
+    lp.lower.assign(dq, std::nullopt);
+    lp.upper.assign(dq, std::nullopt);
+    ProgramSolution sol = solve_program(lp);
+    if (sol.status != ProgramStatus::optimal) internal_error("slicing_functional", "the quotient cone is not pointed");
+    c = primitive_integer(sol.x);  // a positive multiple: still c.g > 0, shorter numbers
+  }
+  return c;
+}
+
+// Stage 8, the slice {c.x = 1} of the pointed cone: one point per active
+// generator, g / (c.g), with one coordinate where c is nonzero dropped.
+std::vector<RVec> slice_points(const Quotient& q, const RVec& c) {
+  const std::size_t dq = q.dimension();
+  std::size_t drop = 0;
+  while (c[drop] == 0) ++drop;
+  std::vector<RVec> slice;
+  slice.reserve(q.active.size());
+  for (auto i : q.active) {
+    Rational scale = 1 / dot(c, q.coords[i]);
+    RVec x;
+    x.reserve(dq - 1);
+    for (std::size_t k = 0; k < dq; ++k)
+      if (k != drop) x.push_back(q.coords[i][k] * scale);
+    slice.push_back(std::move(x));
+  }
+  return slice;
+}
+
+// Stage 9, the facets of the homogenised cone from the slice's hull.
+// Route 1 (fast): qhull proposes the slice's facets in floating point; each
+// is accepted exactly, and completeness is proved (filtered_hull.h).
+// Route 2 (fallback, or on request): an exact CGAL hull (cgal_hull.h).
+struct ConeFacets {
+  std::vector<ConeFacet> facets;
+  HullRoute route = HullRoute::cgal_triangulation_dd;
+};
+
+ConeFacets cone_facets(const std::vector<RVec>& hom, const Lineality& lin, const AffineHull& aff, const Quotient& q,
+                       const std::vector<RVec>& slice, const HullOptions& options) {
+  const int h = static_cast<int>(q.dimension()) - 1;  // dimension of the slice
+  std::vector<RVec> orthogonal = lin.basis;
+  for (const auto& e : aff.span_perp) orthogonal.push_back(primitive_integer(e));
+  const ConeFacetBuilder builder(hom, orthogonal);
+  ConeFacets out;
+  if (options.method == HullMethod::automatic) {
+    std::vector<RVec> active_coords;
+    for (auto i : q.active) active_coords.push_back(q.coords[i]);
+    if (auto f = filtered_cone_facets(builder, q.active, slice, active_coords, static_cast<int>(q.dimension()))) {
+      out.facets = std::move(*f);
+      out.route = HullRoute::qhull_verified;
+      return out;
+    }
+  }
+  const bool use_hull3 = h == 3 && options.method != HullMethod::triangulation_dd;
+  std::vector<std::vector<std::size_t>> facet_simplices =
+      use_hull3 ? facet_simplices_hull3(slice) : facet_simplices_dd(slice, h);
+  out.route = use_hull3 ? HullRoute::cgal_convex_hull_3 : HullRoute::cgal_triangulation_dd;
+  for (const auto& simplex : facet_simplices) {
+    std::vector<std::size_t> on;
+    for (auto v : simplex) on.push_back(q.active[v]);
+    auto f = builder.facet_through(on);
+    if (!f) internal_error("cone_facets", "a CGAL hull facet is not a facet (not unique, or a generator violates it)");
+    out.facets.push_back(std::move(*f));
   }
   return out;
 }
 
-// The same for h = 3 with CGAL's 3-D convex hull (planar tasks): the hull is
-// a triangulated surface; adjacent triangles whose fourth point is coplanar
-// (exact orientation) belong to the same facet.
-std::vector<std::vector<std::size_t>> facet_simplices_hull3(const std::vector<RVec>& pts) {
-  using P3 = Epeck3::Point_3;
-  std::vector<P3> points;
-  std::map<P3, std::size_t> index_of;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    P3 p{Epeck3::FT(pts[i][0]), Epeck3::FT(pts[i][1]), Epeck3::FT(pts[i][2])};
-    if (index_of.emplace(p, i).second) points.push_back(p);
+// Stage 10, the facets of P: the cone's facets through a point (the others
+// are the face at infinity), outward, canonical (primitive integer normals in
+// the direction space of aff(P)), sorted.
+std::vector<Facet> polyhedron_facets(std::vector<ConeFacet> cone, const std::vector<Generator>& generators,
+                                     const std::vector<Equation>& equations, std::size_t n) {
+  std::vector<Facet> facets;
+  for (auto& cf : cone) {
+    RVec& a = cf.a;
+    std::vector<int>& tight = cf.tight;
+    bool has_point = false;
+    for (int t : tight) has_point = has_point || generators[static_cast<std::size_t>(t)].is_point;
+    if (!has_point) continue;  // the face at infinity (t >= 0), not a facet of P
+    RVec ax(a.begin(), a.end() - 1);
+    RVec out_a = Rational(-1) * ax;  // outward: out_a . w <= a_t
+    Rational out_b = a.back();
+    if (!equations.empty()) {
+      // Canonical normal: project onto the direction space of aff(P).
+      std::vector<RVec> ex;
+      for (const auto& e : equations) ex.push_back(e.a);
+      // Orthogonal projection onto the complement of span(ex); ex rows are independent (rref).
+      ComplementProjector pr(ex, n);
+      out_a = pr(out_a);
+      const Generator* on = nullptr;
+      for (int t : tight)
+        if (generators[static_cast<std::size_t>(t)].is_point) { on = &generators[static_cast<std::size_t>(t)]; break; }
+      out_b = dot(out_a, on->w);
+    }
+    // Primitive integer normal; b scaled by the same positive factor.
+    RVec prim = primitive_integer(out_a);
+    std::size_t nz = 0;
+    while (out_a[nz] == 0) ++nz;
+    Rational factor = prim[nz] / out_a[nz];
+    facets.push_back({prim, out_b * factor, std::move(tight)});
   }
-  Mesh3 mesh;
-  CGAL::convex_hull_3(points.begin(), points.end(), mesh);
-  if (mesh.number_of_faces() < 4) invariant_failed("3-D slice hull is not a polytope");
-  std::vector<Mesh3::Face_index> faces(mesh.faces().begin(), mesh.faces().end());
-  std::map<Mesh3::Face_index, std::size_t> fid;
-  for (std::size_t i = 0; i < faces.size(); ++i) fid[faces[i]] = i;
-  std::vector<std::size_t> parent(faces.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](std::size_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  for (std::size_t i = 0; i < faces.size(); ++i) {
-    auto h0 = mesh.halfedge(faces[i]);
-    const P3& a = mesh.point(mesh.target(h0));
-    const P3& b = mesh.point(mesh.target(mesh.next(h0)));
-    const P3& c = mesh.point(mesh.target(mesh.next(mesh.next(h0))));
-    for (auto he : CGAL::halfedges_around_face(h0, mesh)) {
-      auto opp = mesh.opposite(he);
-      auto g = mesh.face(opp);
-      std::size_t gi = fid.at(g);
-      if (find(gi) == find(i)) continue;
-      const P3& d = mesh.point(mesh.target(mesh.next(opp)));  // the vertex of g off the shared edge
-      if (CGAL::orientation(a, b, c, d) == CGAL::COPLANAR) parent[find(gi)] = find(i);
+  std::sort(facets.begin(), facets.end(), [](const Facet& x, const Facet& y) {
+    if (x.a != y.a) return lex_less(x.a, y.a);
+    return x.b < y.b;
+  });
+  for (std::size_t i = 1; i < facets.size(); ++i)
+    if (facets[i].a == facets[i - 1].a) internal_error("polyhedron_facets", "two facets share a normal");
+  return facets;
+}
+
+// Stage 11, the vertices of a pointed P: the points (the first point_count
+// generators) whose tight facet normals, with the equations, span R^n; one
+// per distinct wrench.
+std::vector<int> pointed_vertices(const Polyhedron& P, std::size_t point_count) {
+  const std::size_t n = static_cast<std::size_t>(P.n);
+  std::vector<int> vertices;
+  // A rank modulo a prime is a lower bound of the true rank: reaching n
+  // proves a vertex; only the other points need the rational rank.
+  std::vector<RVec> all_normals;
+  for (const auto& f : P.facets) all_normals.push_back(f.a);
+  for (const auto& e : P.equations) all_normals.push_back(e.a);
+  const ModVectors normals_mod(all_normals);
+  std::vector<std::vector<int>> tight_facets(point_count);
+  for (std::size_t k = 0; k < P.facets.size(); ++k)
+    for (int t : P.facets[k].tight)
+      if (static_cast<std::size_t>(t) < point_count) tight_facets[static_cast<std::size_t>(t)].push_back(static_cast<int>(k));
+  std::vector<RVec> seen;
+  for (std::size_t i = 0; i < point_count; ++i) {
+    std::vector<int> ids = tight_facets[i];
+    for (std::size_t e = 0; e < P.equations.size(); ++e) ids.push_back(static_cast<int>(P.facets.size() + e));
+    if (ids.empty()) {
+      if (P.dimension == 0) vertices.push_back(static_cast<int>(i));
+      continue;
+    }
+    bool spans = normals_mod.rank(ids) == static_cast<int>(n);
+    if (!spans) {
+      std::vector<RVec> normals;
+      for (int k : ids) normals.push_back(all_normals[static_cast<std::size_t>(k)]);
+      spans = rank(RMat::from_columns(normals, n)) == n;
+    }
+    const RVec& w = P.generators[i].w;
+    if (spans && std::find(seen.begin(), seen.end(), w) == seen.end()) {
+      seen.push_back(w);
+      vertices.push_back(static_cast<int>(i));
     }
   }
-  std::vector<std::vector<std::size_t>> out;
-  for (std::size_t i = 0; i < faces.size(); ++i) {
-    if (find(i) != i) continue;
-    std::vector<std::size_t> tri;
-    for (auto v : CGAL::vertices_around_face(mesh.halfedge(faces[i]), mesh)) tri.push_back(index_of.at(mesh.point(v)));
-    out.push_back(std::move(tri));
-  }
-  return out;
+  return vertices;
 }
 
 }  // namespace
@@ -279,341 +508,46 @@ Polyhedron build_polyhedron(const WrenchData& data, const HullOptions& options) 
   P.n = data.n;
   const std::size_t n = static_cast<std::size_t>(data.n), N = n + 1;
 
-  // --- V-representation -------------------------------------------------------
-  std::vector<Generator> points{{true, data.q_known, {}}};
-  std::vector<Generator> rays;
-  for (const auto& col : data.free)
-    if (!is_zero(col.wrench)) rays.push_back({false, col.wrench, {{col.contact, col.edge}}});
-  for (const auto& part : data.force_controlled) {
-    auto kp = nonnegative_solutions(part.A, part.tau);
-    if (!kp) {
-      P.empty = true;
-      P.empty_contact = part.contact;
-      P.dimension = -1;
-      P.construction = "empty: a force-controlled contact cannot realise its torque";
-      return P;
-    }
-    std::vector<RVec> images;
-    for (const auto& v : kp->vertices) push_unique(images, part.GC * v);
-    std::vector<Generator> next;
-    for (const auto& p : points)
-      for (std::size_t j = 0; j < images.size(); ++j) {
-        RVec w = p.w + images[j];
-        bool seen = false;
-        for (const auto& q : next) seen = seen || q.w == w;
-        if (seen) continue;
-        Generator g{true, std::move(w), p.sources};
-        g.sources.emplace_back(part.contact, static_cast<int>(j));
-        next.push_back(std::move(g));
-      }
-    points = std::move(next);
-    for (std::size_t j = 0; j < kp->rays.size(); ++j) {
-      RVec w = part.GC * kp->rays[j];
-      if (!is_zero(w)) rays.push_back({false, std::move(w), {{part.contact, -1 - static_cast<int>(j)}}});
-    }
+  VRepresentation v = minkowski_generators(data);
+  if (v.infeasible_contact) {
+    P.empty = true;
+    P.empty_contact = *v.infeasible_contact;
+    P.dimension = -1;
+    P.construction = {HullRoute::empty, 0, 0};
+    return P;
   }
-  P.generators = points;
-  P.generators.insert(P.generators.end(), rays.begin(), rays.end());
-  P.bounded = rays.empty();
-  const std::size_t G = P.generators.size();
+  P.generators = v.points;
+  P.generators.insert(P.generators.end(), v.rays.begin(), v.rays.end());
+  P.bounded = v.rays.empty();
+  const std::vector<RVec> hom = homogenised(P.generators);
 
-  // Homogenised generators (w, 1) / (r, 0) of the cone C with P = {x : (x,1) in C}.
-  // Each is scaled to its primitive integer multiple: the cone, and every
-  // sign and tight set below, are invariant under positive scaling, and short
-  // integer coordinates keep the exact arithmetic (and CGAL's filters) fast.
-  std::vector<RVec> hom(G);
-  for (std::size_t i = 0; i < G; ++i) {
-    hom[i] = P.generators[i].w;
-    hom[i].push_back(P.generators[i].is_point ? Rational(1) : Rational(0));
-    hom[i] = primitive_integer(hom[i]);
-  }
+  // The LPs decide the lineality only when the fast path cannot prove the
+  // recession cone pointed (no rays: nothing to decide).
+  const std::optional<RVec> c_hat = pointed_slicing_candidate(v);
+  Lineality lin;
+  if (!v.rays.empty() && !c_hat) lin = lineality_space(v, hom, n);
+  else lin.in_lineality.assign(hom.size(), false);
+  for (const auto& l : lin.basis) P.lineality.push_back(RVec(l.begin(), l.end() - 1));
 
-  // --- lineality space: rays r_i with -r_i in the cone ------------------------
-  // One exact LP: maximise sum t_i, sum lambda_i r_i = 0, 0 <= t_i <= min(lambda_i, 1).
-  // Because the feasible lambdas form a cone, the optimum has t_i = 1 exactly on
-  // the rays that lie in the lineality space and 0 elsewhere.
-  std::vector<bool> in_lineality(G, false);
-  std::vector<RVec> lin_basis;  // in R^N (t = 0)
-  const std::size_t R = rays.size(), first_ray = points.size();
-  // Fast path: if c = sum of the rays scaled to unit 1-norm has c.r > 0 for
-  // every ray (checked exactly), the recession cone is pointed, there is no
-  // lineality, and (c, 1 - min_p c.p) is a slicing functional: both LPs are
-  // skipped.  Otherwise the LPs decide.
-  // The candidate is rounded to small integers (1024 r / |r|_1 per ray) so
-  // that the slice coordinates g / (c.g) stay short.
-  std::optional<RVec> c_hat;
-  if (R > 0) {
-    std::vector<RVec> ray_w;
-    for (const auto& r : rays) ray_w.push_back(r.w);
-    RVec cx = rounded_unit_sum(ray_w);
-    bool pointed = true;
-    for (const auto& r : rays) pointed = pointed && dot(cx, r.w) > 0;
-    if (!pointed) {
-      // A skewed cone can defeat the 1-norm sum: ask GLPK for a separator
-      // (rounded to integers, verified exactly inside) before the exact LPs.
-      if (auto y = float_guided_separator(ray_w)) {
-        cx = std::move(*y);
-        pointed = true;
-      }
-    }
-    if (pointed) {
-      // c_t: the smallest integer with c_x . w + c_t >= 1 at every point.
-      Rational need = 1 - dot(cx, points.front().w);
-      for (const auto& p : points) need = std::max(need, Rational(1 - dot(cx, p.w)));
-      Integer ct;
-      mpz_cdiv_q(ct.get_mpz_t(), need.get_num().get_mpz_t(), need.get_den().get_mpz_t());
-      cx.push_back(Rational(ct));
-      c_hat = std::move(cx);
-    }
-  }
-  if (R > 0 && !c_hat) {
-    Program lp;
-    lp.variables = 2 * R;
-    for (std::size_t comp = 0; comp < n; ++comp) {
-      RVec row(2 * R);
-      for (std::size_t i = 0; i < R; ++i) row[i] = rays[i].w[comp];
-      lp.add_row(std::move(row), Relation::equal, 0);
-    }
-    for (std::size_t i = 0; i < R; ++i) {
-      RVec row(2 * R);
-      row[R + i] = 1;
-      row[i] = -1;
-      lp.add_row(std::move(row), Relation::less_equal, 0);
-    }
-    lp.objective = RVec(2 * R);
-    lp.lower.assign(2 * R, Rational(0));
-    lp.upper.assign(2 * R, std::nullopt);
-    for (std::size_t i = 0; i < R; ++i) {
-      lp.objective[R + i] = -1;
-      lp.upper[R + i] = Rational(1);
-    }
-    ProgramSolution sol = solve_program(lp);
-    if (sol.status != ProgramStatus::optimal) invariant_failed("lineality LP not optimal");
-    {  // The witness, re-checked: sum lambda_i r_i = 0 with lambda_i >= 1 on every
-       // indicated ray proves that each of them has its negative in the cone.
-      RVec sum(n);
-      for (std::size_t i = 0; i < R; ++i) {
-        if (sol.x[i] < 0 || (sol.x[R + i] == 1 && sol.x[i] < 1)) invariant_failed("lineality LP witness out of bounds");
-        if (sol.x[i] != 0) sum = sum + sol.x[i] * rays[i].w;
-      }
-      if (!is_zero(sum)) invariant_failed("lineality LP witness does not sum to zero");
-    }
-    RMat lin_rows;
-    std::vector<RVec> lin_rays;
-    for (std::size_t i = 0; i < R; ++i)
-      if (sol.x[R + i] == 1) {
-        in_lineality[first_ray + i] = true;
-        lin_rays.push_back(hom[first_ray + i]);
-      } else if (sol.x[R + i] != 0) {
-        invariant_failed("lineality LP gave a fractional indicator");
-      }
-    if (!lin_rays.empty()) {
-      RMat m = RMat::from_columns(lin_rays, N).transposed();
-      auto piv = rref(m);
-      for (std::size_t i = 0; i < piv.size(); ++i) lin_basis.push_back(primitive_integer(m.row(i)));
-    }
-  }
-  for (const auto& l : lin_basis) P.lineality.push_back(RVec(l.begin(), l.end() - 1));
+  AffineHull aff = affine_hull(hom, n);
+  P.dimension = static_cast<int>(aff.span_dimension) - 1;
+  P.equations = aff.equations;
 
-  // --- span of the cone and the affine hull of P --------------------------------
-  RMat gen_rows = RMat::from_columns(hom, N).transposed();  // G x N
-  std::vector<RVec> s_perp = null_space(gen_rows);          // basis of span(C)^perp
-  const std::size_t dim_span = N - s_perp.size();
-  P.dimension = static_cast<int>(dim_span) - 1;
-  for (const auto& e : s_perp) {
-    RVec ex(e.begin(), e.end() - 1);
-    if (is_zero(ex)) invariant_failed("affine-hull equation without a wrench part");
-    RVec full = primitive_integer(e);
-    P.equations.push_back({RVec(full.begin(), full.end() - 1), -full.back()});
-  }
-  {  // canonical equations: reduced row echelon form of [a | b], primitive rows
-    if (!P.equations.empty()) {
-      RMat m(P.equations.size(), n + 1);
-      for (std::size_t i = 0; i < P.equations.size(); ++i) {
-        for (std::size_t j = 0; j < n; ++j) m(i, j) = P.equations[i].a[j];
-        m(i, n) = P.equations[i].b;
-      }
-      rref(m);
-      for (std::size_t i = 0; i < P.equations.size(); ++i) {
-        RVec row = primitive_integer(m.row(i));
-        P.equations[i] = {RVec(row.begin(), row.end() - 1), row.back()};
-      }
-    }
-  }
-
-  // --- quotient by the lineality space, chart of the pointed cone ---------------
-  ComplementProjector project(lin_basis, N);
-  std::vector<RVec> proj(G);
-  std::vector<RVec> nonzero_rows;
-  for (std::size_t i = 0; i < G; ++i) {
-    if (in_lineality[i]) continue;
-    proj[i] = project(hom[i]);
-    if (!is_zero(proj[i])) nonzero_rows.push_back(proj[i]);
-  }
-  RMat chart_m = RMat::from_columns(nonzero_rows, N).transposed();
-  std::vector<std::size_t> chart = rref(chart_m);  // pivot coordinates: injective on the quotient span
-  const std::size_t dq = chart.size();
-  if (dq != dim_span - lin_basis.size()) invariant_failed("quotient dimension mismatch");
-  auto chart_of = [&](const RVec& v) {
-    RVec c(dq);
-    for (std::size_t k = 0; k < dq; ++k) c[k] = v[chart[k]];
-    return c;
-  };
-
-  std::vector<std::size_t> active;  // generators of the pointed cone
-  std::vector<RVec> coords(G);
-  for (std::size_t i = 0; i < G; ++i)
-    if (!in_lineality[i] && !is_zero(proj[i])) {
-      active.push_back(i);
-      coords[i] = chart_of(proj[i]);
-    }
-
-  P.construction = "exact hull of the homogenised cone, quotient by a " +
-                   std::to_string(lin_basis.size()) + "-dimensional lineality space, sliced in dimension " +
-                   std::to_string(dq == 0 ? 0 : dq - 1);
+  const Quotient q = pointed_quotient(hom, lin, aff.span_dimension, N);
+  const std::size_t dq = q.dimension();
+  P.construction = {HullRoute::no_facets, lin.basis.size(), dq == 0 ? 0 : dq - 1};
   if (dq <= 1) {
     // The quotient cone is one ray (through a point of P): P is an affine
     // subspace (point + lineality), with no facets.
     return P;
   }
 
-  // c with c.g >= 1 for every active generator: the slicing hyperplane.
-  RVec c(dq);
-  {
-    bool t_only = true;  // all active generators are points and t is a chart coordinate
-    std::size_t t_pos = dq;
-    for (std::size_t k = 0; k < dq; ++k)
-      if (chart[k] == N - 1) t_pos = k;
-    for (auto i : active) t_only = t_only && P.generators[i].is_point;
-    if (t_only && t_pos < dq) {
-      c[t_pos] = 1;  // points keep t = 1 through the projection
-    } else if (c_hat) {
-      // No lineality: g = sum_k g[chart[k]] row_k(rref) for g in the span, so
-      // c_hat . g = sum_k g[chart[k]] (c_hat . row_k).
-      for (std::size_t k = 0; k < dq; ++k) c[k] = dot(*c_hat, chart_m.row(k));
-    } else {
-      Program lp;
-      lp.variables = dq;
-      for (auto i : active) lp.add_row(coords[i], Relation::greater_equal, 1);
-      lp.lower.assign(dq, std::nullopt);
-      lp.upper.assign(dq, std::nullopt);
-      ProgramSolution sol = solve_program(lp);
-      if (sol.status != ProgramStatus::optimal) invariant_failed("quotient cone is not pointed");
-      c = primitive_integer(sol.x);  // a positive multiple: still c.g > 0, shorter numbers
-    }
-  }
-  std::size_t drop = 0;
-  while (c[drop] == 0) ++drop;
-
-  const int h = static_cast<int>(dq) - 1;  // dimension of the slice
-  std::vector<RVec> slice;
-  slice.reserve(active.size());
-  for (auto i : active) {
-    Rational scale = 1 / dot(c, coords[i]);
-    RVec x;
-    x.reserve(static_cast<std::size_t>(h));
-    for (std::size_t k = 0; k < dq; ++k)
-      if (k != drop) x.push_back(coords[i][k] * scale);
-    slice.push_back(std::move(x));
-  }
-  // Route 1 (fast): qhull proposes the slice's facets in floating point; each
-  // is accepted exactly, and completeness is proved (filtered_hull.h).
-  // Route 2 (fallback, or on request): an exact CGAL hull.
-  std::vector<RVec> orthogonal = lin_basis;
-  for (const auto& e : s_perp) orthogonal.push_back(primitive_integer(e));
-  const ConeFacetBuilder builder(hom, orthogonal);
-  std::vector<ConeFacet> cone_facets;
-  bool have_facets = false;
-  if (options.method == HullMethod::automatic) {
-    std::vector<RVec> active_coords;
-    for (auto i : active) active_coords.push_back(coords[i]);
-    if (auto f = filtered_cone_facets(builder, active, slice, active_coords, static_cast<int>(dq))) {
-      cone_facets = std::move(*f);
-      have_facets = true;
-      P.construction += " (qhull candidates, each facet verified exactly, completeness proved by ridge closure)";
-    }
-  }
-  if (!have_facets) {
-    const bool use_hull3 = h == 3 && options.method != HullMethod::triangulation_dd;
-    std::vector<std::vector<std::size_t>> facet_simplices =
-        use_hull3 ? facet_simplices_hull3(slice) : facet_simplices_dd(slice, h);
-    P.construction += use_hull3 ? " (CGAL convex_hull_3, Epeck)" : " (CGAL dD Triangulation, Epeck_d)";
-    for (const auto& simplex : facet_simplices) {
-      std::vector<std::size_t> on;
-      for (auto v : simplex) on.push_back(active[v]);
-      auto f = builder.facet_through(on);
-      if (!f) invariant_failed("a CGAL hull facet is not a facet (not unique, or a generator violates it)");
-      cone_facets.push_back(std::move(*f));
-    }
-  }
-
-  for (auto& cf : cone_facets) {
-    RVec& a = cf.a;
-    std::vector<int>& tight = cf.tight;
-    bool has_point = false;
-    for (int t : tight) has_point = has_point || P.generators[static_cast<std::size_t>(t)].is_point;
-    if (!has_point) continue;  // the face at infinity (t >= 0), not a facet of P
-    RVec ax(a.begin(), a.end() - 1);
-    RVec out_a = Rational(-1) * ax;  // outward: out_a . w <= a_t
-    Rational out_b = a.back();
-    if (!P.equations.empty()) {
-      // Canonical normal: project onto the direction space of aff(P).
-      std::vector<RVec> ex;
-      for (const auto& e : P.equations) ex.push_back(e.a);
-      // Orthogonal projection onto the complement of span(ex); ex rows are independent (rref).
-      ComplementProjector pr(ex, n);
-      out_a = pr(out_a);
-      const Generator* on = nullptr;
-      for (int t : tight)
-        if (P.generators[static_cast<std::size_t>(t)].is_point) { on = &P.generators[static_cast<std::size_t>(t)]; break; }
-      out_b = dot(out_a, on->w);
-    }
-    // Primitive integer normal; b scaled by the same positive factor.
-    RVec prim = primitive_integer(out_a);
-    std::size_t nz = 0;
-    while (out_a[nz] == 0) ++nz;
-    Rational factor = prim[nz] / out_a[nz];
-    P.facets.push_back({prim, out_b * factor, std::move(tight)});
-  }
-  std::sort(P.facets.begin(), P.facets.end(), [](const Facet& x, const Facet& y) {
-    if (x.a != y.a) return lex_less(x.a, y.a);
-    return x.b < y.b;
-  });
-  for (std::size_t i = 1; i < P.facets.size(); ++i)
-    if (P.facets[i].a == P.facets[i - 1].a) invariant_failed("two facets share a normal");
-
-  // Vertices (pointed P): points whose tight facet normals span the quotient.
-  if (lin_basis.empty()) {
-    // A rank modulo a prime is a lower bound of the true rank: reaching n
-    // proves a vertex; only the other points need the rational rank.
-    std::vector<RVec> all_normals;
-    for (const auto& f : P.facets) all_normals.push_back(f.a);
-    for (const auto& e : P.equations) all_normals.push_back(e.a);
-    const ModVectors normals_mod(all_normals);
-    std::vector<std::vector<int>> tight_facets(points.size());
-    for (std::size_t k = 0; k < P.facets.size(); ++k)
-      for (int t : P.facets[k].tight)
-        if (static_cast<std::size_t>(t) < points.size()) tight_facets[static_cast<std::size_t>(t)].push_back(static_cast<int>(k));
-    std::vector<RVec> seen;
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      std::vector<int> ids = tight_facets[i];
-      for (std::size_t e = 0; e < P.equations.size(); ++e) ids.push_back(static_cast<int>(P.facets.size() + e));
-      if (ids.empty()) {
-        if (P.dimension == 0) P.vertices.push_back(static_cast<int>(i));
-        continue;
-      }
-      bool spans = normals_mod.rank(ids) == static_cast<int>(n);
-      if (!spans) {
-        std::vector<RVec> normals;
-        for (int k : ids) normals.push_back(all_normals[static_cast<std::size_t>(k)]);
-        spans = rank(RMat::from_columns(normals, n)) == n;
-      }
-      if (spans && std::find(seen.begin(), seen.end(), points[i].w) == seen.end()) {
-        seen.push_back(points[i].w);
-        P.vertices.push_back(static_cast<int>(i));
-      }
-    }
-  }
+  const RVec c = slicing_functional(q, P.generators, c_hat, N);
+  const std::vector<RVec> slice = slice_points(q, c);
+  ConeFacets cone = cone_facets(hom, lin, aff, q, slice, options);
+  P.construction.route = cone.route;
+  P.facets = polyhedron_facets(std::move(cone.facets), P.generators, P.equations, n);
+  if (lin.basis.empty()) P.vertices = pointed_vertices(P, v.points.size());
   return P;
 }
 

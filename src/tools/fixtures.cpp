@@ -1,6 +1,7 @@
 #include "wrenchcert/fixtures.h"
 
 #include "wrenchcert/certificate.h"
+#include "wrenchcert/report.h"
 
 #include <algorithm>
 #include <cctype>
@@ -252,7 +253,7 @@ void compare_measure(FixtureOutcome& o, const SignedMeasure& m, bool squared) {
   if (!m.squared) {
     o.reference = "unavailable";
     o.pass = false;
-    o.reason = "no exact reference value: " + m.note;
+    o.reason = std::string("no exact reference value: ") + measure_note(m.basis);
     return;
   }
   if (squared) {
@@ -260,7 +261,7 @@ void compare_measure(FixtureOutcome& o, const SignedMeasure& m, bool squared) {
     o.reference_decimal = to_decimal(*m.squared);
   } else {
     o.reference = measure_exact_text(m);
-    o.reference_decimal = m.decimal(17);
+    o.reference_decimal = measure_decimal(m, 17);
   }
   if (f.value_infinite) {
     o.pass = false;
@@ -380,9 +381,9 @@ nlohmann::json measure_ref(const SignedMeasure& m) {
   } else {
     j["exact"] = measure_exact_text(m);
     j["squared"] = m.squared ? nlohmann::json(to_string(*m.squared)) : nlohmann::json(nullptr);
-    j["decimal"] = m.squared ? nlohmann::json(m.decimal(17)) : nlohmann::json(nullptr);
+    j["decimal"] = m.squared ? nlohmann::json(measure_decimal(m, 17)) : nlohmann::json(nullptr);
   }
-  j["note"] = m.note;
+  j["note"] = measure_note(m.basis);
   return j;
 }
 }  // namespace

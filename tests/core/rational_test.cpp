@@ -1,6 +1,7 @@
 // Exact reading and printing of numbers.  Expected values are written by
 // hand from the decimal definitions.
 #include "wrenchcert/rational.h"
+#include "wrenchcert/linalg.h"
 
 #include <gtest/gtest.h>
 
@@ -56,6 +57,27 @@ TEST(Decimal, SquareRootsFromTheExactSquare) {
   EXPECT_EQ(sqrt_to_decimal(Rational(4489, 129200), 1, 15), "0.186398986165010");
   EXPECT_EQ(sqrt_to_decimal(Rational(4489, 129200), -1, 6), "-0.186399");
   EXPECT_EQ(sqrt_to_decimal(Rational(9, 4), 1, 5), "1.5");
+}
+
+TEST(Decimal, UnitVectorInAMetricFromTheExactSquares) {
+  using wrenchcert::RMat;
+  using wrenchcert::RVec;
+  using wrenchcert::unit_decimals;
+  // d = (1, 1), M = diag(1, 3): d^T M d = 4, unit vector (1/2, 1/2) exactly.
+  RMat diag(2, 2);
+  diag(0, 0) = 1;
+  diag(1, 1) = 3;
+  EXPECT_EQ(unit_decimals(RVec{1, 1}, diag, 17), (std::vector<std::string>{"0.5", "0.5"}));
+  // d = (1, -1), M = [[2, 1], [1, 2]]: d^T M d = 2 - 1 - 1 + 2 = 2, so the
+  // unit vector is (1, -1) / sqrt(2) = +-0.70710678118654752440084...
+  RMat m(2, 2);
+  m(0, 0) = m(1, 1) = 2;
+  m(0, 1) = m(1, 0) = 1;
+  EXPECT_EQ(unit_decimals(RVec{1, -1}, m, 20), (std::vector<std::string>{"0.70710678118654752440", "-0.70710678118654752440"}));
+  // A zero component stays an exact 0; no direction, no decimals.
+  EXPECT_EQ(unit_decimals(RVec{0, 2}, diag, 5), (std::vector<std::string>{"0", "0.57735"}));  // 2/sqrt(12) = 1/sqrt(3)
+  EXPECT_TRUE(unit_decimals(RVec{}, diag, 5).empty());
+  EXPECT_THROW(unit_decimals(RVec{0, 0}, diag, 5), std::domain_error);
 }
 
 TEST(ExactSqrt, OnlyRationalSquares) {
