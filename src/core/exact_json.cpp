@@ -250,4 +250,10 @@ RVec read_exact_vector(const json& node, const std::string& source, const std::s
   return v;
 }
 
+nlohmann::json exact_vector(const RVec& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& x : v) a.push_back(to_string(x));
+  return a;
+}
+
 }  // namespace wrenchcert
