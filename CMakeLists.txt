@@ -1,18 +1,32 @@
 cmake_minimum_required(VERSION 3.20)
+# The version is written here only; cmake/version.h.in carries it into
+# <wrenchcert/version.h> and wrenchcertConfigVersion.cmake into the package.
 project(wrenchcert VERSION 0.1.0 LANGUAGES CXX)
 
 # Layers (docs/architecture.md): each folder of src/ is one library, and a
 # layer may include and link only the layers below it:
 #   core <- hull <- analysis <- tools <- draw <- cli
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+
+# --- Top level or embedded (add_subdirectory, FetchContent), as fmt decides:
+# tests, benchmarks and the install rules default ON only when wrenchcert is
+# the project being built, and a parent's build type is never touched.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(WRENCHCERT_TOP_LEVEL ON)
+else()
+  set(WRENCHCERT_TOP_LEVEL OFF)
+endif()
+if(WRENCHCERT_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
+if(NOT DEFINED CMAKE_CXX_STANDARD)  # the layers also require C++17 of their users (wrenchcert_layer)
+  set(CMAKE_CXX_STANDARD 17)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  set(CMAKE_CXX_EXTENSIONS OFF)
+endif()
 
-option(WRENCHCERT_BUILD_TESTS "Build the test suite" ON)
-option(WRENCHCERT_BUILD_BENCH "Build the benchmarks (bench/)" ON)
+option(WRENCHCERT_BUILD_TESTS "Build the test suite" ${WRENCHCERT_TOP_LEVEL})
+option(WRENCHCERT_BUILD_BENCH "Build the benchmarks (bench/)" ${WRENCHCERT_TOP_LEVEL})
+option(WRENCHCERT_INSTALL "Generate the install rules and the CMake package (wrenchcertConfig.cmake)" ${WRENCHCERT_TOP_LEVEL})
 option(WRENCHCERT_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 
 if(WRENCHCERT_SANITIZE)
@@ -20,27 +34,25 @@ if(WRENCHCERT_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-find_package(CGAL REQUIRED)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(nlohmann_json 3.10 REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(PkgConfig REQUIRED)
-find_library(GMPXX_LIBRARY gmpxx REQUIRED)
-find_library(GMP_LIBRARY gmp REQUIRED)
-# GLPK proposes LP bases and separators that are verified exactly (src/hull/float_guidance.cpp)
-# and runs the seed's float LPs that crosscheck judges (src/tools/seed_float_lp.cpp).
-find_library(GLPK_LIBRARY glpk REQUIRED)
-find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
-# qhull (reentrant) proposes candidate facets that are then verified exactly (src/hull/filtered_hull.cpp).
-find_library(QHULL_R_LIBRARY qhull_r REQUIRED)
-find_path(QHULL_R_INCLUDE_DIR libqhull_r/libqhull_r.h REQUIRED)
-# Cairo draws the pictures (src/draw/).
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+include(GNUInstallDirs)  # CMAKE_INSTALL_INCLUDEDIR etc., used by wrenchcert_layer and the install rules
 
+# Third-party libraries as imported targets (wrenchcert::internal_gmp, ...),
+# shared with the installed package config.
+include(${PROJECT_SOURCE_DIR}/cmake/wrenchcertDependencies.cmake)
+
+# <wrenchcert/version.h>, generated into the build tree's include/.
+configure_file(${PROJECT_SOURCE_DIR}/cmake/version.h.in ${PROJECT_BINARY_DIR}/include/wrenchcert/version.h @ONLY)
+
+# Common settings of a layer library: public headers from include/ (and the
+# generated version.h) when building, from the install's include directory
+# when installed; internal headers from src/, never exported.
 function(wrenchcert_layer target)
   target_include_directories(${target}
     PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+           $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_compile_features(${target} PUBLIC cxx_std_17)
   target_compile_options(${target} PRIVATE -Wall -Wextra)
 endfunction()
 
@@ -53,9 +65,10 @@ add_library(wrenchcert_core STATIC
   src/core/model.cpp
   src/core/pyramid.cpp
   src/core/case_io.cpp
-  src/core/certificate_check.cpp)
+  src/core/certificate_check.cpp
+  src/core/validate.cpp)
 wrenchcert_layer(wrenchcert_core)
-target_link_libraries(wrenchcert_core PUBLIC nlohmann_json::nlohmann_json ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+target_link_libraries(wrenchcert_core PUBLIC nlohmann_json::nlohmann_json wrenchcert::internal_gmpxx)
 add_library(wrenchcert::core ALIAS wrenchcert_core)
 
 # --- hull: the exact polyhedron.  CGAL, qhull and GLPK stay private to it.
@@ -68,8 +81,9 @@ add_library(wrenchcert_hull STATIC
   src/hull/glpk.cpp
   src/hull/box_truncation.cpp)
 wrenchcert_layer(wrenchcert_hull)
-target_link_libraries(wrenchcert_hull PUBLIC wrenchcert_core PRIVATE CGAL::CGAL Eigen3::Eigen ${QHULL_R_LIBRARY} ${GLPK_LIBRARY})
-target_include_directories(wrenchcert_hull PRIVATE ${QHULL_R_INCLUDE_DIR} ${GLPK_INCLUDE_DIR})
+# Eigen is header-only: BUILD_INTERFACE keeps it out of the installed link interface.
+target_link_libraries(wrenchcert_hull PUBLIC wrenchcert_core
+                      PRIVATE CGAL::CGAL $<BUILD_INTERFACE:Eigen3::Eigen> wrenchcert::internal_qhull_r wrenchcert::internal_glpk)
 target_compile_definitions(wrenchcert_hull PRIVATE CGAL_EIGEN3_ENABLED)
 
 # --- analysis: stability, internal force, analyze, certificate, report.
@@ -90,14 +104,13 @@ add_library(wrenchcert_tools STATIC
   src/tools/export.cpp
   src/tools/sweep.cpp)
 wrenchcert_layer(wrenchcert_tools)
-target_link_libraries(wrenchcert_tools PUBLIC wrenchcert_analysis PRIVATE Eigen3::Eigen ${GLPK_LIBRARY})
-target_include_directories(wrenchcert_tools PRIVATE ${GLPK_INCLUDE_DIR})
+target_link_libraries(wrenchcert_tools PUBLIC wrenchcert_analysis PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen> wrenchcert::internal_glpk)
 
 # --- draw: pictures.  Cairo is private to it.
 add_library(wrenchcert_draw STATIC
   src/draw/draw.cpp)
 wrenchcert_layer(wrenchcert_draw)
-target_link_libraries(wrenchcert_draw PUBLIC wrenchcert_tools PRIVATE PkgConfig::CAIRO)
+target_link_libraries(wrenchcert_draw PUBLIC wrenchcert_tools PRIVATE wrenchcert::internal_cairo)
 
 # The whole library, as consumers link it.
 add_library(wrenchcert INTERFACE)
@@ -118,6 +131,9 @@ set_target_properties(wrenchcert_cli PROPERTIES OUTPUT_NAME wrenchcert)
 target_include_directories(wrenchcert_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(wrenchcert_cli PRIVATE wrenchcert::wrenchcert CLI11::CLI11)
 target_compile_options(wrenchcert_cli PRIVATE -Wall -Wextra)
+
+# --- Packaging: install rules, the exported targets, wrenchcertConfig.cmake.
+include(${PROJECT_SOURCE_DIR}/cmake/wrenchcertPackage.cmake)
 
 if(WRENCHCERT_BUILD_TESTS)
   enable_testing()

@@ -10,7 +10,8 @@ add_subdirectory(oracle)
 # qhull and no LP solver.
 add_executable(wrenchcert_core_tests
   core/rational_test.cpp
-  core/pyramid_test.cpp)
+  core/pyramid_test.cpp
+  core/validate_test.cpp)
 target_link_libraries(wrenchcert_core_tests PRIVATE wrenchcert::core GTest::gtest GTest::gtest_main)
 target_compile_definitions(wrenchcert_core_tests PRIVATE WRENCHCERT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(wrenchcert_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

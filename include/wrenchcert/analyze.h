@@ -5,6 +5,7 @@
 #include "wrenchcert/internal_force.h"
 #include "wrenchcert/polyhedron.h"
 #include "wrenchcert/stability.h"
+#include "wrenchcert/version.h"  // version(), which callers have long reached through this header
 
 #include <functional>
 #include <optional>
@@ -28,10 +29,8 @@ struct Analysis {
 };
 
 /// Build P, decide stability and internal force, exactly.
-/// Throws std::logic_error only on an internal invariant failure.
+/// Checks the model first (validate.h): throws InputError for an
+/// inconsistent model, std::logic_error only on an internal invariant failure.
 Analysis analyze(const Model& model, const AnalyzeOptions& options = {});
-
-/// The tool's version string.
-const char* version();
 
 }  // namespace wrenchcert

@@ -1,13 +1,16 @@
 #include "wrenchcert/analyze.h"
 
-namespace wrenchcert {
+#include "wrenchcert/validate.h"
 
-const char* version() { return "0.1.0"; }
+namespace wrenchcert {
 
 Analysis analyze(const Model& model, const AnalyzeOptions& options) {
   auto stage = [&](const std::string& s) {
     if (options.progress) options.progress(s);
   };
+  // A model built in code gets the checks a case file gets from parse_case;
+  // wrench_data and the hull index its vectors without bounds checks.
+  validate(model);
   Analysis a;
   a.data = wrench_data(model);
   if (a.data.has_stability) {
