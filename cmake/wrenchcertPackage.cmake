@@ -31,8 +31,8 @@ install(TARGETS wrenchcert_core wrenchcert_hull wrenchcert_analysis wrenchcert_t
         EXPORT wrenchcertTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
-        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# (No INCLUDES DESTINATION: the layers' $<INSTALL_INTERFACE> already names it.)
 
 # Public headers only: include/wrenchcert/ and the generated version.h.
 # Internal headers live in src/ and are never installed.

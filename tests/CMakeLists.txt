@@ -50,3 +50,32 @@ add_dependencies(wrenchcert_tests wrenchcert_cli)
 gtest_discover_tests(wrenchcert_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 
 add_subdirectory(fuzz)
+
+# --- Consumers (tests/consumer/): wrenchcert used as a package, the way fmt
+# and CGAL are used.  Each test configures, builds and runs a tiny project in
+# a fresh directory under this build tree; both check z^2 = 4489/129200 on
+# the seed case.  find_package installs this build into a temporary prefix
+# first (so the build must be complete); add_subdirectory compiles the
+# core, hull and analysis layers again in its own tree (a few minutes; ccache
+# helps on reruns).  `ctest -L consumer` runs just these, `-LE consumer` the rest.
+list(JOIN CMAKE_CXX_COMPILER_LAUNCHER "|" wrenchcert_launcher)  # a list would split the argument
+set(wrenchcert_consumer_args
+  -DWRENCHCERT_ROOT=${PROJECT_SOURCE_DIR}
+  -DWRENCHCERT_BUILD=${PROJECT_BINARY_DIR}
+  "-DGENERATOR=${CMAKE_GENERATOR}"
+  -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+  "-DLAUNCHER=${wrenchcert_launcher}"
+  -DCONFIG=$<CONFIG>
+  -DSANITIZE=${WRENCHCERT_SANITIZE})
+if(WRENCHCERT_INSTALL)
+  add_test(NAME consumer_find_package
+           COMMAND ${CMAKE_COMMAND} ${wrenchcert_consumer_args} -DMODE=find_package
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer/find_package
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+  set_tests_properties(consumer_find_package PROPERTIES LABELS consumer TIMEOUT 900)
+endif()
+add_test(NAME consumer_add_subdirectory
+         COMMAND ${CMAKE_COMMAND} ${wrenchcert_consumer_args} -DMODE=add_subdirectory
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer/add_subdirectory
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+set_tests_properties(consumer_add_subdirectory PROPERTIES LABELS consumer TIMEOUT 3600 PROCESSORS 2)
