@@ -56,8 +56,8 @@ add_subdirectory(fuzz)
 # a fresh directory under this build tree; both check z^2 = 4489/129200 on
 # the seed case.  find_package installs this build into a temporary prefix
 # first (so the build must be complete); add_subdirectory compiles the
-# core, hull and analysis layers again in its own tree (a few minutes; ccache
-# helps on reruns).  `ctest -L consumer` runs just these, `-LE consumer` the rest.
+# core, hull and analysis layers again in its own tree (about 8 min the first
+# time on the shared 2-core machine, about 10 s on reruns through ccache).  `ctest -L consumer` runs just these, `-LE consumer` the rest.
 list(JOIN CMAKE_CXX_COMPILER_LAUNCHER "|" wrenchcert_launcher)  # a list would split the argument
 set(wrenchcert_consumer_args
   -DWRENCHCERT_ROOT=${PROJECT_SOURCE_DIR}
