@@ -76,7 +76,7 @@ struct Prepared {
   wc::WrenchData data;
   wb::VRep vrep;
   wb::DVRep dvrep;
-  wc::FloatWrenchData fdata;
+  wc::internal::FloatWrenchData fdata;
 };
 
 // The limits a family is parsed with: the defaults, or raised (as a user
@@ -101,7 +101,7 @@ Prepared& prepared(const wb::FamilySpec& f) {
     slot->data = wc::wrench_data(slot->model);
     slot->vrep = wb::v_representation(slot->data);
     slot->dvrep = wb::to_double(slot->vrep);
-    slot->fdata = wc::to_float(slot->model, slot->data);
+    slot->fdata = wc::internal::to_float(slot->model, slot->data);
   }
   return *slot;
 }
@@ -128,7 +128,7 @@ long run_once(const Prepared& p, Method m) {
       return static_cast<long>(P.facets.size());
     }
     case Method::glpk_z1: {
-      wc::FloatLpResult r = wc::float_z1(p.fdata);
+      wc::FloatLpResult r = wc::internal::float_z1(p.fdata);
       return static_cast<long>(r.status);
     }
     case Method::qhull: return wb::qhull_facets(p.dvrep).facets;
@@ -171,7 +171,7 @@ CheckRow check_family(const wb::FamilySpec& f, bool canonical, bool time_all, do
   else if (z1.squared) row.z1_exact = wc::measure_decimal(z1, 7);
 
   t0 = std::chrono::steady_clock::now();
-  wc::FloatLpResult lp = wc::float_z1(p.fdata);
+  wc::FloatLpResult lp = wc::internal::float_z1(p.fdata);
   row.first_seconds[Method::glpk_z1] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (lp.status == wc::FloatStatus::optimal) {
     char buf[64];

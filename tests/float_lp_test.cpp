@@ -1,4 +1,4 @@
-// The floating-point fast path (float_lp.h) on cases whose answers are known
+// The floating-point fast path (src/tools/seed_float_lp.h) on cases whose answers are known
 // from the spec (§5) and docs/derivations.md; double results are compared
 // with those exact values within a stated tolerance.
 #include "tools/seed_float_lp.h"

@@ -2,7 +2,8 @@
 // no hull, no LP solver, no floating point.  The checker re-parses the
 // embedded case, re-derives W0, the free columns, q_known and the
 // force-controlled parts with wrench_data(), and evaluates every claimed
-// equality and inequality exactly.  It links only wrenchcert_model.
+// equality and inequality exactly.  It is part of wrenchcert::core, which links
+// only GMP and nlohmann-json (docs/architecture.md).
 #pragma once
 
 #include "wrenchcert/case_io.h"

@@ -9,6 +9,19 @@
 
 namespace wrenchcert {
 
+// Implementation file: the seed float LPs (tools-internal) by name.
+using namespace internal;
+
+const char* to_string(FloatStatus s) {
+  switch (s) {
+    case FloatStatus::optimal: return "optimal";
+    case FloatStatus::infeasible: return "infeasible";
+    case FloatStatus::unbounded: return "unbounded";
+    case FloatStatus::failed: return "failed";
+  }
+  return "?";
+}
+
 namespace {
 
 // Sign class of a z1 result: -1 (infeasible: no equilibrium / P empty), 0, +1, 2 (= +inf), -2 (optimal < 0).

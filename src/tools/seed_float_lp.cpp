@@ -9,17 +9,8 @@
 #include <map>
 #include <memory>
 
-namespace wrenchcert {
+namespace wrenchcert::internal {
 
-const char* to_string(FloatStatus s) {
-  switch (s) {
-    case FloatStatus::optimal: return "optimal";
-    case FloatStatus::infeasible: return "infeasible";
-    case FloatStatus::unbounded: return "unbounded";
-    case FloatStatus::failed: return "failed";
-  }
-  return "?";
-}
 
 namespace {
 
@@ -312,4 +303,4 @@ FloatInternalMargins float_internal_margins(const FloatWrenchData& d, const Floa
   return m;
 }
 
-}  // namespace wrenchcert
+}  // namespace wrenchcert::internal

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-namespace wrenchcert {
+namespace wrenchcert::internal {
 
 /// WrenchData with every number rounded to the nearest double (the exact
 /// wrenches are computed first, then converted: this isolates the LP's own
@@ -62,4 +62,4 @@ FloatLpResult float_internal_force(const FloatWrenchData& data, const FloatLpOpt
 /// crosscheck.h), in double.
 FloatInternalMargins float_internal_margins(const FloatWrenchData& data, const FloatLpOptions& options = {});
 
-}  // namespace wrenchcert
+}  // namespace wrenchcert::internal

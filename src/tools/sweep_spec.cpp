@@ -2,6 +2,8 @@
 // template at one parameter point (docs/sweep.md, docs/sweep.md#rotations).
 #include "wrenchcert/sweep.h"
 
+#include "core/io.h"
+
 #include <cctype>
 #include <fstream>
 #include <optional>
@@ -20,14 +22,6 @@ bool is_identifier(const std::string& s) {
   for (char c : s)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
   return true;
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open the file for reading");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 }  // namespace
@@ -85,7 +79,10 @@ SweepSpec parse_sweep_spec(const std::string& text, const std::string& source) {
   return spec;
 }
 
-SweepSpec load_sweep_spec(const std::string& path) { return parse_sweep_spec(read_text(path), path); }
+SweepSpec load_sweep_spec(const std::string& path) {
+  internal::InputBytes in = internal::read_input(path, InputLimits{}.max_file_bytes);
+  return parse_sweep_spec(in.bytes, in.name);
+}
 
 namespace {
 
