@@ -24,6 +24,7 @@ struct ContactForce {
 enum class InternalForceHullMethod {
   polyhedron_facets,  ///< never: P's exact facet normals span wrench space and W0's columns are rays of P
   cone_facets,        ///< never: exactly verified facets of cone(W0) (qhull proposals) spanning wrench space
+  polyhedron_lineality, ///< W0's nonzero columns are exactly P's rays: P's exact lineality space decides
   point_location      ///< exact point location of the origin in conv(W0 columns)
 };
 

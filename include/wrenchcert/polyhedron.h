@@ -67,9 +67,18 @@ enum class HullRoute {
   cgal_triangulation_dd   ///< CGAL dD Triangulation (Epeck_d) on the slice
 };
 
+/// How the lineality space of P's recession cone was decided (every route is exact).
+enum class LinealityRoute {
+  no_rays,          ///< P is bounded: nothing to decide
+  pointed,          ///< a separator, verified exactly, proves the cone pointed (no lineality)
+  float_verified,   ///< GLPK proposed the support; both witnesses verified exactly (hull/lineality.h)
+  exact_lp          ///< the exact lineality LP (CGAL's QP solver), when the proposal did not verify
+};
+
 /// How the hull was computed: the route and the dimensions it worked in.
 struct HullConstruction {
   HullRoute route = HullRoute::empty;
+  LinealityRoute lineality = LinealityRoute::no_rays;
   std::size_t lineality_dimension = 0;  ///< dimension of the lineality space quotiented out
   std::size_t slice_dimension = 0;      ///< dimension of the slice of the pointed quotient cone
 };

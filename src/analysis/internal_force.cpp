@@ -8,6 +8,8 @@
 
 #include "wrenchcert/error.h"
 
+#include <algorithm>
+
 namespace wrenchcert {
 
 // Implementation file: the internal helpers of the lower layers by name.
@@ -35,6 +37,22 @@ bool pointed_by_polyhedron_facets(const Polyhedron& P, const std::vector<WrenchC
   return ModVectors(normals).rank() == n;
 }
 
+// The nonzero W0 columns, as a set, are exactly P's rays (so cone(W0) is P's
+// recession cone).  False for an empty P, whose rays were never computed.
+bool rays_are_w0(const Polyhedron& P, const std::vector<WrenchColumn>& columns) {
+  if (P.empty) return false;
+  std::vector<RVec> rays, cols;
+  for (const auto& g : P.generators)
+    if (!g.is_point) rays.push_back(g.w);
+  for (const auto& c : columns)
+    if (!is_zero(c.wrench)) cols.push_back(c.wrench);
+  std::sort(rays.begin(), rays.end());
+  rays.erase(std::unique(rays.begin(), rays.end()), rays.end());
+  std::sort(cols.begin(), cols.end());
+  cols.erase(std::unique(cols.begin(), cols.end()), cols.end());
+  return rays == cols;
+}
+
 }  // namespace
 
 InternalForceResult judge_internal_force(const Model& model, const WrenchData& data, const Polyhedron* polyhedron) {
@@ -47,8 +65,9 @@ InternalForceResult judge_internal_force(const Model& model, const WrenchData& d
   // Method 1, exact LPs.  Gordan's alternative: exactly one of
   //   (a) W0 k = 0, 1^T k = 1, k >= 0      (internal force may be generated)
   //   (b) W0^T y >= 1, y free              (never)
-  // is feasible.  A cheap exact candidate for (b) is tried first, then (a),
-  // then (b) by LP; whichever holds is re-verified below.
+  // is feasible.  Candidates come first, each verified exactly: a rounded
+  // sum for (b), GLPK's basis for (a), GLPK's separator for (b); the exact
+  // LPs run only when none verifies.  Whichever holds is re-verified below.
   std::vector<RVec> pts;  // the columns' wrenches, for both methods
   for (const auto& c : r.columns) pts.push_back(c.wrench);
   RVec k;
@@ -66,14 +85,30 @@ InternalForceResult judge_internal_force(const Model& model, const WrenchData& d
     if (separates) {
       b_feasible = true;
       y = primitive_integer(cand);
-    } else {
-      if (auto sep = float_guided_separator(pts)) {  // GLPK's y, verified exactly
-        b_feasible = true;
-        y = std::move(*sep);
-      }
     }
   }
   if (m > 0 && !b_feasible) {
+    // Then a candidate for (a) from GLPK's basis, solved and verified exactly
+    // (float_guidance.h): a system of n + 1 rows, cheaper than the separator's
+    // LP with one row per column, and the answer for force-closure grasps.
+    std::vector<RVec> rows(n + 1, RVec(m));
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < m; ++j) rows[i][j] = r.columns[j].wrench[i];
+    rows[n] = RVec(m, Rational(1));
+    RVec rhs(n + 1);
+    rhs[n] = 1;
+    if (auto x = float_guided_nonnegative_solution(rows, rhs, m)) {
+      a_feasible = true;
+      k = std::move(*x);
+    }
+  }
+  if (m > 0 && !b_feasible && !a_feasible) {
+    if (auto sep = float_guided_separator(pts)) {  // GLPK's y, verified exactly
+      b_feasible = true;
+      y = std::move(*sep);
+    }
+  }
+  if (m > 0 && !b_feasible && !a_feasible) {
     Program pa;
     pa.variables = m;
     for (std::size_t i = 0; i < n; ++i) {
@@ -114,6 +149,13 @@ InternalForceResult judge_internal_force(const Model& model, const WrenchData& d
   } else if (!r.lp_may && origin_outside_hull_by_facets(pts, y, data.n)) {
     r.hull_may = false;
     r.hull_method = InternalForceHullMethod::cone_facets;
+  } else if (polyhedron && rays_are_w0(*polyhedron, r.columns)) {
+    // cone(nonzero W0 columns) is P's recession cone, whose lineality space
+    // the hull computed exactly: 0 is in conv(W0) iff a column is zero or
+    // some columns have a positive combination equal to 0, i.e. iff that
+    // lineality space is nonzero.
+    r.hull_may = !r.zero_columns.empty() || !polyhedron->lineality.empty();
+    r.hull_method = InternalForceHullMethod::polyhedron_lineality;
   } else {
     r.hull_may = origin_in_convex_hull(pts, data.n);
     r.hull_method = InternalForceHullMethod::point_location;

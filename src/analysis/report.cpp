@@ -52,6 +52,9 @@ const char* hull_method_text(InternalForceHullMethod m) {
       return "never: the exact facet normals of P span wrench space and W0's columns are rays of P";
     case InternalForceHullMethod::cone_facets:
       return "never: exactly verified facets of cone(W0) (qhull proposals) whose normals span wrench space";
+    case InternalForceHullMethod::polyhedron_lineality:
+      return "P's exact lineality space: W0's nonzero columns are exactly P's rays, so 0 is in conv(W0) iff a column is 0 "
+             "or that space is nonzero";
     case InternalForceHullMethod::point_location: return "exact point location of the origin in conv(W0 columns)";
   }
   return "?";

@@ -34,9 +34,7 @@ std::optional<RVec> float_guided_nonnegative_solution(const std::vector<RVec>& r
   }
   for (int j = 0; j < nv; ++j) glp_set_col_bnds(lp.get(), j + 1, GLP_LO, 0.0, 0.0);
   if (ar.size() > 1) glp_load_matrix(lp.get(), static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
-  glp_smcp parm;
-  glp_init_smcp(&parm);
-  parm.msg_lev = GLP_MSG_OFF;
+  glp_smcp parm = guidance_simplex_parameters(lp);
   if (glp_simplex(lp.get(), &parm) != 0 || glp_get_status(lp.get()) != GLP_OPT) return std::nullopt;
   std::vector<std::size_t> basic;
   for (int j = 0; j < nv; ++j)
@@ -97,9 +95,7 @@ std::optional<RVec> float_guided_separator(const std::vector<RVec>& vectors) {
     ar.push_back(-1.0);
   }
   glp_load_matrix(lp.get(), static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
-  glp_smcp parm;
-  glp_init_smcp(&parm);
-  parm.msg_lev = GLP_MSG_OFF;
+  glp_smcp parm = guidance_simplex_parameters(lp);
   if (glp_simplex(lp.get(), &parm) != 0 || glp_get_status(lp.get()) != GLP_OPT) return std::nullopt;
   if (!(glp_get_obj_val(lp.get()) > 0)) return std::nullopt;
   // Round 2^20 y to integers: short numbers for the exact test and later use.

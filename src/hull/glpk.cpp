@@ -16,4 +16,14 @@ GlpkProblem make_glpk_problem() {
   return GlpkProblem(glp_create_prob(), glp_delete_prob);
 }
 
+glp_smcp guidance_simplex_parameters(const GlpkProblem& lp) {
+  glp_smcp parm;
+  glp_init_smcp(&parm);
+  parm.msg_lev = GLP_MSG_OFF;
+  // A nondegenerate simplex needs a few passes over the basis; far more
+  // means it is stalling.
+  parm.it_lim = 20 * (glp_get_num_rows(lp.get()) + glp_get_num_cols(lp.get())) + 1000;
+  return parm;
+}
+
 }  // namespace wrenchcert::internal

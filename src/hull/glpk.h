@@ -22,4 +22,10 @@ using GlpkProblem = std::unique_ptr<glp_prob, void (*)(glp_prob*)>;
 /// A fresh problem object (glpk_thread_setup is called first).
 GlpkProblem make_glpk_problem();
 
+/// Simplex settings for a proposing LP: silent, and an iteration limit (a
+/// deterministic one, unlike a time limit) so that a stalling or cycling
+/// simplex on a degenerate problem ends as "not found this way" and the
+/// exact route decides instead.
+glp_smcp guidance_simplex_parameters(const GlpkProblem& lp);
+
 }  // namespace wrenchcert::internal

@@ -52,9 +52,7 @@ std::optional<std::vector<bool>> propose_support(const std::vector<RVec>& rays) 
   for (std::size_t k = 0; k < n; ++k) glp_set_row_bnds(lp.get(), static_cast<int>(k) + 1, GLP_FX, 0.0, 0.0);
   for (std::size_t i = 0; i < R; ++i) glp_set_row_bnds(lp.get(), static_cast<int>(n + i) + 1, GLP_UP, 0.0, 0.0);
   glp_load_matrix(lp.get(), static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
-  glp_smcp parm;
-  glp_init_smcp(&parm);
-  parm.msg_lev = GLP_MSG_OFF;
+  glp_smcp parm = guidance_simplex_parameters(lp);
   if (glp_simplex(lp.get(), &parm) != 0 || glp_get_status(lp.get()) != GLP_OPT) return std::nullopt;
   std::vector<bool> S(R);
   for (std::size_t i = 0; i < R; ++i) S[i] = glp_get_col_prim(lp.get(), static_cast<int>(R + i) + 1) > 0.5;
@@ -142,6 +140,17 @@ bool lineality_proof_holds(const std::vector<RVec>& rays, const LinealityProof& 
     if (proof.in_lineality[i] ? d != 0 : d <= 0) return false;
   }
   return true;
+}
+
+std::optional<LinealityProof> float_guided_full_lineality(const std::vector<RVec>& rays) {
+  if (rays.empty()) return std::nullopt;
+  LinealityProof proof;
+  proof.in_lineality.assign(rays.size(), true);
+  auto lambda = positive_dependency(rays, proof.in_lineality);
+  if (!lambda) return std::nullopt;
+  proof.lambda = std::move(*lambda);
+  if (!lineality_proof_holds(rays, proof)) return std::nullopt;
+  return proof;
 }
 
 std::optional<LinealityProof> float_guided_lineality(const std::vector<RVec>& rays) {

@@ -31,6 +31,11 @@ struct LinealityProof {
 /// Precondition: every ray is nonzero and of the same length n >= 1.
 std::optional<LinealityProof> float_guided_lineality(const std::vector<RVec>& rays);
 
+/// The common force-closure shortcut: every ray in S, proved by lambda >= 1
+/// with sum lambda_i r_i = 0 alone (one small float-guided system with n
+/// rows, verified exactly).  nullopt: not shown this way.
+std::optional<LinealityProof> float_guided_full_lineality(const std::vector<RVec>& rays);
+
 /// Exact check of a proof (what float_guided_lineality verifies before it
 /// returns); exposed for the tests.
 bool lineality_proof_holds(const std::vector<RVec>& rays, const LinealityProof& proof);

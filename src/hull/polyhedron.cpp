@@ -4,6 +4,7 @@
 #include "hull/exact_lp.h"
 #include "hull/filtered_hull.h"
 #include "hull/float_guidance.h"
+#include "hull/lineality.h"
 #include "wrenchcert/error.h"
 
 #include <algorithm>
@@ -128,14 +129,14 @@ std::vector<RVec> homogenised(const std::vector<Generator>& generators) {
 // slicing functional.  The candidate is rounded to small integers
 // (1024 r / |r|_1 per ray) so that the slice coordinates g / (c.g) stay
 // short.  nullopt: not proved pointed (no rays, or no separator found).
-std::optional<RVec> pointed_slicing_candidate(const VRepresentation& v) {
+std::optional<RVec> pointed_slicing_candidate(const VRepresentation& v, bool ask_glpk) {
   if (v.rays.empty()) return std::nullopt;
   std::vector<RVec> ray_w;
   for (const auto& r : v.rays) ray_w.push_back(r.w);
   RVec cx = rounded_unit_sum(ray_w);
   bool pointed = true;
   for (const auto& r : v.rays) pointed = pointed && dot(cx, r.w) > 0;
-  if (!pointed) {
+  if (!pointed && ask_glpk) {
     // A skewed cone can defeat the 1-norm sum: ask GLPK for a separator
     // (rounded to integers, verified exactly inside) before the exact LPs.
     if (auto y = float_guided_separator(ray_w)) {
@@ -162,10 +163,36 @@ struct Lineality {
 // One exact LP: maximise sum t_i, sum lambda_i r_i = 0, 0 <= t_i <= min(lambda_i, 1).
 // Because the feasible lambdas form a cone, the optimum has t_i = 1 exactly on
 // the rays that lie in the lineality space and 0 elsewhere.
-Lineality lineality_space(const VRepresentation& v, const std::vector<RVec>& hom, std::size_t n) {
+// The basis of the lineality space spanned by the indicated rays.
+void lineality_basis(Lineality& lin, const std::vector<RVec>& hom, std::size_t N) {
+  std::vector<RVec> lin_rays;
+  for (std::size_t i = 0; i < hom.size(); ++i)
+    if (lin.in_lineality[i]) lin_rays.push_back(hom[i]);
+  if (lin_rays.empty()) return;
+  RMat m = RMat::from_columns(lin_rays, N).transposed();
+  auto piv = rref(m);
+  for (std::size_t i = 0; i < piv.size(); ++i) lin.basis.push_back(primitive_integer(m.row(i)));
+}
+
+// Floats propose first (hull/lineality.h: GLPK's support with an exact
+// two-sided proof); the exact LP runs only when that proof does not verify.
+Lineality lineality_space(const VRepresentation& v, const std::vector<RVec>& hom, std::size_t n,
+                          LinealityRoute& route) {
   const std::size_t R = v.rays.size(), first_ray = v.points.size(), N = n + 1;
   Lineality lin;
   lin.in_lineality.assign(hom.size(), false);
+  {
+    std::vector<RVec> ray_w;
+    ray_w.reserve(R);
+    for (const auto& r : v.rays) ray_w.push_back(r.w);
+    if (auto proof = float_guided_lineality(ray_w)) {
+      for (std::size_t i = 0; i < R; ++i) lin.in_lineality[first_ray + i] = proof->in_lineality[i];
+      lineality_basis(lin, hom, N);
+      route = LinealityRoute::float_verified;
+      return lin;
+    }
+  }
+  route = LinealityRoute::exact_lp;
   Program lp;
   lp.variables = 2 * R;
   for (std::size_t comp = 0; comp < n; ++comp) {
@@ -198,19 +225,10 @@ Lineality lineality_space(const VRepresentation& v, const std::vector<RVec>& hom
     }
     if (!is_zero(sum)) internal_error("lineality_space", "the lineality LP witness does not sum to zero");
   }
-  std::vector<RVec> lin_rays;
   for (std::size_t i = 0; i < R; ++i)
-    if (sol.x[R + i] == 1) {
-      lin.in_lineality[first_ray + i] = true;
-      lin_rays.push_back(hom[first_ray + i]);
-    } else if (sol.x[R + i] != 0) {
-      internal_error("lineality_space", "the lineality LP gave a fractional indicator");
-    }
-  if (!lin_rays.empty()) {
-    RMat m = RMat::from_columns(lin_rays, N).transposed();
-    auto piv = rref(m);
-    for (std::size_t i = 0; i < piv.size(); ++i) lin.basis.push_back(primitive_integer(m.row(i)));
-  }
+    if (sol.x[R + i] == 1) lin.in_lineality[first_ray + i] = true;
+    else if (sol.x[R + i] != 0) internal_error("lineality_space", "the lineality LP gave a fractional indicator");
+  lineality_basis(lin, hom, N);
   return lin;
 }
 
@@ -513,7 +531,7 @@ Polyhedron build_polyhedron(const WrenchData& data, const HullOptions& options) 
     P.empty = true;
     P.empty_contact = *v.infeasible_contact;
     P.dimension = -1;
-    P.construction = {HullRoute::empty, 0, 0};
+    P.construction = {HullRoute::empty, LinealityRoute::no_rays, 0, 0};
     return P;
   }
   P.generators = v.points;
@@ -523,10 +541,25 @@ Polyhedron build_polyhedron(const WrenchData& data, const HullOptions& options) 
 
   // The LPs decide the lineality only when the fast path cannot prove the
   // recession cone pointed (no rays: nothing to decide).
-  const std::optional<RVec> c_hat = pointed_slicing_candidate(v);
+  // Cheapest first: the rounded sum (pointed); then, for the force-closure
+  // grasps that make most non-pointed cones, every ray in the lineality space
+  // by one small float-guided system; then GLPK's separator; then the general
+  // lineality proof and, last, the exact LP.
+  std::optional<RVec> c_hat = pointed_slicing_candidate(v, false);
   Lineality lin;
-  if (!v.rays.empty() && !c_hat) lin = lineality_space(v, hom, n);
-  else lin.in_lineality.assign(hom.size(), false);
+  lin.in_lineality.assign(hom.size(), false);
+  LinealityRoute lineality_route = v.rays.empty() ? LinealityRoute::no_rays : LinealityRoute::pointed;
+  if (!v.rays.empty() && !c_hat) {
+    std::vector<RVec> ray_w;
+    for (const auto& r : v.rays) ray_w.push_back(r.w);
+    if (float_guided_full_lineality(ray_w)) {
+      for (std::size_t i = 0; i < v.rays.size(); ++i) lin.in_lineality[v.points.size() + i] = true;
+      lineality_basis(lin, hom, N);
+      lineality_route = LinealityRoute::float_verified;
+    } else if (!(c_hat = pointed_slicing_candidate(v, true))) {
+      lin = lineality_space(v, hom, n, lineality_route);
+    }
+  }
   for (const auto& l : lin.basis) P.lineality.push_back(RVec(l.begin(), l.end() - 1));
 
   AffineHull aff = affine_hull(hom, n);
@@ -535,7 +568,7 @@ Polyhedron build_polyhedron(const WrenchData& data, const HullOptions& options) 
 
   const Quotient q = pointed_quotient(hom, lin, aff.span_dimension, N);
   const std::size_t dq = q.dimension();
-  P.construction = {HullRoute::no_facets, lin.basis.size(), dq == 0 ? 0 : dq - 1};
+  P.construction = {HullRoute::no_facets, lineality_route, lin.basis.size(), dq == 0 ? 0 : dq - 1};
   if (dq <= 1) {
     // The quotient cone is one ray (through a point of P): P is an affine
     // subspace (point + lineality), with no facets.
