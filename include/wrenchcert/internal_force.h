@@ -28,6 +28,15 @@ enum class InternalForceHullMethod {
   point_location      ///< exact point location of the origin in conv(W0 columns)
 };
 
+/// How method 1 (the LP side) decided; every route ends in an exact check.
+enum class InternalForceLpRoute {
+  no_columns,          ///< W0 has no column: vacuously never
+  rounded_separator,   ///< never: the rounded unit-sum y separates the columns (checked exactly)
+  float_dependency,    ///< may: GLPK's basis, solved exactly, gives k >= 0 with W0 k = 0, 1.k = 1
+  float_separator,     ///< never: GLPK's y, rounded and checked exactly
+  exact_lp             ///< CGAL's exact LP solver decided
+};
+
 struct InternalForceResult {
   InternalForceVerdict verdict = InternalForceVerdict::never;
   std::vector<WrenchColumn> columns;  ///< W0
@@ -39,6 +48,7 @@ struct InternalForceResult {
   bool lp_may = false;                ///< method 1: exact LP feasibility
   bool hull_may = false;              ///< method 2: origin in conv(W0 columns), exact hull
   InternalForceHullMethod hull_method = InternalForceHullMethod::point_location;  ///< how method 2 decided
+  InternalForceLpRoute lp_route = InternalForceLpRoute::exact_lp;                ///< how method 1 decided
   std::vector<int> zero_columns;      ///< columns of W0 that are zero (degenerate input)
 };
 

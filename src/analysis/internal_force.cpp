@@ -85,6 +85,7 @@ InternalForceResult judge_internal_force(const Model& model, const WrenchData& d
     if (separates) {
       b_feasible = true;
       y = primitive_integer(cand);
+      r.lp_route = InternalForceLpRoute::rounded_separator;
     }
   }
   if (m > 0 && !b_feasible) {
@@ -100,12 +101,14 @@ InternalForceResult judge_internal_force(const Model& model, const WrenchData& d
     if (auto x = float_guided_nonnegative_solution(rows, rhs, m)) {
       a_feasible = true;
       k = std::move(*x);
+      r.lp_route = InternalForceLpRoute::float_dependency;
     }
   }
   if (m > 0 && !b_feasible && !a_feasible) {
     if (auto sep = float_guided_separator(pts)) {  // GLPK's y, verified exactly
       b_feasible = true;
       y = std::move(*sep);
+      r.lp_route = InternalForceLpRoute::float_separator;
     }
   }
   if (m > 0 && !b_feasible && !a_feasible) {
@@ -130,6 +133,7 @@ InternalForceResult judge_internal_force(const Model& model, const WrenchData& d
     if (m == 0) {
       b_feasible = true;  // vacuous: no column to separate
       y = RVec(n);
+      r.lp_route = InternalForceLpRoute::no_columns;
     } else {
       ProgramSolution sb = solve_program(pb);
       b_feasible = sb.status == ProgramStatus::optimal;
