@@ -52,4 +52,14 @@ inline int sign(const Rational& q) { return sgn(q); }
 /// Closest double (for the floating-point comparison path and pictures only).
 double to_double(const Rational& q);
 
+/// q as a normal double (|q| between DBL_MIN and DBL_MAX, or 0), or nullopt
+/// when q is outside that range (1e400, 1e-400, subnormals): for the
+/// floating-point side only, which reports such data as not representable.
+std::optional<double> to_normal_double(const Rational& q);
+
+/// A decimal string ("1.5e-3") as a normal double, or nullopt when its value
+/// overflows, underflows or is subnormal (the exact text is then the only
+/// faithful form).  Never throws.
+std::optional<double> decimal_to_normal_double(const std::string& text);
+
 }  // namespace wrenchcert

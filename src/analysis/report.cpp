@@ -81,7 +81,10 @@ std::string contact_label(const Model& m, int c) {
 json decimal_number(const std::string& text) {
   if (text == "inf") return "inf";
   if (text == "unavailable") return nullptr;
-  return std::stod(text);
+  // Outside double's normal range the number field is null and decimal_text
+  // (printed from the exact value) is the faithful form (docs/case-format.md#output).
+  if (auto d = decimal_to_normal_double(text)) return *d;
+  return nullptr;
 }
 
 json measure_json(const SignedMeasure& m, int digits) {

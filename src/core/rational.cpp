@@ -1,6 +1,10 @@
 #include "wrenchcert/rational.h"
 
 #include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
 #include <stdexcept>
 
 namespace wrenchcert {
@@ -174,5 +178,24 @@ std::optional<Rational> exact_sqrt(const Rational& q) {
 }
 
 double to_double(const Rational& q) { return q.get_d(); }
+
+std::optional<double> to_normal_double(const Rational& q) {
+  if (q == 0) return 0.0;
+  // Compare exactly before converting: get_d() would wrap or flush silently.
+  static const Rational max_normal(std::numeric_limits<double>::max());
+  static const Rational min_normal(std::numeric_limits<double>::min());
+  const Rational a = abs(q);
+  if (a > max_normal || a < min_normal) return std::nullopt;
+  return q.get_d();
+}
+
+std::optional<double> decimal_to_normal_double(const std::string& text) {
+  errno = 0;
+  char* end = nullptr;
+  const double d = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(d)) return std::nullopt;
+  if (d != 0 && std::fabs(d) < std::numeric_limits<double>::min()) return std::nullopt;
+  return d;
+}
 
 }  // namespace wrenchcert

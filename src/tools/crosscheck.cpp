@@ -70,7 +70,7 @@ CrosscheckResult crosscheck(const Model& model, const Analysis& a, const Crossch
     r.exact_squared = s.z1.squared;
     r.exact_value = s.z1.value;
     if (r.exact_infinite) r.exact_double = std::numeric_limits<double>::infinity();
-    else if (s.z1.squared) r.exact_double = std::stod(sqrt_to_decimal(*s.z1.squared, s.z1.sign, 25));
+    else if (s.z1.squared) r.exact_double = decimal_to_normal_double(sqrt_to_decimal(*s.z1.squared, s.z1.sign, 25));
     r.float_z1 = float_z1(fd, opt.lp);
     const FloatLpResult& f = r.float_z1;
 
@@ -105,6 +105,7 @@ CrosscheckResult crosscheck(const Model& model, const Analysis& a, const Crossch
                           ") disagrees with the exact sign of z1 (" +
                           (r.exact_infinite ? std::string("+inf") : std::to_string(r.exact_sign)) + ")");
     if (!r.z1_agree) r.reasons.push_back("float z1 does not agree with the exact z1 within tolerance");
+    if (f.status == FloatStatus::failed && !f.note.empty()) r.reasons.push_back("float z1 LP: " + f.note);
     r.z1_borderline = !r.sign_agree || !r.z1_agree || near_zero;
   }
 
@@ -116,6 +117,8 @@ CrosscheckResult crosscheck(const Model& model, const Analysis& a, const Crossch
   if (!r.internal_agree)
     r.reasons.push_back(std::string("float internal-force LP (") + to_string(r.float_internal.status) +
                         ") disagrees with the exact verdict (" + to_string(r.exact_internal) + ")");
+  if (r.float_internal.status == FloatStatus::failed && !r.float_internal.note.empty())
+    r.reasons.push_back("float internal-force LP: " + r.float_internal.note);
   r.margins = float_internal_margins(fd, opt.lp);
   bool margins_ok = r.margins.gordan.status == FloatStatus::optimal;
   if (margins_ok && r.margins.gordan.value > 0) r.internal_margin = r.margins.gordan.value;

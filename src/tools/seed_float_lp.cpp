@@ -17,8 +17,11 @@ namespace {
 std::vector<double> to_doubles(const RVec& v, bool& finite) {
   std::vector<double> out(v.size());
   for (std::size_t i = 0; i < v.size(); ++i) {
-    out[i] = to_double(v[i]);
-    if (!std::isfinite(out[i])) finite = false;
+    // Outside double's normal range the LP would see other data (inf, or a
+    // nonzero turned 0): reported as not representable instead.
+    auto d = to_normal_double(v[i]);
+    out[i] = d ? *d : 0.0;
+    if (!d) finite = false;
   }
   return out;
 }
@@ -134,7 +137,7 @@ struct LpBuilder {
 FloatLpResult not_finite() {
   FloatLpResult r;
   r.status = FloatStatus::failed;
-  r.note = "a coefficient overflows double";
+  r.note = "not representable in double: a coefficient overflows, underflows or is subnormal";
   return r;
 }
 
