@@ -26,6 +26,7 @@ add_executable(wrenchcert_tests
   cases_test.cpp
   cli_io_test.cpp
   certificate_test.cpp
+  check_cli_test.cpp
   cliff_routes_test.cpp
   certificate_completeness_test.cpp
   crosscheck_test.cpp
