@@ -2,6 +2,7 @@
 // the model is never modified; everything computed lives in Analysis).
 #pragma once
 
+#include "wrenchcert/input_limits.h"
 #include "wrenchcert/internal_force.h"
 #include "wrenchcert/polyhedron.h"
 #include "wrenchcert/stability.h"
@@ -15,6 +16,12 @@ namespace wrenchcert {
 
 struct AnalyzeOptions {
   HullOptions hull;
+  /// Bound on P's generators (points and rays) before the hull is built
+  /// (the CLI's --max-generators; default InputLimits' 1024).  The points of
+  /// P are the Minkowski sum of the force-controlled contacts' shares, whose
+  /// count is the product of their vertex counts: a few force-controlled
+  /// contacts with many-edged pyramids would otherwise run for hours.
+  std::size_t max_generators = InputLimits{}.max_generators;
   /// Called with a short description as each stage starts (e.g. to show
   /// progress on a terminal); empty = silent.  Never affects results.
   std::function<void(const std::string& stage)> progress;

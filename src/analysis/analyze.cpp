@@ -2,7 +2,46 @@
 
 #include "wrenchcert/validate.h"
 
+#include <algorithm>
+#include <set>
+#include <string>
+
 namespace wrenchcert {
+
+namespace {
+
+// P's generator count, bounded before any of them is built: the product of
+// the force-controlled shares' distinct vertex images (each found exactly,
+// by basic solutions of a pyramid-sized system) plus the rays.  Stops early, naming
+// the option that bounds it.
+void check_generator_count(const Model& model, const WrenchData& data, std::size_t max_generators) {
+  std::size_t points = 1, rays = data.free.size();
+  for (const auto& part : data.force_controlled) {
+    auto k = nonnegative_solutions(part.A, part.tau);
+    if (!k) return;  // P is empty: nothing to build
+    rays += k->rays.size();
+    // Distinct images GC v, as build_polyhedron keeps them (a commanded
+    // force has one image however many vertices its k-polytope has).
+    std::set<RVec> images;
+    for (const auto& x : k->vertices) images.insert(part.GC * x);
+    const std::size_t v = std::max<std::size_t>(images.size(), 1);
+    if (points > max_generators / v) {
+      const std::string where =
+          part.contact >= 0 ? model.contacts[static_cast<std::size_t>(part.contact)].json_path : std::string();
+      throw InputError(model.source, where,
+                       "P would have more than " + std::to_string(max_generators) +
+                           " generators: the force-controlled contacts' shares multiply (this one has " +
+                           std::to_string(v) + " vertices); use fewer pyramid edges or raise --max-generators");
+    }
+    points *= v;
+  }
+  if (points + rays > max_generators)
+    throw InputError(model.source, "/contacts",
+                     "P would have " + std::to_string(points + rays) + " generators, more than " +
+                         std::to_string(max_generators) + " (--max-generators)");
+}
+
+}  // namespace
 
 Analysis analyze(const Model& model, const AnalyzeOptions& options) {
   auto stage = [&](const std::string& s) {
@@ -16,6 +55,7 @@ Analysis analyze(const Model& model, const AnalyzeOptions& options) {
   if (a.data.has_stability) {
     stage("building the exact polyhedron P (" + std::to_string(a.data.free.size()) + " free columns, " +
           std::to_string(a.data.force_controlled.size()) + " force-controlled contacts)");
+    check_generator_count(model, a.data, options.max_generators);
     a.polyhedron = build_polyhedron(a.data, options.hull);
     stage("stability measure over " + std::to_string(a.polyhedron->facets.size()) + " facets");
     a.stability = analyze_stability(model, a.data, *a.polyhedron);

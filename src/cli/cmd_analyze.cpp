@@ -30,6 +30,7 @@ int run_analyze() {
       std::cerr << "\r\033[K[wrenchcert] " << (s == "done" ? std::string() : s) << (s == "done" ? "\r\033[K" : "") << std::flush;
     };
   }
+  options.max_generators = args.common->limits.max_generators;
   Analysis a = analyze(model, options);
   ReportOptions ro;
   ro.digits = args.digits;
