@@ -11,16 +11,19 @@
 namespace wrenchcert {
 
 using internal::Canvas;
+using internal::ExactAxis;
 using internal::fmt;
-using internal::ticks;
 
 namespace {
 
+// Positions are fractions of the exact range, (v − from)/(to − from) in
+// rationals, so a range too narrow (or too far from 0) for doubles is still
+// drawn; doubles only map fractions to ink.
 struct PlotFrame {
-  double x0, y0, w, h;          // plot rectangle (y0 = top)
-  double px_lo, px_hi, py_lo, py_hi;
-  double X(double v) const { return x0 + (v - px_lo) / (px_hi - px_lo) * w; }
-  double Y(double v) const { return y0 + h - (v - py_lo) / (py_hi - py_lo) * h; }
+  double x0, y0, w, h;  // plot rectangle (y0 = top)
+  std::vector<ExactAxis> axes;
+  double X(double fraction) const { return x0 + fraction * w; }
+  double Y(double fraction) const { return y0 + h - fraction * h; }
 };
 
 PlotFrame frame_for(const SweepResult& r, const DrawOptions& o) {
@@ -29,26 +32,23 @@ PlotFrame frame_for(const SweepResult& r, const DrawOptions& o) {
   f.y0 = 50;
   f.w = o.width - f.x0 - 260;
   f.h = o.height - f.y0 - 70;
-  f.px_lo = to_double(r.parameters[0].from);
-  f.px_hi = to_double(r.parameters[0].to);
-  if (r.parameters.size() == 2) {
-    f.py_lo = to_double(r.parameters[1].from);
-    f.py_hi = to_double(r.parameters[1].to);
-  } else {
-    f.py_lo = 0;
-    f.py_hi = 1;
-  }
+  for (const auto& p : r.parameters) f.axes.push_back(internal::exact_axis(p.name, p.from, p.to));
   return f;
 }
 
-// The cell of grid point (i0, i1): halfway to its neighbours, clipped.
+// The cell of grid point (i0, i1): halfway to its neighbours, clipped.  Grid
+// point i sits at fraction i/(steps − 1) exactly.
 std::array<double, 4> cell_rect(const SweepResult& r, const PlotFrame& f, int i0, int i1) {
   auto edges = [](const SweepParameter& p, int i) {
-    double v = to_double(p.value(i)), step = to_double((p.to - p.from) / (p.steps - 1));
-    return std::make_pair(i == 0 ? v : v - step / 2, i == p.steps - 1 ? v : v + step / 2);
+    auto at = [&](long twice_i) {
+      Rational q(std::clamp(twice_i, 0L, 2L * (p.steps - 1)), 2L * (p.steps - 1));
+      q.canonicalize();
+      return to_double(q);
+    };
+    return std::make_pair(at(2L * i - 1), at(2L * i + 1));
   };
   auto [xa, xb] = edges(r.parameters[0], i0);
-  double ya = f.py_lo, yb = f.py_hi;
+  double ya = 0, yb = 1;
   if (r.parameters.size() == 2) std::tie(ya, yb) = edges(r.parameters[1], i1);
   return {f.X(xa), f.Y(yb), f.X(xb) - f.X(xa), f.Y(ya) - f.Y(yb)};
 }
@@ -59,28 +59,32 @@ void draw_axes(Canvas& c, const SweepResult& r, const PlotFrame& f, const std::s
   cairo_set_line_width(cr, 1.2);
   cairo_rectangle(cr, f.x0, f.y0, f.w, f.h);
   cairo_stroke(cr);
-  for (double t : ticks(f.px_lo, f.px_hi)) {
-    cairo_move_to(cr, f.X(t), f.y0 + f.h);
-    cairo_line_to(cr, f.X(t), f.y0 + f.h + 6);
+  const ExactAxis& ax = f.axes[0];
+  for (const auto& t : ax.ticks) {
+    double x = f.X(ax.fraction(t.value));
+    cairo_move_to(cr, x, f.y0 + f.h);
+    cairo_line_to(cr, x, f.y0 + f.h + 6);
     cairo_stroke(cr);
-    c.text(f.X(t), f.y0 + f.h + 20, fmt(t), 12, 0.5);
+    c.text(x, f.y0 + f.h + 20, t.label, 12, 0.5);
   }
-  c.text(f.x0 + f.w / 2, f.y0 + f.h + 45, r.parameters[0].name, 15, 0.5);
+  c.text(f.x0 + f.w / 2, f.y0 + f.h + 45, ax.title, 15, 0.5);
   if (r.parameters.size() == 2) {
-    for (double t : ticks(f.py_lo, f.py_hi)) {
-      cairo_move_to(cr, f.x0, f.Y(t));
-      cairo_line_to(cr, f.x0 - 6, f.Y(t));
+    const ExactAxis& ay = f.axes[1];
+    for (const auto& t : ay.ticks) {
+      double y = f.Y(ay.fraction(t.value));
+      cairo_move_to(cr, f.x0, y);
+      cairo_line_to(cr, f.x0 - 6, y);
       cairo_stroke(cr);
-      c.text(f.x0 - 9, f.Y(t), fmt(t), 12, 1, 0.5);
+      c.text(f.x0 - 9, y, t.label, 12, 1, 0.5);
     }
     cairo_save(cr);
     cairo_move_to(cr, f.x0 - 55, f.y0 + f.h / 2);
     cairo_rotate(cr, -M_PI / 2);
     cairo_set_font_size(cr, 15);
     cairo_text_extents_t ext;
-    cairo_text_extents(cr, r.parameters[1].name.c_str(), &ext);
+    cairo_text_extents(cr, ay.title.c_str(), &ext);
     cairo_rel_move_to(cr, -ext.x_advance / 2, 0);
-    cairo_show_text(cr, r.parameters[1].name.c_str());
+    cairo_show_text(cr, ay.title.c_str());
     cairo_restore(cr);
   }
   c.text(f.x0, f.y0 - 18, title, 16);
@@ -147,9 +151,9 @@ void boundary_marker(Canvas& c, double x, double y, BoundaryKind k) {
 }
 
 std::pair<double, double> boundary_point(const SweepResult& r, const PlotFrame& f, const Boundary& b) {
-  double mid = to_double((b.lo + b.hi) / 2);
-  double x = b.axis == 0 ? mid : to_double(b.fixed[0]);
-  double y = r.parameters.size() == 2 ? (b.axis == 1 ? mid : to_double(b.fixed[1])) : (f.py_lo + f.py_hi) / 2;
+  const Rational mid = (b.lo + b.hi) / 2;
+  double x = f.axes[0].fraction(b.axis == 0 ? mid : b.fixed[0]);
+  double y = r.parameters.size() == 2 ? f.axes[1].fraction(b.axis == 1 ? mid : b.fixed[1]) : 0.5;
   return {f.X(x), f.Y(y)};
 }
 
