@@ -4,6 +4,7 @@
 
 #include "wrenchcert/report.h"
 
+#include <algorithm>
 #include <sstream>
 
 namespace wrenchcert {
@@ -19,6 +20,23 @@ json measure_json(const SweepSample& s, int digits) {
   z["squared"] = s.z.infinite ? json("inf") : s.z.squared ? json(to_string(*s.z.squared)) : json(nullptr);
   z["decimal"] = measure_decimal(s.z, digits);
   return z;
+}
+
+long decimal_exponent(const Rational& q) {  // about log10 |q|, q != 0
+  return static_cast<long>(Integer(abs(q.get_num())).get_str().size()) -
+         static_cast<long>(q.get_den().get_str().size());
+}
+
+// The significant digits (at least `digits`) at which lo < hi print apart:
+// in a narrow zoom both ends would otherwise read "1.0000000000000000".
+// The loop ends: as n grows the roundings tend to lo and hi.
+int distinguishing_digits(const Rational& lo, const Rational& hi, int digits) {
+  const Rational magnitude = std::max(abs(lo), abs(hi));
+  long n = std::max<long>(digits, decimal_exponent(magnitude) - decimal_exponent(hi - lo) - 2);
+  // Compared as values: an exact end drops trailing zeros that a rounded one keeps.
+  auto value = [&](const Rational& q) { return *parse_rational(to_decimal(q, static_cast<int>(n))); };
+  while (value(lo) == value(hi)) ++n;
+  return static_cast<int>(n);
 }
 
 json values_json(const SweepResult& r, const std::vector<Rational>& v) {
@@ -61,8 +79,9 @@ json sweep_to_json(const SweepResult& r, int digits) {
     j["fixed"] = fixed;
     j["lo"] = to_string(b.lo);
     j["hi"] = to_string(b.hi);
-    j["lo_decimal"] = to_decimal(b.lo, digits);
-    j["hi_decimal"] = to_decimal(b.hi, digits);
+    const int n = distinguishing_digits(b.lo, b.hi, digits);
+    j["lo_decimal"] = to_decimal(b.lo, n);
+    j["hi_decimal"] = to_decimal(b.hi, n);
     j["lo_verdict"] = verdict_label(b.lo_sample, b.kind);
     j["hi_verdict"] = verdict_label(b.hi_sample, b.kind);
     out["boundaries"].push_back(std::move(j));
