@@ -73,21 +73,6 @@ void Canvas::text(double x, double y, const std::string& s, double size, double 
   cairo_show_text(cr, s.c_str());
 }
 
-std::vector<double> ticks(double lo, double hi, int target) {
-  double span = hi - lo;
-  if (!(span > 0)) return {lo};
-  double raw = span / target, mag = std::pow(10.0, std::floor(std::log10(raw)));
-  double step = mag;
-  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
-    if (raw <= m * mag) {
-      step = m * mag;
-      break;
-    }
-  std::vector<double> out;
-  for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + step * 1e-9; t += step) out.push_back(std::abs(t) < step * 1e-9 ? 0 : t);
-  return out;
-}
-
 namespace {
 
 Rational pow10(long e) {
