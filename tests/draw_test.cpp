@@ -2,8 +2,11 @@
 // written in the requested format.
 #include "wrenchcert/draw.h"
 
+#include "draw/exact_axis.h"
+
 #include <gtest/gtest.h>
 
+#include <regex>
 #include <set>
 
 using namespace wrenchcert;
@@ -17,6 +20,19 @@ Polyhedron from_facets(const std::vector<std::pair<RVec, Rational>>& facets) {
   for (const auto& [a, b] : facets) P.facets.push_back({a, b, {}});
   return P;
 }
+
+Rational Q(const char* s) { return *parse_rational(s); }
+
+// Centre of mass x = (d - 1)·10^20 on floor contacts at x = -1 and 1: stable
+// for x < 1, unstable equilibrium at x = 1 (d = 1 + 10^-20), no equilibrium
+// beyond.  d over [1, 1 + 2·10^-20], 9 grid points: x = i/4.
+const char* kNarrowSpec = R"J({"template": {"dimension": 2,
+     "object": {"weight": 1, "center_of_mass": ["(d - 1)*10^20", "1/2"]},
+     "friction": {"mu": "1/2", "edges": 2},
+     "contacts": [{"kind": "environment", "position": [-1, 0], "normal": [0, 1]},
+                  {"kind": "environment", "position": [1, 0], "normal": [0, 1]}]},
+   "parameters": [{"name": "d", "from": "1", "to": "1.00000000000000000002", "steps": 9}],
+   "refine_width": "1/1000"})J";
 
 RVec V(long x, long y, long z) { return {Rational(x), Rational(y), Rational(z)}; }
 
@@ -126,4 +142,76 @@ TEST(Draw, FormatComesFromTheExtension) {
   EXPECT_THROW(picture_format_for_path("m.jpg"), UsageError);
   EXPECT_THROW(picture_format_for_path("png"), UsageError);
   EXPECT_THROW(picture_format_for_path("x.svg.txt"), UsageError);
+}
+
+TEST(SweepAxis, NarrowRangeIsLabelledByExactOffsets) {
+  using internal::exact_axis;
+  // span 2·10^-20, target 6 ticks: raw step 3.3·10^-21, rounded up to 5·10^-21.
+  auto a = exact_axis("d", Q("1"), Q("1.00000000000000000002"));
+  EXPECT_TRUE(a.zoomed);
+  EXPECT_EQ(a.title, "d = 1 + k·10⁻²¹");
+  std::vector<std::string> labels;
+  for (std::size_t j = 0; j < a.ticks.size(); ++j) {
+    EXPECT_EQ(a.ticks[j].value, 1 + Rational(static_cast<long>(5 * j)) * Q("1e-21"));
+    labels.push_back(a.ticks[j].label);
+  }
+  EXPECT_EQ(labels, (std::vector<std::string>{"0", "5", "10", "15", "20"}));
+  EXPECT_EQ(a.fraction(Q("1.00000000000000000001")), 0.5);
+
+  // Base not on a tick: step 2·10^-21, base = floor((1/3)/step)·step =
+  // 166666666666666666666·2·10^-21; the first tick is the next multiple (k = 2).
+  auto b = exact_axis("y", Q("1/3"), Q("1/3") + Q("1e-20"));
+  EXPECT_EQ(b.title, "y = 0.333333333333333333332 + k·10⁻²¹");
+  labels.clear();
+  for (const auto& t : b.ticks) labels.push_back(t.label);
+  EXPECT_EQ(labels, (std::vector<std::string>{"2", "4", "6", "8", "10"}));
+
+  // Far from 0 (1e30 + [0, 3]: step 1/2) and below double's range (step 2·10^-401).
+  auto c = exact_axis("x", Q("1e30"), Q("1e30") + 3);
+  EXPECT_EQ(c.title, "x = 1e30 + k·10⁻¹");
+  EXPECT_EQ(c.ticks.size(), 7u);
+  EXPECT_EQ(c.ticks.back().label, "30");
+  auto e = exact_axis("x", Q("0"), Q("1e-400"));
+  EXPECT_EQ(e.title, "x = k·10⁻⁴⁰¹");
+  labels.clear();
+  for (const auto& t : e.ticks) labels.push_back(t.label);
+  EXPECT_EQ(labels, (std::vector<std::string>{"0", "2", "4", "6", "8", "10"}));
+}
+
+TEST(SweepAxis, NormalRangeKeepsPlainLabels) {
+  // The tumbling sweep's axes (cases/seed/tumbling.sweep): steps 1/10 and 1/2.
+  auto t = internal::exact_axis("t", Q("0"), Q("2/5"));
+  auto s = internal::exact_axis("s", Q("0"), Q("2"));
+  EXPECT_FALSE(t.zoomed);
+  EXPECT_EQ(t.title, "t");
+  std::vector<std::string> lt, ls;
+  for (const auto& k : t.ticks) lt.push_back(k.label);
+  for (const auto& k : s.ticks) ls.push_back(k.label);
+  EXPECT_EQ(lt, (std::vector<std::string>{"0", "0.1", "0.2", "0.3", "0.4"}));
+  EXPECT_EQ(ls, (std::vector<std::string>{"0", "0.5", "1", "1.5", "2"}));
+  // Just wide enough not to zoom: span·10^4 = max(|from|, |to|).
+  EXPECT_FALSE(internal::exact_axis("u", Q("0.9999"), Q("1")).zoomed);
+  EXPECT_TRUE(internal::exact_axis("u", Q("0.99991"), Q("1")).zoomed);
+}
+
+TEST(Draw, NarrowSweepMapDrawsEveryCell) {
+  SweepResult r = run_sweep(parse_sweep_spec(kNarrowSpec, "narrow"));
+  std::string svg = draw_verdict_map(r, PictureFormat::svg);
+  // Cells are unstroked filled rectangles "M x0 y0 L x1 y0 L x1 y1 L x0 y1 Z".
+  std::regex cell(R"R(style=" stroke:none;fill-rule:nonzero;fill:rgb\(([0-9.]+)%,([0-9.]+)%,([0-9.]+)%\);fill-opacity:1;" d="M ([0-9.]+) ([0-9.]+) L ([0-9.]+) [0-9.]+ L [0-9.]+ ([0-9.]+) L)R");
+  std::vector<std::array<double, 3>> seen;  // x0, x1, colour red %
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), cell); it != std::sregex_iterator(); ++it) {
+    const auto& m = *it;
+    double x0 = std::stod(m[4]), y0 = std::stod(m[5]), x1 = std::stod(m[6]), y1 = std::stod(m[7]);
+    if (y0 == 50 && y1 == 650) seen.push_back({x0, x1, std::stod(m[1])});  // the plot's full height
+  }
+  // Plot x in [80, 700]; cell i spans fractions [(2i-1)/16, (2i+1)/16] clipped to [0, 1].
+  ASSERT_EQ(seen.size(), 9u);
+  for (int i = 0; i < 9; ++i) {
+    double lo = std::max(0, 2 * i - 1) / 16.0, hi = std::min(16, 2 * i + 1) / 16.0;
+    EXPECT_NEAR(seen[static_cast<std::size_t>(i)][0], 80 + 620 * lo, 0.01) << i;
+    EXPECT_NEAR(seen[static_cast<std::size_t>(i)][1], 80 + 620 * hi, 0.01) << i;
+    // x = i/4 < 1 stable (green, red 45%), = 1 unstable (98%), > 1 no equilibrium (93%).
+    EXPECT_EQ(seen[static_cast<std::size_t>(i)][2], i < 4 ? 45 : i == 4 ? 98 : 93) << i;
+  }
 }

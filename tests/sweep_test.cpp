@@ -188,3 +188,44 @@ TEST(Sweep, TumblingBoundariesContainTheAnalyticBoundary) {
   EXPECT_EQ(internal, expected);
   EXPECT_GT(expected, 20);  // both branches of the boundary (s = 1/2 and the floor-cone curve) are crossed
 }
+
+TEST(Sweep, BoundaryDecimalsTellTheEndsApart) {
+  // Centre of mass x = (d - 1)·10^20 over the floor support [-1, 1]: the
+  // stability verdict changes at d = 1 + 10^-20 (stable, then unstable
+  // equilibrium exactly there, then no equilibrium).
+  SweepSpec spec = parse_sweep_spec(
+      R"J({"template": {"dimension": 2, "object": {"weight": 1, "center_of_mass": ["(d - 1)*10^20", "1/2"]},
+           "friction": {"mu": "1/2", "edges": 2},
+           "contacts": [{"kind": "environment", "position": [-1, 0], "normal": [0, 1]},
+                        {"kind": "environment", "position": [1, 0], "normal": [0, 1]}]},
+          "parameters": [{"name": "d", "from": "1", "to": "1.00000000000000000002", "steps": 9}],
+          "refine_width": "1/1000"})J",
+      "narrow");
+  SweepResult r = run_sweep(spec);
+  nlohmann::json j = sweep_to_json(r, 17);
+  ASSERT_EQ(j["boundaries"].size(), 2u);
+  const Rational at = Q("1.00000000000000000001");
+  for (const auto& b : j["boundaries"]) {
+    Rational lo = Q(b["lo"].get<std::string>().c_str()), hi = Q(b["hi"].get<std::string>().c_str());
+    EXPECT_TRUE((lo < at && hi == at) || (lo == at && hi > at));
+    std::string lo_text = b["lo_decimal"], hi_text = b["hi_decimal"];
+    Rational lo_dec = Q(lo_text.c_str()), hi_dec = Q(hi_text.c_str());
+    EXPECT_LT(lo_dec, hi_dec) << lo_text << " " << hi_text;
+    // 17 digits would print both as 1.0000000000000000; the ends differ
+    // after the 20th decimal (2·10^-23 apart), so more than 21 characters.
+    EXPECT_GE(lo_text.size(), 22u) << lo_text;
+    // Still correctly rounded: within half a unit of the last digit shown.
+    EXPECT_LE(abs(lo_dec - lo), Q("1e-22"));
+    EXPECT_LE(abs(hi_dec - hi), Q("1e-22"));
+  }
+  // A normal range keeps --digits: the tumbling boundaries print at 17 digits.
+  SweepSpec t = small_tumbling(5, 6);
+  t.refine_width = Rational(1, 1000);
+  SweepResult rt = run_sweep(t);
+  nlohmann::json jt = sweep_to_json(rt, 17);
+  ASSERT_FALSE(jt["boundaries"].empty());
+  for (const auto& b : jt["boundaries"]) {
+    EXPECT_EQ(b["lo_decimal"], to_decimal(Q(b["lo"].get<std::string>().c_str()), 17));
+    EXPECT_EQ(b["hi_decimal"], to_decimal(Q(b["hi"].get<std::string>().c_str()), 17));
+  }
+}
