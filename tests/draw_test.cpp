@@ -214,4 +214,18 @@ TEST(Draw, NarrowSweepMapDrawsEveryCell) {
     // x = i/4 < 1 stable (green, red 45%), = 1 unstable (98%), > 1 no equilibrium (93%).
     EXPECT_EQ(seen[static_cast<std::size_t>(i)][2], i < 4 ? 45 : i == 4 ? 98 : 93) << i;
   }
+  // The heat map places its cells the same way: 9 full-height cells tiling [80, 700].
+  std::string zsvg = draw_z_map(r, PictureFormat::svg);
+  std::vector<std::pair<double, double>> zcells;
+  for (auto it = std::sregex_iterator(zsvg.begin(), zsvg.end(), cell); it != std::sregex_iterator(); ++it) {
+    const auto& m = *it;
+    if (std::stod(m[5]) == 50 && std::stod(m[7]) == 650) zcells.push_back({std::stod(m[4]), std::stod(m[6])});
+  }
+  ASSERT_EQ(zcells.size(), 9u);
+  EXPECT_NEAR(zcells.front().first, 80, 0.01);
+  EXPECT_NEAR(zcells.back().second, 700, 0.01);
+  for (std::size_t i = 0; i + 1 < zcells.size(); ++i) {
+    EXPECT_GT(zcells[i].second, zcells[i].first);
+    EXPECT_NEAR(zcells[i].second, zcells[i + 1].first, 0.01);
+  }
 }
