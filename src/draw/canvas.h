@@ -3,6 +3,7 @@
 // caller through the I/O layer (src/core/io.h), never here.
 #pragma once
 
+#include "draw/exact_axis.h"
 #include "wrenchcert/draw.h"
 
 #include <cairo.h>
@@ -37,11 +38,5 @@ class Canvas {
   cairo_surface_t* surface_ = nullptr;
   std::string bytes_;  // what the SVG stream or the PNG encoder wrote
 };
-
-/// "Nice" tick positions covering [lo, hi].
-std::vector<double> ticks(double lo, double hi, int target = 6);
-
-/// A tick label (%g).
-std::string fmt(double v);
 
 }  // namespace wrenchcert::internal
