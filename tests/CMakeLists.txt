@@ -39,6 +39,7 @@ add_executable(wrenchcert_tests
   export_test.cpp
   filtered_hull_test.cpp
   fixtures_test.cpp
+  hostile_test.cpp
   float_lp_test.cpp
   internal_force_test.cpp
   lineality_test.cpp
