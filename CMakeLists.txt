@@ -67,6 +67,7 @@ add_library(wrenchcert_core STATIC
   src/core/exact_json.cpp
   src/core/case_io.cpp
   src/core/io.cpp
+  src/core/printable.cpp
   src/core/certificate_check.cpp
   src/core/certificate_completeness_check.cpp
   src/core/validate.cpp)

@@ -12,7 +12,8 @@ add_executable(wrenchcert_core_tests
   core/rational_test.cpp
   core/pyramid_test.cpp
   core/io_test.cpp
-  core/validate_test.cpp)
+  core/validate_test.cpp
+  core/printable_test.cpp)
 target_link_libraries(wrenchcert_core_tests PRIVATE wrenchcert::core GTest::gtest GTest::gtest_main)
 # io_test reaches the internal I/O layer (src/core/io.h).
 target_include_directories(wrenchcert_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
@@ -44,7 +45,8 @@ add_executable(wrenchcert_tests
   polyhedron_test.cpp
   properties_test.cpp
   stability_test.cpp
-  sweep_test.cpp)
+  sweep_test.cpp
+  text_output_test.cpp)
 target_include_directories(wrenchcert_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(wrenchcert_tests PRIVATE wrenchcert::wrenchcert wrenchcert_oracle GTest::gtest GTest::gtest_main)
 target_compile_definitions(wrenchcert_tests PRIVATE WRENCHCERT_HAVE_ORACLE=1)

@@ -1,5 +1,7 @@
 #include "wrenchcert/report.h"
 
+#include "core/printable.h"
+
 #include <sstream>
 
 namespace wrenchcert {
@@ -266,13 +268,16 @@ json to_json(const Model& model, const Analysis& a, const ReportOptions& options
 std::string to_text(const Model& model, const Analysis& a, const ReportOptions& options) {
   const int digits = options.digits;
   std::ostringstream o;
-  o << "wrenchcert " << version() << " — " << model.name << "\n";
-  o << "  source: " << model.source << "\n";
+  // Names and paths come from the user: escaped (core/printable.h).
+  using internal::printable;
+  const auto label = [&](int c) { return printable(contact_label(model, c)); };
+  o << "wrenchcert " << version() << " — " << printable(model.name) << "\n";
+  o << "  source: " << printable(model.source) << "\n";
   if (model.matrix_mode) o << "  matrix mode: W0 is " << model.matrix_W0.rows << " x " << model.matrix_W0.cols << "\n";
   else o << "  " << (model.dimension == 2 ? "planar" : "spatial") << " task, " << model.contacts.size()
          << " contacts, wrench space R^" << model.wrench_dim << "\n";
   for (const auto& c : model.contacts)
-    o << "    " << c.name << " (" << to_string(c.kind) << "): " << c.edge_vectors.size() << " edge(s), "
+    o << "    " << printable(c.name) << " (" << to_string(c.kind) << "): " << c.edge_vectors.size() << " edge(s), "
       << (c.explicit_edges ? "explicit edge vectors" : c.edge_construction) << "\n";
   o << "  known wrench Q_known = " << fmt_vec(a.data.q_known) << "\n\n";
 
@@ -280,7 +285,7 @@ std::string to_text(const Model& model, const Analysis& a, const ReportOptions& 
     const Polyhedron& P = *a.polyhedron;
     o << "Polyhedron of possible wrenches P\n";
     if (P.empty) {
-      o << "  empty: contact \"" << contact_label(model, P.empty_contact) << "\" cannot realise its commanded torque/force inside its friction pyramid\n\n";
+      o << "  empty: contact \"" << label(P.empty_contact) << "\" cannot realise its commanded torque/force inside its friction pyramid\n\n";
     } else {
       o << "  dimension " << P.dimension << (P.bounded ? ", bounded" : ", unbounded");
       if (!P.lineality.empty()) o << ", lineality space of dimension " << P.lineality.size();
@@ -305,7 +310,7 @@ std::string to_text(const Model& model, const Analysis& a, const ReportOptions& 
       case Verdict::stable: o << " (the origin is interior to P: gravity closure)"; break;
       case Verdict::unstable_equilibrium: o << " (the origin is on the boundary of P)"; break;
       case Verdict::non_equilibrium: o << " (the origin is outside P: no contact forces balance the known wrench)"; break;
-      case Verdict::infeasible: o << " (contact \"" << contact_label(model, s.infeasible_contact) << "\" is infeasible)"; break;
+      case Verdict::infeasible: o << " (contact \"" << label(s.infeasible_contact) << "\" is infeasible)"; break;
     }
     o << "\n";
     if (s.verdict != Verdict::infeasible) {
@@ -323,7 +328,7 @@ std::string to_text(const Model& model, const Analysis& a, const ReportOptions& 
         o << "  nearest facet: " << fmt_vec(f.a) << " . w <= " << to_string(f.b) << "\n";
         o << "  under the weakest disturbance:\n";
         for (std::size_t c = 0; c < s.contact_motion.size(); ++c)
-          o << "    " << model.contacts[c].name << ": " << to_string(s.contact_motion[c]) << "\n";
+          o << "    " << printable(model.contacts[c].name) << ": " << to_string(s.contact_motion[c]) << "\n";
       }
     }
     o << "\n";
@@ -335,10 +340,10 @@ std::string to_text(const Model& model, const Analysis& a, const ReportOptions& 
     o << " be generated: the environment and position-controlled contacts can squeeze the object\n";
     o << "  internal-force mode (self-equilibrating contact forces, sum k = 1):\n";
     if (model.matrix_mode) o << "    k = " << fmt_vec(f.k) << "\n";
-    for (const auto& cf : f.forces) o << "    " << contact_label(model, cf.contact) << ": f = " << fmt_vec(cf.force) << "\n";
+    for (const auto& cf : f.forces) o << "    " << label(cf.contact) << ": f = " << fmt_vec(cf.force) << "\n";
     if (f.forces.size() >= 2) {
       o << "  (";
-      for (std::size_t i = 0; i < f.forces.size(); ++i) o << (i ? ", " : "") << contact_label(model, f.forces[i].contact);
+      for (std::size_t i = 0; i < f.forces.size(); ++i) o << (i ? ", " : "") << label(f.forces[i].contact);
       o << " squeeze against each other)\n";
     }
     if (!f.zero_columns.empty()) o << "  note: W0 has zero column(s), which alone allow unbounded multipliers\n";

@@ -1,6 +1,7 @@
 // `wrenchcert certify CASE... --out DIR` and `wrenchcert verify-fixtures FILE`
 // (docs/crosscheck.md): exact reference answers for other projects' fixtures.
 #include "cli/cli.h"
+#include "core/printable.h"
 #include "wrenchcert/analyze.h"
 #include "wrenchcert/fixtures.h"
 
@@ -49,7 +50,7 @@ int run_certify() {
   std::string report;
   for (const auto& [path, text] : files) {
     internal::write_file_atomic(path, text);
-    report += "wrote " + path + "\n";
+    report += "wrote " + internal::printable(path) + "\n";
   }
   internal::write_stdout(report);
   return code(ExitCode::ok);
@@ -67,12 +68,14 @@ int run_verify() {
       list.push_back(to_json(r));
       continue;
     }
-    o << (r.pass ? "PASS " : "FAIL ") << r.fixture.where << "  " << r.fixture.case_text << "  "
-      << to_string(r.fixture.quantity) << ": expected " << r.fixture.value_text;
+    // Cells of the fixtures file and names from the case: escaped.
+    using internal::printable;
+    o << (r.pass ? "PASS " : "FAIL ") << printable(r.fixture.where) << "  " << printable(r.fixture.case_text) << "  "
+      << to_string(r.fixture.quantity) << ": expected " << printable(r.fixture.value_text);
     if (r.fixture.tolerance) o << " +- " << to_string(*r.fixture.tolerance);
-    o << ", reference " << r.reference;
-    if (!r.reference_decimal.empty() && r.reference_decimal != r.reference) o << " (" << r.reference_decimal << ")";
-    o << "  -- " << r.reason << "\n";
+    o << ", reference " << printable(r.reference);
+    if (!r.reference_decimal.empty() && r.reference_decimal != r.reference) o << " (" << printable(r.reference_decimal) << ")";
+    o << "  -- " << printable(r.reason) << "\n";
   }
   if (verify_args.json) {
     nlohmann::json j;

@@ -2,6 +2,7 @@
 // only (certificate_check.h).  Exit 0 if every claim holds, 4 otherwise,
 // 2 for a malformed certificate.
 #include "cli/cli.h"
+#include "core/printable.h"
 #include "wrenchcert/certificate_check.h"
 
 #include <iostream>
@@ -18,13 +19,14 @@ struct CheckArgs {
 int run_check() {
   CertificateCheck r = check_certificate_file(check_args.certificate, check_args.common->limits);
   if (!r.ok) {
-    std::cerr << "wrenchcert: certificate " << check_args.certificate << " does NOT hold\n"
-              << "  failed claim: " << r.failed_claim << "\n  " << r.message << "\n";
+    // Claims and messages quote names from the certificate: escaped.
+    std::cerr << "wrenchcert: certificate " << internal::printable(check_args.certificate) << " does NOT hold\n"
+              << "  failed claim: " << internal::printable(r.failed_claim) << "\n  " << internal::printable(r.message) << "\n";
     return code(ExitCode::check_failed);
   }
   if (!check_args.quiet) {
-    std::string out = "certificate " + check_args.certificate + " holds (checked with exact rational arithmetic):\n";
-    for (const auto& line : r.verified) out += "  ok  " + line + "\n";
+    std::string out = "certificate " + internal::printable(check_args.certificate) + " holds (checked with exact rational arithmetic):\n";
+    for (const auto& line : r.verified) out += "  ok  " + internal::printable(line) + "\n";
     internal::write_stdout(out);
   }
   return code(ExitCode::ok);

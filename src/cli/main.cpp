@@ -2,6 +2,7 @@
 // turn exceptions into documented exit codes (README.md#exit-codes).  No
 // analysis logic here.
 #include "cli/cli.h"
+#include "core/printable.h"
 #include "wrenchcert/analyze.h"
 
 #include <algorithm>
@@ -66,7 +67,8 @@ void Common::add_limit_options(CLI::App* sub) {
 namespace {
 
 int report(const char* kind, const std::string& what, ExitCode c) {
-  std::cerr << "wrenchcert: " << kind << ": " << what << "\n";
+  // Messages quote paths and names from the input: escaped.
+  std::cerr << "wrenchcert: " << kind << ": " << internal::printable(what) << "\n";
   return code(c);
 }
 

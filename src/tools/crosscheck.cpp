@@ -1,5 +1,6 @@
 #include "wrenchcert/crosscheck.h"
 
+#include "core/printable.h"
 #include "tools/seed_float_lp.h"
 
 #include <cmath>
@@ -179,7 +180,7 @@ nlohmann::json to_json(const CrosscheckResult& r) {
 
 std::string to_text(const CrosscheckResult& r) {
   std::ostringstream o;
-  o << r.case_path << (r.borderline() ? "  [BORDERLINE]" : "") << (r.agree() ? "" : "  [MISMATCH]") << "\n";
+  o << internal::printable(r.case_path) << (r.borderline() ? "  [BORDERLINE]" : "") << (r.agree() ? "" : "  [MISMATCH]") << "\n";
   if (r.has_stability) {
     o << "  z1 exact: ";
     if (r.exact_infinite) o << "+inf";
@@ -199,7 +200,7 @@ std::string to_text(const CrosscheckResult& r) {
   o << "  internal force exact: " << to_string(r.exact_internal) << "   float: "
     << (r.float_internal_verdict ? to_string(*r.float_internal_verdict) : "?") << " (" << to_string(r.float_internal.status)
     << ")   margin " << fmt(r.internal_margin) << "   agrees: " << (r.internal_agree ? "yes" : "no") << "\n";
-  for (const auto& why : r.reasons) o << "  - " << why << "\n";
+  for (const auto& why : r.reasons) o << "  - " << internal::printable(why) << "\n";
   return o.str();
 }
 

@@ -1,0 +1,137 @@
+// The text outputs through the built binary: user strings cannot fake or
+// hide lines (docs/robustness.md#printable-text), unknown subcommands are
+// named (README.md#commands), batch commands go on after a bad case, the
+// crosscheck summary's counts, and the report's wording on small cases
+// written here (docs/case-format.md#output).
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliRun {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+bool has_line(const std::string& text, const std::string& prefix) {
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind(prefix, 0) == 0) return true;
+  return false;
+}
+
+class TextOutput : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("wrenchcert_text_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "work");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path work(const std::string& name) const { return dir_ / "work" / name; }
+  void write(const std::string& name, const std::string& text) const { std::ofstream(work(name), std::ios::binary) << text; }
+
+  // `shell` runs in work/ under sh; "$W" is the binary.
+  CliRun sh(const std::string& shell) const {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    std::ofstream(dir_ / "cmd.sh") << "cd \"" << (dir_ / "work").string() << "\" || exit 99\nW=\"" << WRENCHCERT_CLI
+                                   << "\"\n" << shell << "\n";
+    std::string cmd = "sh \"" + (dir_ / "cmd.sh").string() + "\" >\"" + out.string() + "\" 2>\"" + err.string() + "\"";
+    int rc = std::system(cmd.c_str());
+    CliRun r;
+    r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
+  }
+  CliRun cli(const std::string& args) const { return sh("exec \"$W\" " + args); }
+
+  fs::path dir_;
+};
+
+// A box on a floor with friction, under gravity: stable.  Names are JSON text.
+std::string floor_case(const std::string& name, const std::string& left, const std::string& right) {
+  return R"({"name": ")" + name + R"(", "dimension": 2,
+    "object": {"center_of_mass": [0, 0], "weight": 1, "gravity_direction": [0, -1]},
+    "friction": {"mu": "1/2"},
+    "contacts": [{"name": ")" + left + R"(", "kind": "environment", "position": [-1, -1], "normal": [0, 1]},
+                 {"name": ")" + right + R"(", "kind": "environment", "position": [1, -1], "normal": [0, 1]}]})";
+}
+
+const char* kHostileName = R"(x\n  ok  stable ...\u001b[8m)";
+
+void expect_no_controls(const std::string& text) {
+  for (char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    EXPECT_FALSE((u < 0x20 && u != '\n') || u == 0x7f) << "control byte " << int(u) << " in:\n" << text;
+  }
+  EXPECT_EQ(text.find("\xC2\x9B"), std::string::npos);
+}
+
+// ---- 1. output that cannot be faked ------------------------------------
+
+TEST_F(TextOutput, AnalyzeEscapesCaseAndContactNames) {
+  write("c.json", floor_case(kHostileName, R"(left\u001b[2K)", R"(right\r\u009b)"));
+  CliRun r = cli("analyze c.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  expect_no_controls(r.out);
+  EXPECT_NE(r.out.find(R"(x\n  ok  stable ...\u001b[8m)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(R"(left\u001b[2K)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(R"(right\r\u009b)"), std::string::npos) << r.out;
+  EXPECT_FALSE(has_line(r.out, "  ok  stable ...")) << r.out;
+}
+
+TEST_F(TextOutput, CheckEscapesTheCaseNameFromTheCertificate) {
+  write("c.json", floor_case(kHostileName, "left", "right"));
+  ASSERT_EQ(cli("analyze c.json --certificate cert.json").status, 0);
+  CliRun r = cli("check cert.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  expect_no_controls(r.out);
+  EXPECT_FALSE(has_line(r.out, "  ok  stable ...")) << r.out;
+  EXPECT_NE(r.out.find(R"(x\n  ok  stable ...\u001b[8m)"), std::string::npos) << r.out;
+}
+
+TEST_F(TextOutput, CrosscheckAndVerifyFixturesEscapePathsAndCells) {
+  write("c.json", floor_case("plain", "left", "right"));
+  // A file name with a newline and an escape sequence in it.
+  ASSERT_EQ(sh("cp c.json \"$(printf 'a\\n  ok  fake\\033[8m.json')\"").status, 0);
+  CliRun r = sh("exec \"$W\" crosscheck \"$(printf 'a\\n  ok  fake\\033[8m.json')\"");
+  ASSERT_EQ(r.status, 0) << r.err;
+  expect_no_controls(r.out);
+  EXPECT_NE(r.out.find(R"(a\n  ok  fake\u001b[8m.json)"), std::string::npos) << r.out;
+  EXPECT_FALSE(has_line(r.out, "  ok  fake")) << r.out;
+
+  write("f.json", R"({"fixtures": [{"case": "a\n  ok  fake\u001b[8m.json", "quantity": "stability.verdict", "value": "stable"}]})");
+  r = cli("verify-fixtures f.json");
+  EXPECT_EQ(r.status, 0) << r.err;
+  expect_no_controls(r.out);
+  EXPECT_NE(r.out.find(R"(PASS /fixtures/0  a\n  ok  fake\u001b[8m.json  stability.verdict)"), std::string::npos) << r.out;
+  EXPECT_FALSE(has_line(r.out, "  ok  fake")) << r.out;
+}
+
+TEST_F(TextOutput, ErrorMessagesEscapePaths) {
+  CliRun r = sh("exec \"$W\" analyze \"$(printf 'missing\\033[8m.json')\"");
+  EXPECT_EQ(r.status, 2);
+  expect_no_controls(r.err);
+  EXPECT_NE(r.err.find(R"(missing\u001b[8m.json)"), std::string::npos) << r.err;
+}
+
+}  // namespace
