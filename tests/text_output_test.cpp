@@ -134,4 +134,52 @@ TEST_F(TextOutput, ErrorMessagesEscapePaths) {
   EXPECT_NE(r.err.find(R"(missing\u001b[8m.json)"), std::string::npos) << r.err;
 }
 
+// ---- 2. unknown commands are named; option errors in our own words -----
+
+TEST_F(TextOutput, MisspelledCommandGetsASuggestion) {
+  CliRun r = cli("analyz x.json");
+  EXPECT_EQ(r.status, 64);
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(r.err.find("unknown command 'analyz'; did you mean 'analyze'?"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("subcommand"), std::string::npos) << r.err;
+  r = cli("chek x.json");
+  EXPECT_EQ(r.status, 64);
+  EXPECT_NE(r.err.find("did you mean 'check'?"), std::string::npos) << r.err;
+  r = cli("cert x.json");  // a prefix
+  EXPECT_EQ(r.status, 64);
+  EXPECT_NE(r.err.find("unknown command 'cert'; did you mean 'certify'?"), std::string::npos) << r.err;
+}
+
+TEST_F(TextOutput, UnknownWordListsTheCommands) {
+  CliRun r = cli("frobnicate x.json");
+  EXPECT_EQ(r.status, 64);
+  EXPECT_NE(r.err.find("unknown command 'frobnicate'"), std::string::npos) << r.err;
+  for (const char* c : {"analyze", "check", "crosscheck", "sweep", "certify", "draw", "verify-fixtures", "export"})
+    EXPECT_NE(r.err.find(c), std::string::npos) << c << " missing in " << r.err;
+  EXPECT_EQ(r.err.find("did you mean"), std::string::npos) << r.err;
+  r = cli("");
+  EXPECT_EQ(r.status, 64);
+  EXPECT_NE(r.err.find("no command given"), std::string::npos) << r.err;
+}
+
+TEST_F(TextOutput, OptionValueErrorsNameTheRange) {
+  write("c.json", floor_case("plain", "left", "right"));
+  CliRun r = cli("analyze c.json --digits abc");
+  EXPECT_EQ(r.status, 64);
+  EXPECT_NE(r.err.find(R"(--digits: expected an integer in [15, 1000], got "abc")"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("not in range"), std::string::npos) << r.err;
+  r = cli("export c.json --format xyz");
+  EXPECT_EQ(r.status, 64);
+  EXPECT_NE(r.err.find(R"(--format: expected ext, ine or off, got "xyz")"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("->"), std::string::npos) << r.err;  // no parser internals
+  r = cli("export c.json --format INE");
+  EXPECT_EQ(r.status, 0) << r.err;
+  r = cli("draw c.json --out p.svg --width 0");
+  EXPECT_EQ(r.status, 64);
+  EXPECT_NE(r.err.find(R"(--width: expected an integer in [400, 8000], got "0")"), std::string::npos) << r.err;
+  r = cli("crosscheck c.json --tolerance 1e999");
+  EXPECT_EQ(r.status, 64);
+  EXPECT_EQ(r.err.find("1.79769"), std::string::npos) << r.err;
+}
+
 }  // namespace

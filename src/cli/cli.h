@@ -61,6 +61,10 @@ Model read_case(const std::string& path, const InputLimits& limits, internal::Ou
 CLI::Validator non_negative_integer(unsigned long long max);
 /// A finite number >= 0.
 CLI::Validator finite_non_negative();
+/// A decimal integer in [min, max] (CLI::Range would call "abc" out of range).
+CLI::Validator integer_in(long long min, long long max);
+/// One of `words`, ignoring case; the value is lowered to the listed word.
+CLI::Validator one_of(std::vector<std::string> words);
 
 struct Registrar {
   explicit Registrar(Command c) { registry().push_back(std::move(c)); }

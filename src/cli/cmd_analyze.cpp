@@ -49,7 +49,7 @@ WRENCHCERT_COMMAND(Command{
       sub->add_option("CASE", args.case_path, "case file (JSON, docs/case-format.md; - for standard input)")->required();
       sub->add_flag("--json", args.json, "print JSON instead of the readable report");
       sub->add_option("--certificate", args.certificate, "also write a checkable certificate (docs/certificates.md)");
-      sub->add_option("--digits", args.digits, "significant digits of decimals")->check(CLI::Range(15, 1000))->capture_default_str();
+      sub->add_option("--digits", args.digits, "significant digits of decimals")->check(integer_in(15, 1000))->capture_default_str();
       common.add_limit_options(sub);
       return sub;
     },

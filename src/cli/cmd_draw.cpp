@@ -33,8 +33,8 @@ WRENCHCERT_COMMAND(Command{
       CLI::App* sub = app.add_subcommand("draw", "draw a planar case's polyhedron of possible wrenches (SVG or PNG)");
       sub->add_option("CASE", args.case_path, "planar case file (JSON; - for standard input)")->required();
       sub->add_option("--out", args.out, "output picture, .svg or .png")->required();
-      sub->add_option("--width", args.width, "picture width")->check(CLI::Range(400, 8000))->capture_default_str();
-      sub->add_option("--height", args.height, "picture height")->check(CLI::Range(300, 8000))->capture_default_str();
+      sub->add_option("--width", args.width, "picture width")->check(integer_in(400, 8000))->capture_default_str();
+      sub->add_option("--height", args.height, "picture height")->check(integer_in(300, 8000))->capture_default_str();
       common.add_limit_options(sub);
       return sub;
     },

@@ -2,14 +2,13 @@
 #include "cli/cli.h"
 #include "wrenchcert/export.h"
 
-#include <map>
 
 namespace wrenchcert::cli {
 namespace {
 
 struct ExportArgs {
   std::string case_path, out;
-  ExportFormat format = ExportFormat::ext;
+  std::string format;
   Common* common = nullptr;
 } args;
 
@@ -20,7 +19,8 @@ int run_export() {
   if (!to_stdout) plan.add_output("--out", args.out);
   plan.validate();
   Analysis a = analyze(model);
-  std::string text = export_polyhedron(model, a, args.format);
+  const ExportFormat format = args.format == "ine" ? ExportFormat::ine : args.format == "off" ? ExportFormat::off : ExportFormat::ext;
+  std::string text = export_polyhedron(model, a, format);
   if (to_stdout) internal::write_stdout(text);
   else internal::write_file_atomic(args.out, text);
   return code(ExitCode::ok);
@@ -32,8 +32,7 @@ WRENCHCERT_COMMAND(Command{
       args.common = &common;
       CLI::App* sub = app.add_subcommand("export", "export P: cddlib/lrs .ext (V) / .ine (H), or an OFF mesh (planar, box-truncated)");
       sub->add_option("CASE", args.case_path, "case file (JSON; - for standard input)")->required();
-      std::map<std::string, ExportFormat> formats{{"ext", ExportFormat::ext}, {"ine", ExportFormat::ine}, {"off", ExportFormat::off}};
-      sub->add_option("--format", args.format, "ext, ine or off")->required()->transform(CLI::CheckedTransformer(formats, CLI::ignore_case));
+      sub->add_option("--format", args.format, "ext, ine or off")->required()->transform(one_of({"ext", "ine", "off"}));
       sub->add_option("--out", args.out, "output file (default or -: standard output)");
       common.add_limit_options(sub);
       return sub;

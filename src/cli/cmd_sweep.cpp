@@ -97,12 +97,12 @@ WRENCHCERT_COMMAND(Command{
       args.common = &common;
       CLI::App* sub = app.add_subcommand("sweep", "sweep a case template over 1 or 2 parameters, refine verdict boundaries exactly (docs/sweep.md)");
       sub->add_option("SPEC", args.spec_path, "sweep spec (JSON: template, parameters, refine_width; - for standard input)")->required();
-      sub->add_option("-j,--jobs", args.jobs, "worker threads (default: hardware concurrency)")->check(CLI::Range(0, 1024));
+      sub->add_option("-j,--jobs", args.jobs, "worker threads (default: hardware concurrency)")->check(integer_in(0, 1024));
       args.out_option = sub->add_option("--out", args.out, "output prefix: writes PREFIX.json and PREFIX.csv (without --out, --map or --zmap the JSON goes to standard output)");
       sub->add_option("--width", args.width, "boundary width relative to the parameter range (overrides refine_width; default 1e-9)");
       sub->add_option("--map", args.map, "also draw the verdict map (.svg or .png)");
       sub->add_option("--zmap", args.zmap, "also draw the heat map of z (.svg or .png)");
-      sub->add_option("--digits", args.digits, "significant digits of decimals")->check(CLI::Range(15, 1000))->capture_default_str();
+      sub->add_option("--digits", args.digits, "significant digits of decimals")->check(integer_in(15, 1000))->capture_default_str();
       sub->add_flag("-q,--quiet", args.quiet, "no progress bar");
       common.add_limit_options(sub);
       return sub;

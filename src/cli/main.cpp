@@ -12,6 +12,7 @@
 #include <iostream>
 #include <limits>
 #include <new>
+#include <optional>
 
 namespace wrenchcert::cli {
 
@@ -52,6 +53,36 @@ CLI::Validator finite_non_negative() {
       "NUMBER >= 0");
 }
 
+CLI::Validator integer_in(long long min, long long max) {
+  const std::string range = "[" + std::to_string(min) + ", " + std::to_string(max) + "]";
+  return CLI::Validator(
+      [min, max, range](std::string& s) -> std::string {
+        long long v = 0;
+        auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+        if (s.empty() || ec != std::errc() || end != s.data() + s.size() || v < min || v > max)
+          return "expected an integer in " + range + ", got \"" + s + "\"";
+        return {};
+      },
+      "INT in " + range);
+}
+
+CLI::Validator one_of(std::vector<std::string> words) {
+  std::string list;
+  for (std::size_t i = 0; i < words.size(); ++i) list += (i ? (i + 1 == words.size() ? " or " : ", ") : "") + words[i];
+  return CLI::Validator(
+      [words, list](std::string& s) -> std::string {
+        std::string lower = s;
+        for (auto& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        for (const auto& w : words)
+          if (lower == w) {
+            s = w;
+            return {};
+          }
+        return "expected " + list + ", got \"" + s + "\"";
+      },
+      list);
+}
+
 void Common::add_limit_options(CLI::App* sub) {
   // Plain integers only: CLI11 alone would wrap "-5" into a huge size_t.
   const auto big = static_cast<unsigned long long>(std::numeric_limits<long long>::max());
@@ -65,6 +96,55 @@ void Common::add_limit_options(CLI::App* sub) {
 }
 
 namespace {
+
+// Levenshtein distance, for "did you mean".
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1])});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// The first word that is not an option is the command (the top level has
+// flags only).  CLI11 would call an unknown one an extra argument and say
+// "A subcommand is required"; name it instead, with the near commands.
+std::optional<std::string> command_problem(int argc, char** argv, const std::vector<Command>& commands) {
+  std::vector<std::string> names;
+  for (const auto& c : commands) names.push_back(c.name);
+  std::string word;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--") break;
+    if (a == "-" || a.empty() || a[0] != '-') {
+      word = a;
+      break;
+    }
+    if (a == "-h" || a == "--help" || a == "--version") return std::nullopt;  // CLI11 answers these
+    return "unknown option '" + internal::printable(a) + "' before the command (wrenchcert --help)";
+  }
+  if (std::find(names.begin(), names.end(), word) != names.end()) return std::nullopt;
+  std::string all;
+  for (std::size_t i = 0; i < names.size(); ++i) all += (i ? ", " : "") + names[i];
+  if (word.empty()) return "no command given; the commands are " + all + " (wrenchcert --help)";
+  std::vector<std::string> near;
+  for (const auto& n : names)
+    if (edit_distance(word, n) <= 2 || n.rfind(word, 0) == 0) near.push_back(n);
+  std::string msg = "unknown command '" + internal::printable(word) + "'";
+  if (!near.empty()) {
+    msg += "; did you mean ";
+    for (std::size_t i = 0; i < near.size(); ++i) msg += (i ? " or '" : "'") + near[i] + "'";
+    return msg + "?";
+  }
+  return msg + "; the commands are " + all + " (wrenchcert --help)";
+}
 
 int report(const char* kind, const std::string& what, ExitCode c) {
   // Messages quote paths and names from the input: escaped.
@@ -110,13 +190,24 @@ int main(int argc, char** argv) {
   std::stable_sort(commands.begin(), commands.end(), [](const Command& a, const Command& b) { return a.order < b.order; });
   std::vector<CLI::App*> subs;
   for (auto& c : commands) subs.push_back(c.setup(app, common));
+  if (auto problem = command_problem(argc, argv, commands)) {
+    std::cerr << "wrenchcert: error: " << *problem << "\n";
+    return code(ExitCode::usage);
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     // --help and --version print on stdout and exit 0; anything else is a
-    // usage error, its message on stderr.
-    int rc = app.exit(e);
-    if (rc != 0) return code(ExitCode::usage);
+    // usage error, its message on stderr in wrenchcert's own form.
+    if (e.get_exit_code() != 0) {
+      std::string where;
+      for (std::size_t i = 0; i < commands.size(); ++i)
+        if (*subs[i]) where = " " + commands[i].name;
+      std::cerr << "wrenchcert: error: " << wrenchcert::internal::printable(e.what()) << " (wrenchcert" << where
+                << " --help)\n";
+      return code(ExitCode::usage);
+    }
+    app.exit(e);
     try {
       wrenchcert::internal::flush_stdout();
     } catch (const wrenchcert::OutputError& oe) {
