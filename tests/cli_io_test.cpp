@@ -240,7 +240,7 @@ TEST_F(CliIo, BadOptionValuesAreUsageErrors) {
     EXPECT_FALSE(r.err.empty());
   }
   std::ofstream(work("spec.sweep")) << kSmallSpec;
-  expect_refused(cli("sweep spec.sweep -q --width 2"), "--width");
+  expect_refused(cli("sweep spec.sweep -q --refine-width 2"), "--refine-width");
   expect_refused(cli("sweep spec.sweep -q --out ''"), "empty prefix");
 }
 

@@ -182,4 +182,31 @@ TEST_F(TextOutput, OptionValueErrorsNameTheRange) {
   EXPECT_EQ(r.err.find("1.79769"), std::string::npos) << r.err;
 }
 
+// ---- 3. one option name, one meaning ------------------------------------
+
+// A 5 x 4 sweep (as in tests/cli_io_test.cpp): quick.
+const char* kSmallSpec = R"J({"template": {"dimension": 2, "object": {"weight": 1},
+  "contacts": [{"kind": "environment", "position": [-1, -1], "normal": [0, 1], "mu": "mu"},
+               {"kind": "environment", "position": [1, -1], "normal": [0, 1], "mu": "mu"},
+               {"kind": "environment", "position": ["x", 1], "normal": [0, -1], "mu": "mu"}]},
+  "parameters": [{"name": "x", "from": -2, "to": 2, "steps": 5}, {"name": "mu", "from": 0, "to": 1, "steps": 4}],
+  "refine_width": "1/64"})J";
+
+TEST_F(TextOutput, SweepRefusesWidthAndNamesRefineWidth) {
+  write("s.json", kSmallSpec);
+  CliRun r = cli("sweep s.json -q --width 1e-3");
+  EXPECT_EQ(r.status, 64);
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(r.err.find("--refine-width"), std::string::npos) << r.err;
+  r = cli("sweep s.json -q --refine-width 1/16");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("\"refine_width\": \"1/16\""), std::string::npos) << r.out.substr(0, 400);
+  r = cli("sweep s.json -q --refine-width 2");
+  EXPECT_EQ(r.status, 64);
+  EXPECT_NE(r.err.find("--refine-width"), std::string::npos) << r.err;
+  r = cli("sweep --help");
+  EXPECT_NE(r.out.find("--refine-width"), std::string::npos);
+  EXPECT_EQ(r.out.find("--width"), std::string::npos) << r.out;
+}
+
 }  // namespace

@@ -1,4 +1,4 @@
-// `wrenchcert sweep SPEC [-j N] [--out PREFIX] [--width W] [--map FILE] [--zmap FILE]`
+// `wrenchcert sweep SPEC [-j N] [--out PREFIX] [--refine-width W] [--map FILE] [--zmap FILE]`
 //
 // Writes only what it is asked for (docs/sweep.md#outputs): --out PREFIX
 // writes PREFIX.json and PREFIX.csv, --map and --zmap the pictures; with none
@@ -15,7 +15,8 @@ namespace wrenchcert::cli {
 namespace {
 
 struct SweepArgs {
-  std::string spec_path, out, width, map, zmap;
+  std::string spec_path, out, width, old_width, map, zmap;
+  CLI::Option* old_width_option = nullptr;
   CLI::Option* out_option = nullptr;
   int jobs = 0, digits = 17;
   bool quiet = false;
@@ -23,6 +24,10 @@ struct SweepArgs {
 } args;
 
 int run_sweep_command() {
+  // --width is the picture width in pixels in `draw`; one name, one meaning.
+  if (args.old_width_option->count() > 0)
+    throw UsageError("--width", "sweep has no --width (that is draw's picture width in pixels); the relative boundary "
+                                "width is --refine-width W, e.g. --refine-width 1e-9");
   internal::OutputPlan plan;
   // The spec is read here (not by load_sweep_spec) so that its identity
   // joins the plan and "-" works.
@@ -46,7 +51,7 @@ int run_sweep_command() {
   }
   if (!args.width.empty()) {
     auto w = parse_rational(args.width);
-    if (!w || !(*w > 0) || *w > 1) throw UsageError("--width", "expected a relative width in (0, 1], e.g. 1e-9, got \"" + args.width + "\"");
+    if (!w || !(*w > 0) || *w > 1) throw UsageError("--refine-width", "expected a relative width in (0, 1], e.g. 1e-9, got \"" + args.width + "\"");
     spec.refine_width = *w;
   }
   plan.validate();
@@ -99,7 +104,9 @@ WRENCHCERT_COMMAND(Command{
       sub->add_option("SPEC", args.spec_path, "sweep spec (JSON: template, parameters, refine_width; - for standard input)")->required();
       sub->add_option("-j,--jobs", args.jobs, "worker threads (default: hardware concurrency)")->check(integer_in(0, 1024));
       args.out_option = sub->add_option("--out", args.out, "output prefix: writes PREFIX.json and PREFIX.csv (without --out, --map or --zmap the JSON goes to standard output)");
-      sub->add_option("--width", args.width, "boundary width relative to the parameter range (overrides refine_width; default 1e-9)");
+      sub->add_option("--refine-width", args.width, "boundary width relative to the parameter range (overrides refine_width; default 1e-9)");
+      // Not shown in --help: refused with a message naming --refine-width.
+      args.old_width_option = sub->add_option("--width", args.old_width)->group("");
       sub->add_option("--map", args.map, "also draw the verdict map (.svg or .png)");
       sub->add_option("--zmap", args.zmap, "also draw the heat map of z (.svg or .png)");
       sub->add_option("--digits", args.digits, "significant digits of decimals")->check(integer_in(15, 1000))->capture_default_str();
