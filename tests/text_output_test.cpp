@@ -209,4 +209,71 @@ TEST_F(TextOutput, SweepRefusesWidthAndNamesRefineWidth) {
   EXPECT_EQ(r.out.find("--width"), std::string::npos) << r.out;
 }
 
+// ---- 4. batch commands report a bad case and go on -----------------------
+
+TEST_F(TextOutput, CrosscheckReportsABadCaseAndGoesOn) {
+  write("a.json", floor_case("a", "left", "right"));
+  write("bad.json", "{\"name\": ");
+  write("c.json", floor_case("c", "left", "right"));
+  CliRun r = cli("crosscheck a.json bad.json c.json");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_TRUE(has_line(r.out, "a.json")) << r.out;
+  EXPECT_TRUE(has_line(r.out, "bad.json  [BAD INPUT]")) << r.out;
+  EXPECT_TRUE(has_line(r.out, "c.json")) << r.out;
+  EXPECT_NE(r.out.find("3 case(s)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1 bad input"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("bad.json"), std::string::npos) << r.err;
+  r = cli("crosscheck a.json bad.json --json");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("\"bad_input\": \"bad.json"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"case\": \"a.json\""), std::string::npos) << r.out;
+}
+
+TEST_F(TextOutput, CertifyWritesTheGoodCasesAndCountsTheBad) {
+  write("a.json", floor_case("a", "left", "right"));
+  write("bad.json", "[]");
+  write("c.json", floor_case("c", "left", "right"));
+  CliRun r = cli("certify a.json bad.json c.json --out refs");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_TRUE(fs::exists(work("refs/a.reference.json")));
+  EXPECT_TRUE(fs::exists(work("refs/c.reference.json")));
+  EXPECT_FALSE(fs::exists(work("refs/bad.reference.json")));
+  EXPECT_NE(r.out.find("1 bad input"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("bad.json"), std::string::npos) << r.err;
+}
+
+TEST_F(TextOutput, VerifyFixturesCountsBadCasesAndMismatchOutranksThem) {
+  write("c.json", floor_case("c", "left", "right"));
+  write("f.json", R"({"fixtures": [
+    {"case": "missing.json", "quantity": "stability.verdict", "value": "stable"},
+    {"case": "c.json", "quantity": "stability.verdict", "value": "stable"}]})");
+  CliRun r = cli("verify-fixtures f.json");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_TRUE(has_line(r.out, "BAD  /fixtures/0  missing.json")) << r.out;
+  EXPECT_TRUE(has_line(r.out, "PASS /fixtures/1  c.json")) << r.out;
+  EXPECT_NE(r.out.find("2 fixture(s): 1 passed, 0 failed, 1 bad input"), std::string::npos) << r.out;
+  r = cli("verify-fixtures f.json --json");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("\"bad_input\": 1"), std::string::npos) << r.out;
+
+  write("g.json", R"({"fixtures": [
+    {"case": "missing.json", "quantity": "stability.verdict", "value": "stable"},
+    {"case": "c.json", "quantity": "stability.verdict", "value": "non_equilibrium"}]})");
+  r = cli("verify-fixtures g.json");
+  EXPECT_EQ(r.status, 5) << r.out;
+  EXPECT_NE(r.out.find("0 passed, 1 failed, 1 bad input"), std::string::npos) << r.out;
+}
+
+TEST_F(TextOutput, EmptyFixturesFileIsAnError) {
+  write("e.json", R"({"fixtures": []})");
+  CliRun r = cli("verify-fixtures e.json");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(r.err.find("at least one fixture"), std::string::npos) << r.err;
+  write("e.csv", "case,quantity,value\n# nothing\n");
+  r = cli("verify-fixtures e.csv");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("at least one fixture"), std::string::npos) << r.err;
+}
+
 }  // namespace

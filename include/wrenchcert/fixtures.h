@@ -50,6 +50,7 @@ struct Fixture {
 /// "line N/column") on anything malformed, e.g. an unknown quantity, a
 /// verdict with a tolerance, a negative tolerance.  "-" reads standard input
 /// (JSON; its relative case paths are relative to the working directory).
+/// A file with no fixture is an InputError too: nothing checked is no pass.
 std::vector<Fixture> load_fixtures(const std::string& path);
 
 struct FixtureOutcome {
@@ -57,14 +58,17 @@ struct FixtureOutcome {
   bool pass = false;
   std::string reference;          ///< exact reference value ("4489/129200", "-sqrt(1/5)", "stable", "inf")
   std::string reference_decimal;  ///< decimal rounded from it ("" for verdicts)
-  std::string reason;             ///< why it passed or failed
+  std::string reason;             ///< why it passed or failed (for a bad case: its InputError message)
+  bool bad_input = false;         ///< the case file could not be read or is invalid (pass is false)
 };
 
 /// Compare one fixture with an analysis of its case, exactly.
 FixtureOutcome check_fixture(const Fixture& f, const Model& model, const Analysis& analysis);
 
-/// Check every fixture (each case is loaded and analysed once).  Throws
-/// InputError if a case file is invalid.
+/// Check every fixture (each case is loaded and analysed once).  A case file
+/// that is invalid or unreadable does not stop the others: each of its
+/// fixtures is an outcome with bad_input set and the InputError's message as
+/// reason.
 std::vector<FixtureOutcome> verify_fixtures(const std::vector<Fixture>& fixtures, const InputLimits& limits = {});
 
 nlohmann::json to_json(const FixtureOutcome& o);

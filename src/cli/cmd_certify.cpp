@@ -6,6 +6,7 @@
 #include "wrenchcert/fixtures.h"
 
 #include <filesystem>
+#include <iostream>
 #include <set>
 #include <sstream>
 
@@ -35,8 +36,20 @@ int run_certify() {
   plan.add_output_directory("--out", certify_args.out);
   std::vector<std::pair<std::string, Model>> todo;  // output path, model
   std::set<std::string> stems;
+  // A bad case is reported and skipped; the others are still certified.
+  std::size_t bad = 0;
+  auto bad_input = [&](const InputError& e) {
+    std::cerr << "wrenchcert: error: " << internal::printable(e.what()) << "\n";
+    ++bad;
+  };
   for (const auto& p : certify_args.cases) {
-    Model m = read_case(p, certify_args.common->limits, plan);
+    Model m;
+    try {
+      m = read_case(p, certify_args.common->limits, plan);
+    } catch (const InputError& e) {
+      bad_input(e);
+      continue;
+    }
     std::string stem = p == "-" ? std::string("stdin") : fs::path(p).stem().string();
     if (!stems.insert(stem).second)
       throw UsageError(p, "case files need distinct names (two cases would write " + stem + ".reference.json)");
@@ -46,32 +59,44 @@ int run_certify() {
   }
   plan.validate();
   std::vector<std::pair<std::string, std::string>> files;  // path, content
-  for (const auto& [path, m] : todo) files.emplace_back(path, reference_json(m, analyze(m), m.source_text).dump(2) + "\n");
+  for (const auto& [path, m] : todo) {
+    try {
+      files.emplace_back(path, reference_json(m, analyze(m), m.source_text).dump(2) + "\n");
+    } catch (const InputError& e) {  // validate(Model) inside analyze
+      bad_input(e);
+    }
+  }
   std::string report;
   for (const auto& [path, text] : files) {
     internal::write_file_atomic(path, text);
     report += "wrote " + internal::printable(path) + "\n";
   }
+  if (bad) report += std::to_string(files.size()) + " reference file(s) written, " + std::to_string(bad) + " bad input\n";
   internal::write_stdout(report);
-  return code(ExitCode::ok);
+  return code(bad ? ExitCode::bad_input : ExitCode::ok);
 }
 
 int run_verify() {
   std::vector<Fixture> fixtures = load_fixtures(verify_args.fixtures);
   std::vector<FixtureOutcome> outcomes = verify_fixtures(fixtures, verify_args.common->limits);
-  std::size_t failed = 0;
+  std::size_t failed = 0, bad = 0;
   std::ostringstream o;
   nlohmann::json list = nlohmann::json::array();
   for (const auto& r : outcomes) {
-    failed += !r.pass;
+    failed += !r.pass && !r.bad_input;
+    bad += r.bad_input;
     if (verify_args.json) {
       list.push_back(to_json(r));
       continue;
     }
     // Cells of the fixtures file and names from the case: escaped.
     using internal::printable;
-    o << (r.pass ? "PASS " : "FAIL ") << printable(r.fixture.where) << "  " << printable(r.fixture.case_text) << "  "
+    o << (r.bad_input ? "BAD  " : r.pass ? "PASS " : "FAIL ") << printable(r.fixture.where) << "  " << printable(r.fixture.case_text) << "  "
       << to_string(r.fixture.quantity) << ": expected " << printable(r.fixture.value_text);
+    if (r.bad_input) {
+      o << "  -- bad input: " << printable(r.reason) << "\n";
+      continue;
+    }
     if (r.fixture.tolerance) o << " +- " << to_string(*r.fixture.tolerance);
     o << ", reference " << printable(r.reference);
     if (!r.reference_decimal.empty() && r.reference_decimal != r.reference) o << " (" << printable(r.reference_decimal) << ")";
@@ -80,14 +105,18 @@ int run_verify() {
   if (verify_args.json) {
     nlohmann::json j;
     j["fixtures"] = list;
-    j["passed"] = outcomes.size() - failed;
+    j["passed"] = outcomes.size() - failed - bad;
     j["failed"] = failed;
+    j["bad_input"] = bad;
     internal::write_stdout(j.dump(2) + "\n");
   } else {
-    o << outcomes.size() << " fixture(s): " << outcomes.size() - failed << " passed, " << failed << " failed\n";
+    o << outcomes.size() << " fixture(s): " << outcomes.size() - failed - bad << " passed, " << failed << " failed";
+    if (bad) o << ", " << bad << " bad input";
+    o << "\n";
     internal::write_stdout(o.str());
   }
-  return code(failed ? ExitCode::mismatch : ExitCode::ok);
+  // A mismatch outranks bad inputs; bad inputs alone are exit 2.
+  return code(failed ? ExitCode::mismatch : bad ? ExitCode::bad_input : ExitCode::ok);
 }
 
 WRENCHCERT_COMMAND(Command{

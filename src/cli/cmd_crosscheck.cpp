@@ -1,6 +1,7 @@
 // `wrenchcert crosscheck CASE... [--json] [--tolerance T]`: the exact analysis
 // against the planner's floating-point LPs (docs/crosscheck.md).
 #include "cli/cli.h"
+#include "core/printable.h"
 #include "wrenchcert/analyze.h"
 #include "wrenchcert/crosscheck.h"
 
@@ -20,21 +21,31 @@ struct CrosscheckArgs {
 int run_crosscheck() {
   CrosscheckOptions opt;
   opt.tolerance = args.tolerance;
-  // Load every case first: bad input anywhere means exit 2 and no output.
   internal::refuse_stdin_twice(args.cases);
   internal::OutputPlan plan;  // no output files: standard output only
-  std::vector<Model> models;
-  for (const auto& p : args.cases) models.push_back(read_case(p, args.common->limits, plan));
+  // A bad case is reported (stderr, and in the report) and the others are
+  // still checked; the summary counts it and the exit code says so.
   std::vector<CrosscheckResult> results;
-  for (const auto& m : models) results.push_back(crosscheck(m, analyze(m), opt));
-  bool all = true;
+  std::vector<std::pair<std::string, std::string>> bad;  // path, InputError message
   std::string out;
   nlohmann::json list = nlohmann::json::array();
-  for (const auto& r : results) {
-    all = all && r.agree();
-    if (args.json) list.push_back(to_json(r));
-    else out += to_text(r);
+  for (const auto& p : args.cases) {
+    try {
+      Model m = read_case(p, args.common->limits, plan);
+      results.push_back(crosscheck(m, analyze(m), opt));
+    } catch (const InputError& e) {
+      std::cerr << "wrenchcert: error: " << internal::printable(e.what()) << "\n";
+      const std::string name = p == "-" ? std::string(internal::kStdinName) : p;
+      bad.emplace_back(name, e.what());
+      if (args.json) list.push_back({{"case", name}, {"bad_input", e.what()}, {"agree", false}, {"borderline", false}});
+      else out += internal::printable(name) + "  [BAD INPUT]\n  - " + internal::printable(e.what()) + "\n";
+      continue;
+    }
+    if (args.json) list.push_back(to_json(results.back()));
+    else out += to_text(results.back());
   }
+  bool all = true;
+  for (const auto& r : results) all = all && r.agree();
   if (args.json) out = list.dump(2) + "\n";
   else {
     std::ostringstream t;
@@ -45,11 +56,14 @@ int run_crosscheck() {
       borderline += r.borderline();
       mismatched += !r.agree();
     }
-    out += std::to_string(results.size()) + " case(s), " + std::to_string(mismatched) + " mismatch(es), " +
-           std::to_string(borderline) + " borderline (tolerance " + tol_text + ")\n";
+    out += std::to_string(results.size() + bad.size()) + " case(s), " + std::to_string(mismatched) + " mismatch(es), " +
+           std::to_string(borderline) + " borderline";
+    if (!bad.empty()) out += ", " + std::to_string(bad.size()) + " bad input";
+    out += " (tolerance " + tol_text + ")\n";
   }
   internal::write_stdout(out);
-  return code(all ? ExitCode::ok : ExitCode::mismatch);
+  // A mismatch outranks bad inputs; bad inputs alone are exit 2.
+  return code(!all ? ExitCode::mismatch : !bad.empty() ? ExitCode::bad_input : ExitCode::ok);
 }
 
 WRENCHCERT_COMMAND(Command{

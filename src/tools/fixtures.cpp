@@ -278,7 +278,11 @@ void compare_measure(FixtureOutcome& o, const SignedMeasure& m, bool squared) {
 std::vector<Fixture> load_fixtures(const std::string& path) {
   internal::InputBytes in = internal::read_input(path, 16u << 20, "the 16 MiB limit of fixtures files");
   std::string ext = lower(fs::path(path).extension().string());
-  return ext == ".csv" ? load_csv(in.name, in.bytes) : load_json(in.name, in.bytes);
+  const bool csv = ext == ".csv";
+  std::vector<Fixture> out = csv ? load_csv(in.name, in.bytes) : load_json(in.name, in.bytes);
+  if (out.empty())
+    throw InputError(in.name, csv ? "" : "/fixtures", "at least one fixture (an empty fixtures file checks nothing)");
+  return out;
 }
 
 FixtureOutcome check_fixture(const Fixture& f, const Model& model, const Analysis& a) {
@@ -332,14 +336,29 @@ FixtureOutcome check_fixture(const Fixture& f, const Model& model, const Analysi
 
 std::vector<FixtureOutcome> verify_fixtures(const std::vector<Fixture>& fixtures, const InputLimits& limits) {
   std::map<std::string, std::pair<Model, Analysis>> cache;
+  std::map<std::string, std::string> bad;  // case path -> InputError message
   for (const auto& f : fixtures)
-    if (!cache.count(f.case_path)) {
-      Model m = load_case(f.case_path, limits);
-      Analysis a = analyze(m);
-      cache.emplace(f.case_path, std::make_pair(std::move(m), std::move(a)));
+    if (!cache.count(f.case_path) && !bad.count(f.case_path)) {
+      try {
+        Model m = load_case(f.case_path, limits);
+        Analysis a = analyze(m);
+        cache.emplace(f.case_path, std::make_pair(std::move(m), std::move(a)));
+      } catch (const InputError& e) {
+        // One bad case must not hide the verdicts on the others.
+        bad.emplace(f.case_path, e.what());
+      }
     }
   std::vector<FixtureOutcome> out;
   for (const auto& f : fixtures) {
+    if (auto b = bad.find(f.case_path); b != bad.end()) {
+      FixtureOutcome o;
+      o.fixture = f;
+      o.bad_input = true;
+      o.reference = "none";
+      o.reason = b->second;
+      out.push_back(std::move(o));
+      continue;
+    }
     const auto& [m, a] = cache.at(f.case_path);
     out.push_back(check_fixture(f, m, a));
   }
@@ -357,6 +376,7 @@ nlohmann::json to_json(const FixtureOutcome& o) {
   j["reference"] = o.reference;
   j["reference_decimal"] = o.reference_decimal;
   j["reason"] = o.reason;
+  j["bad_input"] = o.bad_input;
   return j;
 }
 
