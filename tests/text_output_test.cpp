@@ -276,4 +276,21 @@ TEST_F(TextOutput, EmptyFixturesFileIsAnError) {
   EXPECT_NE(r.err.find("at least one fixture"), std::string::npos) << r.err;
 }
 
+// ---- 5. the crosscheck summary counts what users care about --------------
+
+TEST_F(TextOutput, CrosscheckSummaryCountsWrongSignsSeparately) {
+  // docs/crosscheck.md: on the nine shipped borderline cases GLPK has a wrong
+  // sign or verdict on five; two of them (internal force) are mismatches.
+  CliRun r = sh("exec \"$W\" crosscheck \"" + std::string(WRENCHCERT_SOURCE_DIR) + "\"/cases/borderline/*.json");
+  EXPECT_EQ(r.status, 5) << r.err;
+  EXPECT_NE(r.out.find("9 case(s), 2 mismatch(es), 9 borderline, 5 wrong float sign or verdict, 0 z1 outside tolerance"),
+            std::string::npos)
+      << r.out;
+  r = sh("exec \"$W\" crosscheck --json \"" + std::string(WRENCHCERT_SOURCE_DIR) + "\"/cases/borderline/*.json");
+  std::size_t wrong = 0;
+  for (std::size_t at = 0; (at = r.out.find("\"wrong_sign_or_verdict\": true", at)) != std::string::npos; ++at) ++wrong;
+  EXPECT_EQ(wrong, 5u);
+  EXPECT_EQ(r.out.find("\"outside_tolerance\": true"), std::string::npos);
+}
+
 }  // namespace

@@ -93,6 +93,12 @@ struct CrosscheckResult {
 
   bool agree() const { return z1_agree && internal_agree; }
   bool borderline() const { return z1_borderline || internal_borderline; }
+  /// The float answer is qualitatively wrong: z1's sign class (a GLPK
+  /// failure included: it gave no sign) or the internal-force verdict.
+  /// Counted even when the value is within tolerance.
+  bool wrong_sign_or_verdict() const { return (has_stability && !sign_agree) || !internal_agree; }
+  /// z1's float value (or status) is not within tolerance of the exact z1.
+  bool outside_tolerance() const { return has_stability && !z1_agree; }
 };
 
 /// Compare.  Preconditions: `analysis` = analyze(model).

@@ -51,13 +51,19 @@ int run_crosscheck() {
     std::ostringstream t;
     t << args.tolerance;
     const std::string tol_text = t.str();
-    std::size_t borderline = 0, mismatched = 0;
+    // What users care about, counted separately: a wrong sign or verdict
+    // (even within tolerance), a value outside tolerance, and the flags.
+    // "mismatch(es)" (not agree: the exit code 5) stays for scripts.
+    std::size_t borderline = 0, mismatched = 0, wrong = 0, outside = 0;
     for (const auto& r : results) {
       borderline += r.borderline();
       mismatched += !r.agree();
+      wrong += r.wrong_sign_or_verdict();
+      outside += r.outside_tolerance();
     }
     out += std::to_string(results.size() + bad.size()) + " case(s), " + std::to_string(mismatched) + " mismatch(es), " +
-           std::to_string(borderline) + " borderline";
+           std::to_string(borderline) + " borderline, " + std::to_string(wrong) + " wrong float sign or verdict, " +
+           std::to_string(outside) + " z1 outside tolerance";
     if (!bad.empty()) out += ", " + std::to_string(bad.size()) + " bad input";
     out += " (tolerance " + tol_text + ")\n";
   }

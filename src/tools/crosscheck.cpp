@@ -162,6 +162,8 @@ nlohmann::json to_json(const CrosscheckResult& r) {
   j["stability_agree"] = r.z1_agree;
   j["agree"] = r.agree();
   j["borderline"] = r.borderline();
+  j["wrong_sign_or_verdict"] = r.wrong_sign_or_verdict();
+  j["outside_tolerance"] = r.outside_tolerance();
   nlohmann::json in;
   in["exact"] = to_string(r.exact_internal);
   in["float"] = r.float_internal_verdict ? nlohmann::json(to_string(*r.float_internal_verdict)) : nlohmann::json(nullptr);
