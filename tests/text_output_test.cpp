@@ -293,4 +293,81 @@ TEST_F(TextOutput, CrosscheckSummaryCountsWrongSignsSeparately) {
   EXPECT_EQ(r.out.find("\"outside_tolerance\": true"), std::string::npos);
 }
 
+// ---- 6. words that say exactly what was proved ----------------------------
+
+// Two opposite fingers with friction, planar: force closure.  `weight` "0"
+// makes it weightless.
+std::string pinch_case(const std::string& weight) {
+  return R"({"name": "pinch", "dimension": 2,
+    "object": {"center_of_mass": [0, 0], "weight": )" + weight + R"(, "gravity_direction": [0, -1]},
+    "friction": {"mu": 1},
+    "contacts": [{"name": "left", "kind": "position_controlled", "position": [-1, 0], "normal": [1, 0]},
+                 {"name": "right", "kind": "position_controlled", "position": [1, 0], "normal": [-1, 0]}]})";
+}
+
+// A spatial box on a floor (gravity) and a force-controlled press pushing
+// sideways harder than mu allows: infeasible.
+std::string press_case(int edges, const std::string& fit) {
+  return R"({"name": "press", "dimension": 3,
+    "object": {"center_of_mass": [0, 0, 0], "weight": 1, "gravity_direction": [0, 0, -1]},
+    "friction": {"mu": "1/2", "edges": )" + std::to_string(edges) + R"(, "pyramid": ")" + fit + R"("},
+    "contacts": [{"name": "floor", "kind": "environment", "position": [0, 0, -1], "normal": [0, 0, 1]},
+                 {"name": "press", "kind": "force_controlled", "position": [0, 0, 1], "normal": [0, 0, -1],
+                  "force": [1, 0, -1]}]})";
+}
+
+TEST_F(TextOutput, WeightlessGraspIsForceClosureNotGravityClosure) {
+  write("w.json", pinch_case("0"));
+  CliRun r = cli("analyze w.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("verdict: stable"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("force closure"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("gravity closure"), std::string::npos) << r.out;
+}
+
+TEST_F(TextOutput, ObjectRestingUnderGravityIsGravityClosure) {
+  write("g.json", floor_case("box", "left", "right"));
+  CliRun r = cli("analyze g.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("verdict: stable (the origin is interior to P: gravity closure)"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("force closure"), std::string::npos) << r.out;
+}
+
+TEST_F(TextOutput, InfeasibleSaysForWhichPyramid) {
+  write("i.json", press_case(4, "inscribed"));
+  CliRun r = cli("analyze i.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("verdict: infeasible"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("inscribed friction pyramid"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("infeasible for that pyramid, not necessarily for the larger friction cone"), std::string::npos)
+      << r.out;
+  write("c.json", press_case(4, "circumscribed"));
+  r = cli("analyze c.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("circumscribed friction pyramid"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("and so for the friction cone inside it"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("not necessarily"), std::string::npos) << r.out;
+}
+
+TEST_F(TextOutput, ApproximateDirectionsOnlyWhereTheyAreApproximate) {
+  write("four.json", press_case(4, "inscribed"));
+  CliRun r = cli("analyze four.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.find("1e-4"), std::string::npos) << r.out;  // 4 edges: exact at multiples of 90 degrees
+  EXPECT_NE(r.out.find("exactly"), std::string::npos) << r.out;
+  write("five.json", press_case(5, "inscribed"));
+  r = cli("analyze five.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("within about 1e-4 rad"), std::string::npos) << r.out;
+}
+
+TEST_F(TextOutput, NoContactExplainsTheInternalForceVerdict) {
+  write("z.json", R"({"name": "nothing", "dimension": 2,
+    "object": {"center_of_mass": [0, 0], "weight": 0, "gravity_direction": [0, -1]}, "contacts": []})");
+  CliRun r = cli("analyze z.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("no contact: no internal force can be generated"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("y = [0, 0, 0]"), std::string::npos) << r.out;
+}
+
 }  // namespace

@@ -144,6 +144,36 @@ std::string measure_text(const SignedMeasure& m, int digits) {
   return s;
 }
 
+// What "stable" proves: force closure when no known wrench is applied (or P
+// is everything), gravity closure only when gravity is what is resisted.
+std::string closure_text(const Model& model, const Analysis& a) {
+  if (a.polyhedron && a.polyhedron->whole_space())
+    return "P is all of wrench space: force closure, every wrench is resisted";
+  if (is_zero(a.data.q_known)) return "the origin is interior to P and no known wrench acts: force closure";
+  const bool gravity = !model.matrix_mode && model.weight != 0;
+  const std::size_t external = model.known_wrenches.size() - (gravity ? 1 : 0);
+  if (gravity && external == 0) return "the origin is interior to P: gravity closure";
+  if (gravity) return "the origin is interior to P: closure under gravity and the external wrenches";
+  return "the origin is interior to P: closure under the known wrench";
+}
+
+// An empty P is proved for the modelled pyramid.  A planar pyramid and a
+// frictionless edge are the cone exactly, a circumscribed pyramid contains
+// the cone (infeasible for it is infeasible for the cone), but an inscribed
+// one is smaller than the cone it approximates.
+std::string pyramid_words(const Model& model, int c) {
+  if (c < 0 || static_cast<std::size_t>(c) >= model.contacts.size()) return "inside its friction pyramid";
+  const Contact& k = model.contacts[static_cast<std::size_t>(c)];
+  if (k.explicit_edges) return "inside the cone of its explicit edge vectors";
+  const std::string built = " (" + k.edge_construction + ")";
+  if (model.dimension != 3 || k.edge_vectors.size() <= 1) return "inside its friction cone" + built;
+  if (k.edge_construction.find("circumscribed") != std::string::npos)
+    return "inside its modelled circumscribed friction pyramid" + built +
+           ": infeasible for that pyramid, and so for the friction cone inside it";
+  return "inside its modelled inscribed friction pyramid" + built +
+         ": infeasible for that pyramid, not necessarily for the larger friction cone it approximates";
+}
+
 }  // namespace
 
 json to_json(const Model& model, const Analysis& a, const ReportOptions& options) {
@@ -285,7 +315,8 @@ std::string to_text(const Model& model, const Analysis& a, const ReportOptions& 
     const Polyhedron& P = *a.polyhedron;
     o << "Polyhedron of possible wrenches P\n";
     if (P.empty) {
-      o << "  empty: contact \"" << label(P.empty_contact) << "\" cannot realise its commanded torque/force inside its friction pyramid\n\n";
+      o << "  empty: contact \"" << label(P.empty_contact) << "\" cannot realise its commanded torque/force "
+        << pyramid_words(model, P.empty_contact) << "\n\n";
     } else {
       o << "  dimension " << P.dimension << (P.bounded ? ", bounded" : ", unbounded");
       if (!P.lineality.empty()) o << ", lineality space of dimension " << P.lineality.size();
@@ -307,10 +338,13 @@ std::string to_text(const Model& model, const Analysis& a, const ReportOptions& 
     const StabilityResult& s = *a.stability;
     o << "Stability\n  verdict: " << to_string(s.verdict);
     switch (s.verdict) {
-      case Verdict::stable: o << " (the origin is interior to P: gravity closure)"; break;
+      case Verdict::stable: o << " (" << closure_text(model, a) << ")"; break;
       case Verdict::unstable_equilibrium: o << " (the origin is on the boundary of P)"; break;
       case Verdict::non_equilibrium: o << " (the origin is outside P: no contact forces balance the known wrench)"; break;
-      case Verdict::infeasible: o << " (contact \"" << label(s.infeasible_contact) << "\" is infeasible)"; break;
+      case Verdict::infeasible:
+        o << " (contact \"" << label(s.infeasible_contact) << "\" cannot realise its commanded torque/force "
+          << pyramid_words(model, s.infeasible_contact) << ")";
+        break;
     }
     o << "\n";
     if (s.verdict != Verdict::infeasible) {
@@ -347,6 +381,9 @@ std::string to_text(const Model& model, const Analysis& a, const ReportOptions& 
       o << " squeeze against each other)\n";
     }
     if (!f.zero_columns.empty()) o << "  note: W0 has zero column(s), which alone allow unbounded multipliers\n";
+  } else if (f.columns.empty()) {
+    // Gordan's y . w > 0 holds vacuously here; say why instead.
+    o << " be generated\n  proof: no contact: no internal force can be generated (W0 has no columns)\n";
   } else {
     o << " be generated\n  proof (Gordan): y = " << fmt_vec(f.y) << " has y . w > 0 for every column w of W0\n";
   }

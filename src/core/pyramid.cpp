@@ -191,8 +191,10 @@ PyramidEdges friction_pyramid(const RVec& normal, const Rational& mu, int s, Pyr
     RVec w = cross(nhat, u);
     for (const auto& [c, sn] : dirs) out.edges.push_back(nhat + mu * (c * u + sn * w));
     out.construction = std::to_string(s) + "-edge pyramid " + fit_word +
-                       " the exact cone: rational unit normal, Householder tangent frame, "
-                       "rational unit-circle directions within about 1e-4 rad of the regular " + std::to_string(s) + "-gon";
+                       " the exact cone: rational unit normal, Householder tangent frame, " +
+                       (4 % s == 0 ? std::string("the regular ") + std::to_string(s) + "-gon's directions exactly"
+                                   : "rational unit-circle directions within about 1e-4 rad of the regular " +
+                                         std::to_string(s) + "-gon");
   } else {
     // Tangent frame u = n x e_k (k: the axis least aligned with n), w = n x u;
     // edge = n + mu (c sqrt(N/A) u + s sqrt(1/A) w), with N = |n|^2, A = |u|^2.
