@@ -223,6 +223,8 @@ TEST_F(TextOutput, CrosscheckReportsABadCaseAndGoesOn) {
   EXPECT_NE(r.out.find("3 case(s)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("1 bad input"), std::string::npos) << r.out;
   EXPECT_NE(r.err.find("bad.json"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("malformed JSON near byte"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("json.exception"), std::string::npos) << r.err;  // no parser internals
   r = cli("crosscheck a.json bad.json --json");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.out.find("\"bad_input\": \"bad.json"), std::string::npos) << r.out;
@@ -291,6 +293,11 @@ TEST_F(TextOutput, CrosscheckSummaryCountsWrongSignsSeparately) {
   for (std::size_t at = 0; (at = r.out.find("\"wrong_sign_or_verdict\": true", at)) != std::string::npos; ++at) ++wrong;
   EXPECT_EQ(wrong, 5u);
   EXPECT_EQ(r.out.find("\"outside_tolerance\": true"), std::string::npos);
+  // With tolerance 0 the tiny float errors are outside tolerance.
+  r = sh("exec \"$W\" crosscheck --tolerance 0 \"" + std::string(WRENCHCERT_SOURCE_DIR) + "\"/cases/borderline/*.json");
+  EXPECT_EQ(r.status, 5);
+  EXPECT_EQ(r.out.find(" 0 z1 outside tolerance"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" z1 outside tolerance"), std::string::npos) << r.out;
 }
 
 // ---- 6. words that say exactly what was proved ----------------------------

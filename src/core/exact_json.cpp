@@ -64,7 +64,15 @@ class ExactDomBuilder : public nlohmann::json_sax<json> {
   bool parse_error(std::size_t pos, const std::string&, const nlohmann::detail::exception& ex) override {
     error_path = here();
     std::ostringstream os;
-    os << "malformed JSON near byte " << pos << " (" << ex.what() << ")";
+    // Drop the library's "[json.exception.parse_error.101] parse error "
+    // prefix: the user needs the place and the reason, not its id.
+    std::string what = ex.what();
+    if (!what.empty() && what[0] == '[') {
+      const auto close = what.find("] ");
+      if (close != std::string::npos) what.erase(0, close + 2);
+    }
+    if (what.rfind("parse error ", 0) == 0) what.erase(0, 12);
+    os << "malformed JSON near byte " << pos << " (" << what << ")";
     return fail(os.str());
   }
 
