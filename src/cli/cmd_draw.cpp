@@ -1,5 +1,6 @@
 // `wrenchcert draw CASE --out FILE.svg|.png`
 #include "cli/cli.h"
+#include "core/printable.h"
 #include "wrenchcert/draw.h"
 
 namespace wrenchcert::cli {
@@ -22,7 +23,7 @@ int run_draw() {
   o.width = args.width;
   o.height = args.height;
   internal::write_file_atomic(args.out, draw_polyhedron(model, a, format, o));
-  internal::write_stdout("wrote " + args.out + "\n");
+  internal::write_stdout("wrote " + internal::printable(args.out) + "\n");
   return code(ExitCode::ok);
 }
 

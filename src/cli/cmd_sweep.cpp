@@ -4,6 +4,7 @@
 // writes PREFIX.json and PREFIX.csv, --map and --zmap the pictures; with none
 // of them the JSON goes to standard output.
 #include "cli/cli.h"
+#include "core/printable.h"
 #include "wrenchcert/draw.h"
 #include "wrenchcert/sweep.h"
 
@@ -83,7 +84,7 @@ int run_sweep_command() {
   std::string wrote;
   auto put = [&](const std::string& path, const std::string& bytes) {
     internal::write_file_atomic(path, bytes);
-    wrote += (wrote.empty() ? "" : ", ") + path;
+    wrote += (wrote.empty() ? "" : ", ") + internal::printable(path);
   };
   if (files) {
     put(args.out + ".json", json_text);
