@@ -177,6 +177,11 @@ TEST_F(TextOutput, OptionValueErrorsNameTheRange) {
   r = cli("draw c.json --out p.svg --width 0");
   EXPECT_EQ(r.status, 64);
   EXPECT_NE(r.err.find(R"(--width: expected an integer in [400, 8000], got "0")"), std::string::npos) << r.err;
+  write("s.json", "{}");
+  r = cli("sweep s.json -j");
+  EXPECT_EQ(r.status, 64);
+  EXPECT_NE(r.err.find("--jobs: a value is missing after it"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("INT:INT"), std::string::npos) << r.err;
   r = cli("crosscheck c.json --tolerance 1e999");
   EXPECT_EQ(r.status, 64);
   EXPECT_EQ(r.err.find("1.79769"), std::string::npos) << r.err;

@@ -203,7 +203,14 @@ int main(int argc, char** argv) {
       std::string where;
       for (std::size_t i = 0; i < commands.size(); ++i)
         if (*subs[i]) where = " " + commands[i].name;
-      std::cerr << "wrenchcert: error: " << wrenchcert::internal::printable(e.what()) << " (wrenchcert" << where
+      std::string what = e.what();
+      // "--jobs: 1 required INT:INT in [0, 1024] missing" names CLI11's
+      // type strings; say what is missing in words.
+      const auto colon = what.find(": ");
+      if (dynamic_cast<const CLI::ArgumentMismatch*>(&e) && colon != std::string::npos &&
+          what.size() >= 8 && what.compare(what.size() - 8, 8, " missing") == 0)
+        what = what.substr(0, colon) + ": a value is missing after it";
+      std::cerr << "wrenchcert: error: " << wrenchcert::internal::printable(what) << " (wrenchcert" << where
                 << " --help)\n";
       return code(ExitCode::usage);
     }
