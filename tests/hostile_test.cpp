@@ -62,7 +62,11 @@ TEST(Hostile, Corpus) {
     EXPECT_EQ(o.status, expected) << f[1] << " " << f[0] << "\n" << o.err;
     if (f[3].empty()) EXPECT_TRUE(o.err.empty()) << f[0] << ": " << o.err;
     else EXPECT_NE(o.err.find(f[3]), std::string::npos) << f[0] << ": " << o.err;
-    if (expected != 0) EXPECT_TRUE(o.out.empty()) << f[0];
+    // Batch commands report each case and a summary on stdout and go on;
+    // the others print nothing on an error.
+    const bool batch = f[1].rfind("crosscheck", 0) == 0 || f[1].rfind("certify", 0) == 0 || f[1].rfind("verify-fixtures", 0) == 0;
+    if (expected != 0 && !batch) EXPECT_TRUE(o.out.empty()) << f[0];
+    if (batch) EXPECT_NE(o.out.find("1 bad input"), std::string::npos) << f[0] << ": " << o.out;
   }
   EXPECT_GE(rows, 15);
   fs::remove_all(scratch);

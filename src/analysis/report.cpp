@@ -1,5 +1,7 @@
 #include "wrenchcert/report.h"
 
+#include "core/printable.h"
+
 #include <sstream>
 
 namespace wrenchcert {
@@ -142,6 +144,36 @@ std::string measure_text(const SignedMeasure& m, int digits) {
   return s;
 }
 
+// What "stable" proves: force closure when no known wrench is applied (or P
+// is everything), gravity closure only when gravity is what is resisted.
+std::string closure_text(const Model& model, const Analysis& a) {
+  if (a.polyhedron && a.polyhedron->whole_space())
+    return "P is all of wrench space: force closure, every wrench is resisted";
+  if (is_zero(a.data.q_known)) return "the origin is interior to P and no known wrench acts: force closure";
+  const bool gravity = !model.matrix_mode && model.weight != 0;
+  const std::size_t external = model.known_wrenches.size() - (gravity ? 1 : 0);
+  if (gravity && external == 0) return "the origin is interior to P: gravity closure";
+  if (gravity) return "the origin is interior to P: closure under gravity and the external wrenches";
+  return "the origin is interior to P: closure under the known wrench";
+}
+
+// An empty P is proved for the modelled pyramid.  A planar pyramid and a
+// frictionless edge are the cone exactly, a circumscribed pyramid contains
+// the cone (infeasible for it is infeasible for the cone), but an inscribed
+// one is smaller than the cone it approximates.
+std::string pyramid_words(const Model& model, int c) {
+  if (c < 0 || static_cast<std::size_t>(c) >= model.contacts.size()) return "inside its friction pyramid";
+  const Contact& k = model.contacts[static_cast<std::size_t>(c)];
+  if (k.explicit_edges) return "inside the cone of its explicit edge vectors";
+  const std::string built = " (" + k.edge_construction + ")";
+  if (model.dimension != 3 || k.edge_vectors.size() <= 1) return "inside its friction cone" + built;
+  if (k.edge_construction.find("circumscribed") != std::string::npos)
+    return "inside its modelled circumscribed friction pyramid" + built +
+           ": infeasible for that pyramid, and so for the friction cone inside it";
+  return "inside its modelled inscribed friction pyramid" + built +
+         ": infeasible for that pyramid, not necessarily for the larger friction cone it approximates";
+}
+
 }  // namespace
 
 json to_json(const Model& model, const Analysis& a, const ReportOptions& options) {
@@ -266,13 +298,16 @@ json to_json(const Model& model, const Analysis& a, const ReportOptions& options
 std::string to_text(const Model& model, const Analysis& a, const ReportOptions& options) {
   const int digits = options.digits;
   std::ostringstream o;
-  o << "wrenchcert " << version() << " — " << model.name << "\n";
-  o << "  source: " << model.source << "\n";
+  // Names and paths come from the user: escaped (core/printable.h).
+  using internal::printable;
+  const auto label = [&](int c) { return printable(contact_label(model, c)); };
+  o << "wrenchcert " << version() << " — " << printable(model.name) << "\n";
+  o << "  source: " << printable(model.source) << "\n";
   if (model.matrix_mode) o << "  matrix mode: W0 is " << model.matrix_W0.rows << " x " << model.matrix_W0.cols << "\n";
   else o << "  " << (model.dimension == 2 ? "planar" : "spatial") << " task, " << model.contacts.size()
          << " contacts, wrench space R^" << model.wrench_dim << "\n";
   for (const auto& c : model.contacts)
-    o << "    " << c.name << " (" << to_string(c.kind) << "): " << c.edge_vectors.size() << " edge(s), "
+    o << "    " << printable(c.name) << " (" << to_string(c.kind) << "): " << c.edge_vectors.size() << " edge(s), "
       << (c.explicit_edges ? "explicit edge vectors" : c.edge_construction) << "\n";
   o << "  known wrench Q_known = " << fmt_vec(a.data.q_known) << "\n\n";
 
@@ -280,7 +315,8 @@ std::string to_text(const Model& model, const Analysis& a, const ReportOptions& 
     const Polyhedron& P = *a.polyhedron;
     o << "Polyhedron of possible wrenches P\n";
     if (P.empty) {
-      o << "  empty: contact \"" << contact_label(model, P.empty_contact) << "\" cannot realise its commanded torque/force inside its friction pyramid\n\n";
+      o << "  empty: contact \"" << label(P.empty_contact) << "\" cannot realise its commanded torque/force "
+        << pyramid_words(model, P.empty_contact) << "\n\n";
     } else {
       o << "  dimension " << P.dimension << (P.bounded ? ", bounded" : ", unbounded");
       if (!P.lineality.empty()) o << ", lineality space of dimension " << P.lineality.size();
@@ -302,10 +338,13 @@ std::string to_text(const Model& model, const Analysis& a, const ReportOptions& 
     const StabilityResult& s = *a.stability;
     o << "Stability\n  verdict: " << to_string(s.verdict);
     switch (s.verdict) {
-      case Verdict::stable: o << " (the origin is interior to P: gravity closure)"; break;
+      case Verdict::stable: o << " (" << closure_text(model, a) << ")"; break;
       case Verdict::unstable_equilibrium: o << " (the origin is on the boundary of P)"; break;
       case Verdict::non_equilibrium: o << " (the origin is outside P: no contact forces balance the known wrench)"; break;
-      case Verdict::infeasible: o << " (contact \"" << contact_label(model, s.infeasible_contact) << "\" is infeasible)"; break;
+      case Verdict::infeasible:
+        o << " (contact \"" << label(s.infeasible_contact) << "\" cannot realise its commanded torque/force "
+          << pyramid_words(model, s.infeasible_contact) << ")";
+        break;
     }
     o << "\n";
     if (s.verdict != Verdict::infeasible) {
@@ -323,7 +362,7 @@ std::string to_text(const Model& model, const Analysis& a, const ReportOptions& 
         o << "  nearest facet: " << fmt_vec(f.a) << " . w <= " << to_string(f.b) << "\n";
         o << "  under the weakest disturbance:\n";
         for (std::size_t c = 0; c < s.contact_motion.size(); ++c)
-          o << "    " << model.contacts[c].name << ": " << to_string(s.contact_motion[c]) << "\n";
+          o << "    " << printable(model.contacts[c].name) << ": " << to_string(s.contact_motion[c]) << "\n";
       }
     }
     o << "\n";
@@ -335,13 +374,16 @@ std::string to_text(const Model& model, const Analysis& a, const ReportOptions& 
     o << " be generated: the environment and position-controlled contacts can squeeze the object\n";
     o << "  internal-force mode (self-equilibrating contact forces, sum k = 1):\n";
     if (model.matrix_mode) o << "    k = " << fmt_vec(f.k) << "\n";
-    for (const auto& cf : f.forces) o << "    " << contact_label(model, cf.contact) << ": f = " << fmt_vec(cf.force) << "\n";
+    for (const auto& cf : f.forces) o << "    " << label(cf.contact) << ": f = " << fmt_vec(cf.force) << "\n";
     if (f.forces.size() >= 2) {
       o << "  (";
-      for (std::size_t i = 0; i < f.forces.size(); ++i) o << (i ? ", " : "") << contact_label(model, f.forces[i].contact);
+      for (std::size_t i = 0; i < f.forces.size(); ++i) o << (i ? ", " : "") << label(f.forces[i].contact);
       o << " squeeze against each other)\n";
     }
     if (!f.zero_columns.empty()) o << "  note: W0 has zero column(s), which alone allow unbounded multipliers\n";
+  } else if (f.columns.empty()) {
+    // Gordan's y . w > 0 holds vacuously here; say why instead.
+    o << " be generated\n  proof: no contact: no internal force can be generated (W0 has no columns)\n";
   } else {
     o << " be generated\n  proof (Gordan): y = " << fmt_vec(f.y) << " has y . w > 0 for every column w of W0\n";
   }

@@ -3,6 +3,7 @@
 // (certificate_check.h).  Exit 0 if every claim holds, 4 otherwise, 2 for a
 // malformed certificate.
 #include "cli/cli.h"
+#include "core/printable.h"
 #include "wrenchcert/certificate_check.h"
 
 #include <iostream>
@@ -24,17 +25,19 @@ int run_check() {
                            : check_certificate_file_against_case(check_args.certificate, check_args.case_path,
                                                                  check_args.common->limits);
   if (!r.ok) {
-    std::cerr << "wrenchcert: certificate " << check_args.certificate << " does NOT hold\n"
-              << "  failed claim: " << r.failed_claim << "\n  " << r.message << "\n";
+    // Claims and messages quote names from the certificate: escaped.
+    std::cerr << "wrenchcert: certificate " << internal::printable(check_args.certificate) << " does NOT hold\n"
+              << "  failed claim: " << internal::printable(r.failed_claim) << "\n  " << internal::printable(r.message) << "\n";
     return code(ExitCode::check_failed);
   }
   if (!check_args.quiet) {
-    std::string out = "certificate " + check_args.certificate + " holds (checked with exact rational arithmetic):\n";
-    for (const auto& line : r.verified) out += "  ok  " + line + "\n";
+    std::string out = "certificate " + internal::printable(check_args.certificate) + " holds (checked with exact rational arithmetic):\n";
+    for (const auto& line : r.verified) out += "  ok  " + internal::printable(line) + "\n";
     // Say what the proofs are about: the case text embedded in the certificate,
     // or that text and a case file on disk that is byte-for-byte the same.
     out += r.case_binding == CaseBinding::case_file
-               ? "  bound to the case file " + r.case_file + " (same SHA-256, same content as the embedded case)\n"
+               ? "  bound to the case file " + internal::printable(r.case_file) +
+                     " (same SHA-256, same content as the embedded case)\n"
                : std::string("  about the case embedded in the certificate (give --case FILE to bind it to a file)\n");
     internal::write_stdout(out);
   }
