@@ -1,12 +1,9 @@
 // CGAL translation unit: the dD triangulation and 3-D hull templates live here only.
-#define CGAL_USE_GMPXX 1
 #include "hull/cgal_hull.h"
+#include "hull/cgal_triangulation.h"
 
 #include "wrenchcert/error.h"
 
-#include <CGAL/gmpxx.h>
-#include <CGAL/Epeck_d.h>
-#include <CGAL/Triangulation.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/convex_hull_3.h>
@@ -22,23 +19,10 @@ namespace wrenchcert::internal {
 
 namespace {
 
-// Exact predicates (interval filter first) and exact constructions, any dimension.
-using Kernel = CGAL::Epeck_d<CGAL::Dynamic_dimension_tag>;
-using TVertex = CGAL::Triangulation_vertex<Kernel>;
-using TCell = CGAL::Triangulation_full_cell<Kernel>;
-using TDS = CGAL::Triangulation_data_structure<CGAL::Dynamic_dimension_tag, TVertex, TCell>;
-using Triangulation = CGAL::Triangulation<Kernel, TDS>;
-using KPoint = Kernel::Point_d;
+using namespace cgal_dd;
 // Exact predicates and constructions in 3-D, for planar tasks' hulls.
 using Epeck3 = CGAL::Exact_predicates_exact_constructions_kernel;
 using Mesh3 = CGAL::Surface_mesh<Epeck3::Point_3>;
-
-KPoint to_point(const RVec& x) {
-  std::vector<Kernel::FT> c;
-  c.reserve(x.size());
-  for (const auto& v : x) c.emplace_back(v);
-  return KPoint(static_cast<int>(x.size()), c.begin(), c.end());
-}
 
 // Indices of `pts` in Hilbert-curve order (CGAL spatial sort, exact predicates).
 std::vector<std::size_t> spatial_order(const std::vector<KPoint>& pts) {

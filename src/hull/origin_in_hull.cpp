@@ -1,32 +1,13 @@
 // CGAL translation unit for the hull-side internal-force method
 // (docs/theory.md#internal-force): is the origin in conv(points)?
-#define CGAL_USE_GMPXX 1
 #include "hull/origin_in_hull.h"
 
+#include "hull/cgal_triangulation.h"
 #include "hull/filtered_hull.h"
 
-#include <CGAL/gmpxx.h>
-#include <CGAL/Epeck_d.h>
-#include <CGAL/Triangulation.h>
-
 namespace wrenchcert::internal {
-namespace {
 
-using Kernel = CGAL::Epeck_d<CGAL::Dynamic_dimension_tag>;
-using TVertex = CGAL::Triangulation_vertex<Kernel>;
-using TCell = CGAL::Triangulation_full_cell<Kernel>;
-using TDS = CGAL::Triangulation_data_structure<CGAL::Dynamic_dimension_tag, TVertex, TCell>;
-using Triangulation = CGAL::Triangulation<Kernel, TDS>;
-using KPoint = Kernel::Point_d;
-
-KPoint to_point(const RVec& x) {
-  std::vector<Kernel::FT> c;
-  c.reserve(x.size());
-  for (const auto& v : x) c.emplace_back(v);
-  return KPoint(static_cast<int>(x.size()), c.begin(), c.end());
-}
-
-}  // namespace
+using namespace cgal_dd;
 
 bool origin_in_convex_hull(const std::vector<RVec>& points, int n) {
   if (points.empty()) return false;

@@ -1,0 +1,33 @@
+// The dD exact kernel and triangulation types shared by the hull's CGAL
+// translation units (internal; include only from src/hull/*.cpp, as it
+// brings CGAL's templates along).  Exact predicates (interval filter first)
+// and exact constructions, any dimension.
+#pragma once
+
+#define CGAL_USE_GMPXX 1
+#include "wrenchcert/linalg.h"
+
+#include <CGAL/gmpxx.h>
+#include <CGAL/Epeck_d.h>
+#include <CGAL/Triangulation.h>
+
+#include <vector>
+
+namespace wrenchcert::internal::cgal_dd {
+
+using Kernel = CGAL::Epeck_d<CGAL::Dynamic_dimension_tag>;
+using TVertex = CGAL::Triangulation_vertex<Kernel>;
+using TCell = CGAL::Triangulation_full_cell<Kernel>;
+using TDS = CGAL::Triangulation_data_structure<CGAL::Dynamic_dimension_tag, TVertex, TCell>;
+using Triangulation = CGAL::Triangulation<Kernel, TDS>;
+using KPoint = Kernel::Point_d;
+
+/// An exact rational vector as a point of the dD kernel.
+inline KPoint to_point(const RVec& x) {
+  std::vector<Kernel::FT> c;
+  c.reserve(x.size());
+  for (const auto& v : x) c.emplace_back(v);
+  return KPoint(static_cast<int>(x.size()), c.begin(), c.end());
+}
+
+}  // namespace wrenchcert::internal::cgal_dd
