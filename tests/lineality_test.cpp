@@ -1,6 +1,6 @@
 // float_guided_lineality against the exact lineality LP (CGAL's exact QP
-// solver through exact_lp.h), and the exact proof check against tampering.
-#include "hull/exact_lp.h"
+// solver: exact_lineality_support, the route that decides when no proof
+// verifies), and the exact proof check against tampering.
 #include "hull/lineality.h"
 
 #include <gtest/gtest.h>
@@ -11,37 +11,6 @@ using namespace wrenchcert;
 using namespace wrenchcert::internal;  // white-box tests of internal helpers
 
 namespace {
-
-// Reference: rays in the lineality space by the exact LP
-// max sum t_i s.t. sum lambda_i r_i = 0, 0 <= t_i <= min(lambda_i, 1).
-std::vector<bool> exact_support(const std::vector<RVec>& rays) {
-  const std::size_t R = rays.size(), n = rays.front().size();
-  Program lp;
-  lp.variables = 2 * R;
-  for (std::size_t k = 0; k < n; ++k) {
-    RVec row(2 * R);
-    for (std::size_t i = 0; i < R; ++i) row[i] = rays[i][k];
-    lp.add_row(std::move(row), Relation::equal, 0);
-  }
-  for (std::size_t i = 0; i < R; ++i) {
-    RVec row(2 * R);
-    row[R + i] = 1;
-    row[i] = -1;
-    lp.add_row(std::move(row), Relation::less_equal, 0);
-  }
-  lp.objective = RVec(2 * R);
-  lp.lower.assign(2 * R, Rational(0));
-  lp.upper.assign(2 * R, std::nullopt);
-  for (std::size_t i = 0; i < R; ++i) {
-    lp.objective[R + i] = -1;
-    lp.upper[R + i] = Rational(1);
-  }
-  ProgramSolution s = solve_program(lp);
-  EXPECT_EQ(s.status, ProgramStatus::optimal);
-  std::vector<bool> S(R);
-  for (std::size_t i = 0; i < R; ++i) S[i] = s.x[R + i] == 1;
-  return S;
-}
 
 RVec v(std::initializer_list<long> xs) {
   RVec r;
@@ -114,7 +83,7 @@ TEST(Lineality, RandomConesAgreeWithExactLp) {
     std::size_t pointed = static_cast<std::size_t>(trial % 7);
     auto rays = random_cone(rng, n, lin, pointed);
     if (rays.empty()) continue;
-    auto expected = exact_support(rays);
+    auto expected = exact_lineality_support(rays);
     auto p = float_guided_lineality(rays);
     if (!p) continue;  // "not found this way" is allowed; a wrong proof is not
     ++proved;

@@ -1,7 +1,10 @@
 #include "hull/lineality.h"
 
 #include "hull/float_guidance.h"
+#include "hull/exact_lp.h"
 #include "hull/glpk.h"
+
+#include "wrenchcert/error.h"
 
 #include <cmath>
 
@@ -116,6 +119,48 @@ std::optional<RVec> separator_outside(const std::vector<RVec>& rays, const std::
 }
 
 }  // namespace
+
+std::vector<bool> exact_lineality_support(const std::vector<RVec>& rays) {
+  const std::size_t R = rays.size(), n = rays.empty() ? 0 : rays.front().size();
+  if (R == 0) return {};
+  Program lp;
+  lp.variables = 2 * R;
+  for (std::size_t comp = 0; comp < n; ++comp) {
+    RVec row(2 * R);
+    for (std::size_t i = 0; i < R; ++i) row[i] = rays[i][comp];
+    lp.add_row(std::move(row), Relation::equal, 0);
+  }
+  for (std::size_t i = 0; i < R; ++i) {
+    RVec row(2 * R);
+    row[R + i] = 1;
+    row[i] = -1;
+    lp.add_row(std::move(row), Relation::less_equal, 0);
+  }
+  lp.objective = RVec(2 * R);
+  lp.lower.assign(2 * R, Rational(0));
+  lp.upper.assign(2 * R, std::nullopt);
+  for (std::size_t i = 0; i < R; ++i) {
+    lp.objective[R + i] = -1;
+    lp.upper[R + i] = Rational(1);
+  }
+  ProgramSolution sol = solve_program(lp);
+  if (sol.status != ProgramStatus::optimal) internal_error("exact_lineality_support", "the lineality LP is not optimal");
+  {  // The witness, re-checked: sum lambda_i r_i = 0 with lambda_i >= 1 on every
+     // indicated ray proves that each of them has its negative in the cone.
+    RVec sum(n);
+    for (std::size_t i = 0; i < R; ++i) {
+      if (sol.x[i] < 0 || (sol.x[R + i] == 1 && sol.x[i] < 1))
+        internal_error("exact_lineality_support", "the lineality LP witness is out of bounds");
+      if (sol.x[i] != 0) sum = sum + sol.x[i] * rays[i];
+    }
+    if (!is_zero(sum)) internal_error("exact_lineality_support", "the lineality LP witness does not sum to zero");
+  }
+  std::vector<bool> S(R);
+  for (std::size_t i = 0; i < R; ++i)
+    if (sol.x[R + i] == 1) S[i] = true;
+    else if (sol.x[R + i] != 0) internal_error("exact_lineality_support", "the lineality LP gave a fractional indicator");
+  return S;
+}
 
 bool lineality_proof_holds(const std::vector<RVec>& rays, const LinealityProof& proof) {
   if (rays.empty() || proof.in_lineality.size() != rays.size() || proof.lambda.size() != rays.size()) return false;

@@ -36,6 +36,13 @@ std::optional<LinealityProof> float_guided_lineality(const std::vector<RVec>& ra
 /// rows, verified exactly).  nullopt: not shown this way.
 std::optional<LinealityProof> float_guided_full_lineality(const std::vector<RVec>& rays);
 
+/// The exact route, for when no proof verifies: one exact LP (CGAL's QP
+/// solver), maximise sum t_i s.t. sum lambda_i r_i = 0, 0 <= t_i <= lambda_i,
+/// t_i <= 1.  The feasible lambdas form a cone, so t_i = 1 exactly on S at
+/// the optimum and 0 elsewhere; the LP's witness (lambda >= 1 on S summing
+/// to 0) is re-checked exactly.  Per ray: in S.
+std::vector<bool> exact_lineality_support(const std::vector<RVec>& rays);
+
 /// Exact check of a proof (what float_guided_lineality verifies before it
 /// returns); exposed for the tests.
 bool lineality_proof_holds(const std::vector<RVec>& rays, const LinealityProof& proof);

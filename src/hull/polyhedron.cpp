@@ -193,41 +193,11 @@ Lineality lineality_space(const VRepresentation& v, const std::vector<RVec>& hom
     }
   }
   route = LinealityRoute::exact_lp;
-  Program lp;
-  lp.variables = 2 * R;
-  for (std::size_t comp = 0; comp < n; ++comp) {
-    RVec row(2 * R);
-    for (std::size_t i = 0; i < R; ++i) row[i] = v.rays[i].w[comp];
-    lp.add_row(std::move(row), Relation::equal, 0);
-  }
-  for (std::size_t i = 0; i < R; ++i) {
-    RVec row(2 * R);
-    row[R + i] = 1;
-    row[i] = -1;
-    lp.add_row(std::move(row), Relation::less_equal, 0);
-  }
-  lp.objective = RVec(2 * R);
-  lp.lower.assign(2 * R, Rational(0));
-  lp.upper.assign(2 * R, std::nullopt);
-  for (std::size_t i = 0; i < R; ++i) {
-    lp.objective[R + i] = -1;
-    lp.upper[R + i] = Rational(1);
-  }
-  ProgramSolution sol = solve_program(lp);
-  if (sol.status != ProgramStatus::optimal) internal_error("lineality_space", "the lineality LP is not optimal");
-  {  // The witness, re-checked: sum lambda_i r_i = 0 with lambda_i >= 1 on every
-     // indicated ray proves that each of them has its negative in the cone.
-    RVec sum(n);
-    for (std::size_t i = 0; i < R; ++i) {
-      if (sol.x[i] < 0 || (sol.x[R + i] == 1 && sol.x[i] < 1))
-        internal_error("lineality_space", "the lineality LP witness is out of bounds");
-      if (sol.x[i] != 0) sum = sum + sol.x[i] * v.rays[i].w;
-    }
-    if (!is_zero(sum)) internal_error("lineality_space", "the lineality LP witness does not sum to zero");
-  }
-  for (std::size_t i = 0; i < R; ++i)
-    if (sol.x[R + i] == 1) lin.in_lineality[first_ray + i] = true;
-    else if (sol.x[R + i] != 0) internal_error("lineality_space", "the lineality LP gave a fractional indicator");
+  std::vector<RVec> ray_w;
+  ray_w.reserve(R);
+  for (const auto& r : v.rays) ray_w.push_back(r.w);
+  const std::vector<bool> S = exact_lineality_support(ray_w);
+  for (std::size_t i = 0; i < R; ++i) lin.in_lineality[first_ray + i] = S[i];
   lineality_basis(lin, hom, N);
   return lin;
 }
