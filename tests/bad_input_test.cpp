@@ -5,6 +5,8 @@
 // an error into exit code 2 with nothing on stdout.
 #include "wrenchcert/case_io.h"
 
+#include "test_support.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -18,6 +20,7 @@
 
 using namespace wrenchcert;
 namespace fs = std::filesystem;
+using wrenchcert::testing_support::CliRun;
 
 namespace {
 
@@ -290,27 +293,10 @@ TEST(BadInput, VeryDeepNestingInAnIgnoredField) {
 
 // ------------------------------------------------------------------ CLI
 
-struct CliRun {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string slurp(const fs::path& p) { return wrenchcert::testing_support::read_file(p.string()); }
 
 CliRun run_cli(const std::string& args, const fs::path& dir) {
-  fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  std::string cmd = std::string("\"") + WRENCHCERT_CLI + "\" " + args + " >\"" + out.string() + "\" 2>\"" + err.string() + "\"";
-  int rc = std::system(cmd.c_str());
-  CliRun r;
-  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
+  return wrenchcert::testing_support::run_shell(dir, dir, "exec \"$W\" " + args);
 }
 
 TEST(BadInputCli, ExitCodeTwoAndEmptyStdout) {

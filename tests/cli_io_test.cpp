@@ -4,6 +4,8 @@
 // are exit 74 with the OS's reason and keep the previous file; cases come
 // from "-", pipes, FIFOs and /dev/fd/N; output paths are checked before any
 // computing; bad option values are 64; stdout stays empty on every error.
+#include "test_support.h"
+
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
@@ -17,13 +19,9 @@
 #include <sstream>
 
 namespace fs = std::filesystem;
+using wrenchcert::testing_support::CliRun;
 
 namespace {
-
-struct CliRun {
-  int status = -1;
-  std::string out, err;
-};
 
 const std::string kSeed = std::string(WRENCHCERT_SOURCE_DIR) + "/cases/seed/seed_force_controlled.json";
 
@@ -35,12 +33,7 @@ const char* kSmallSpec = R"J({"template": {"dimension": 2, "object": {"weight": 
   "parameters": [{"name": "x", "from": -2, "to": 2, "steps": 5}, {"name": "mu", "from": 0, "to": 1, "steps": 4}],
   "refine_width": "1/64"})J";
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string slurp(const fs::path& p) { return wrenchcert::testing_support::read_file(p.string()); }
 
 class CliIo : public ::testing::Test {
  protected:
@@ -57,18 +50,7 @@ class CliIo : public ::testing::Test {
 
   // `shell` runs in work/ under sh; "$W" is the binary.  Its stdout and
   // stderr go to files outside work/ unless the command redirects them.
-  CliRun sh(const std::string& shell) const {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    std::ofstream(dir_ / "cmd.sh") << "cd \"" << (dir_ / "work").string() << "\" || exit 99\nW=\"" << WRENCHCERT_CLI
-                                   << "\"\n" << shell << "\n";
-    std::string cmd = "sh \"" + (dir_ / "cmd.sh").string() + "\" >\"" + out.string() + "\" 2>\"" + err.string() + "\"";
-    int rc = std::system(cmd.c_str());
-    CliRun r;
-    r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-  }
+  CliRun sh(const std::string& shell) const { return wrenchcert::testing_support::run_shell(dir_ / "work", dir_, shell); }
   CliRun cli(const std::string& args) const { return sh("exec \"$W\" " + args); }
   std::vector<std::string> listing() const {
     std::vector<std::string> out;

@@ -3,6 +3,8 @@
 // named (README.md#commands), batch commands go on after a bad case, the
 // crosscheck summary's counts, and the report's wording on small cases
 // written here (docs/case-format.md#output).
+#include "test_support.h"
+
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -14,20 +16,11 @@
 #include <sstream>
 
 namespace fs = std::filesystem;
+using wrenchcert::testing_support::CliRun;
 
 namespace {
 
-struct CliRun {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string slurp(const fs::path& p) { return wrenchcert::testing_support::read_file(p.string()); }
 
 bool has_line(const std::string& text, const std::string& prefix) {
   std::istringstream in(text);
@@ -50,18 +43,7 @@ class TextOutput : public ::testing::Test {
   void write(const std::string& name, const std::string& text) const { std::ofstream(work(name), std::ios::binary) << text; }
 
   // `shell` runs in work/ under sh; "$W" is the binary.
-  CliRun sh(const std::string& shell) const {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    std::ofstream(dir_ / "cmd.sh") << "cd \"" << (dir_ / "work").string() << "\" || exit 99\nW=\"" << WRENCHCERT_CLI
-                                   << "\"\n" << shell << "\n";
-    std::string cmd = "sh \"" + (dir_ / "cmd.sh").string() + "\" >\"" + out.string() + "\" 2>\"" + err.string() + "\"";
-    int rc = std::system(cmd.c_str());
-    CliRun r;
-    r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-  }
+  CliRun sh(const std::string& shell) const { return wrenchcert::testing_support::run_shell(dir_ / "work", dir_, shell); }
   CliRun cli(const std::string& args) const { return sh("exec \"$W\" " + args); }
 
   fs::path dir_;
