@@ -106,7 +106,7 @@ TEST(ResourceLimits, HugeExponentJsonLiteral) {
 }
 
 TEST(ResourceLimits, LargeButAllowedExponentLiteralIsReadExactly) {
-  // spec §4: a JSON float literal is read from its text, never via a double.
+  // docs/case-format.md (numbers): a JSON float literal is read from its text, never via a double.
   // 1e400 overflows a double but is well within the digit/exponent bound.
   try {
     Model m = parse_case(planar_with(", \"center_of_mass\": [1e400, \"-1e-400\"]"), kFile);

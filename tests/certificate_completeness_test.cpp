@@ -78,7 +78,7 @@ TEST(Completeness, SeedProvesZExactly) {
   EXPECT_EQ(c["format_version"], 2);
   const json& s = c["stability"];
   EXPECT_FALSE(s["z"].contains("bound"));
-  EXPECT_EQ(q(s["z"]["squared"]), Rational(4489, 129200));  // spec §5: z = 67/(20 sqrt 323)
+  EXPECT_EQ(q(s["z"]["squared"]), Rational(4489, 129200));  // docs/theory.md §8: z = 67/(20 sqrt 323)
   ASSERT_TRUE(s.contains("completeness"));
   // The floor and wall edges r1..r4 span R^3 (r1 + r2 = (0,2,0), r3 + r4 =
   // (2,0,0), r2 - r1 = (1/2,0,1/2)): P is unbounded and t >= 0 is a facet.
@@ -321,7 +321,7 @@ TEST(StrictFields, InfeasibleContactName) {
   expect_fails_at(c, "/stability/contact_name");
 }
 
-// Seed, position-controlled (spec §5): "may"; the wall and the robot squeeze
+// Seed, position-controlled (docs/theory.md §8): "may"; the wall and the robot squeeze
 // along one line (docs/certificates.md, seed matrices).
 TEST(StrictFields, ByContactIsRederived) {
   const json c = certificate_of(case_path("seed/seed_position_controlled.json"));

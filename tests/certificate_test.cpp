@@ -82,10 +82,10 @@ TEST(Certificate, SeedCertifiesZ1AndZ) {
   json c = certificate_of(case_path("seed/seed_force_controlled.json"));
   const json& s = c["stability"];
   EXPECT_EQ(s["verdict"], "stable");
-  EXPECT_EQ(q(s["cross_polytope"]["t"]), Rational(67, 340));  // spec §5
+  EXPECT_EQ(q(s["cross_polytope"]["t"]), Rational(67, 340));  // docs/theory.md §8
   EXPECT_TRUE(s["cross_polytope"]["certifies_z1"].get<bool>());
   EXPECT_EQ(s["cross_polytope"]["vertices"].size(), 6u);
-  EXPECT_EQ(q(s["z"]["squared"]), Rational(4489, 129200));  // spec §5
+  EXPECT_EQ(q(s["z"]["squared"]), Rational(4489, 129200));  // docs/theory.md §8
   EXPECT_FALSE(s["z"].contains("bound"));  // exact: the completeness proof gives z >= as well
   // One force-controlled part (the robot): one y_j per inequality.
   EXPECT_EQ(s["nearest_facet"]["y"].size(), 1u);

@@ -85,7 +85,7 @@ TEST(Crosscheck, SeedAgreesAndIsNotBorderline) {
   EXPECT_FALSE(r.borderline()) << to_text(r);
   ASSERT_TRUE(r.abs_error);
   EXPECT_LE(*r.abs_error, 1e-12);
-  EXPECT_EQ(*r.exact_value, Rational(67, 340));  // spec §5
+  EXPECT_EQ(*r.exact_value, Rational(67, 340));  // docs/theory.md §8
 }
 
 TEST(Crosscheck, ToleranceDecidesAgreement) {

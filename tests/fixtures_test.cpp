@@ -1,4 +1,4 @@
-// certify / verify-fixtures (fixtures.h).  Reference values: spec §5 for the
+// certify / verify-fixtures (fixtures.h).  Reference values: docs/theory.md §8 for the
 // seed (z^2 = 4489/129200, z1 = 67/340, internal force never); FNV-1a test
 // vectors from the algorithm's published definition.
 #include "wrenchcert/fixtures.h"

@@ -22,7 +22,7 @@ TEST(FloatLp, SeedForceControlledZ1) {
   FloatWrenchData d = load("seed/seed_force_controlled.json");
   FloatLpResult r = float_z1(d);
   ASSERT_EQ(r.status, FloatStatus::optimal) << r.note;
-  EXPECT_NEAR(r.value, 67.0 / 340.0, 1e-12);  // spec §5: z1 = 67/340
+  EXPECT_NEAR(r.value, 67.0 / 340.0, 1e-12);  // docs/theory.md §8: z1 = 67/340
   // 2n = 6 blocks; each: n = 3 wrench rows + 2 torque rows (force shorthand
   // J = I); columns: z' + 6 * (4 floor/wall edges + 2 robot edges).
   EXPECT_EQ(r.rows, 6 * (3 + 2));
@@ -30,7 +30,7 @@ TEST(FloatLp, SeedForceControlledZ1) {
 }
 
 TEST(FloatLp, SeedInternalForce) {
-  // spec §5: force-controlled robot -> never (LP optimum 0); position-controlled -> may (unbounded).
+  // docs/theory.md §8: force-controlled robot -> never (LP optimum 0); position-controlled -> may (unbounded).
   FloatLpResult never = float_internal_force(load("seed/seed_force_controlled.json"));
   ASSERT_EQ(never.status, FloatStatus::optimal);
   EXPECT_EQ(never.value, 0.0);

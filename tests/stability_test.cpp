@@ -1,4 +1,4 @@
-// The stability measure on the seed example (spec §5), beyond the exact
+// The stability measure on the seed example (docs/theory.md §8), beyond the exact
 // values asserted from the case file: the weakest directions and the
 // nearest facet, derived by hand in docs/theory.md.
 #include "wrenchcert/analyze.h"

@@ -1,4 +1,4 @@
-// The excessive-internal-force judgement (spec §3), decided by two
+// The excessive-internal-force judgement (docs/theory.md §7), decided by two
 // independent exact methods that must agree.
 #pragma once
 

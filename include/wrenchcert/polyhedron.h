@@ -1,4 +1,4 @@
-// The exact polyhedron P of possible total wrenches (spec §1):
+// The exact polyhedron P of possible total wrenches (docs/theory.md §1–2):
 //   P = q_known + cone(free columns) + sum_j { GC_j k : A_j k = tau_j, k >= 0 }.
 //
 // build_polyhedron computes both representations exactly:

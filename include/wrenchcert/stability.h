@@ -1,4 +1,4 @@
-// The stability measure z of Maeda, Aiyama and Arai (spec §2) and the seed's
+// The stability measure z of Maeda, Aiyama and Arai (docs/theory.md §3–4) and the seed's
 // LP approximation z1, decided and valued exactly from the polyhedron P.
 #pragma once
 
