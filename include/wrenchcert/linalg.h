@@ -53,6 +53,17 @@ RMat inverse(const RMat& a);
 /// Exact determinant (fraction-free elimination would be faster; sizes are tiny).
 Rational determinant(RMat a);
 
+/// M = L D L^T without pivoting (L unit lower triangular), for symmetric M,
+/// computed until the first pivot D_j <= 0: `positive_pivots` is that j
+/// (= n when every pivot is > 0, i.e. M is positive definite).  L and D are
+/// filled up to there.
+struct Ldlt {
+  RMat L;
+  RVec D;
+  std::size_t positive_pivots = 0;
+};
+Ldlt ldlt_positive_pivots(const RMat& M);
+
 /// Leading principal minors all > 0 (Sylvester), for symmetric a.
 bool is_positive_definite(const RMat& a);
 bool is_symmetric(const RMat& a);

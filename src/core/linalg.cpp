@@ -318,4 +318,22 @@ std::vector<std::string> unit_decimals(const RVec& d, const RMat& metric, int si
   return out;
 }
 
+Ldlt ldlt_positive_pivots(const RMat& M) {
+  const std::size_t n = M.rows;
+  Ldlt f{RMat::identity(n), RVec(n), 0};
+  for (std::size_t j = 0; j < n; ++j) {
+    Rational s = M(j, j);
+    for (std::size_t k = 0; k < j; ++k) s -= f.L(j, k) * f.L(j, k) * f.D[k];
+    if (s <= 0) return f;
+    f.D[j] = s;
+    f.positive_pivots = j + 1;
+    for (std::size_t i = j + 1; i < n; ++i) {
+      Rational t = M(i, j);
+      for (std::size_t k = 0; k < j; ++k) t -= f.L(i, k) * f.L(j, k) * f.D[k];
+      f.L(i, j) = t / f.D[j];
+    }
+  }
+  return f;
+}
+
 }  // namespace wrenchcert

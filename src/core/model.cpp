@@ -72,19 +72,10 @@ std::optional<RMat> rational_inertia_factor(const Model& model) {
   const RMat& M = model.inertia;
   const std::size_t n = M.rows;
   // M = L D L^T (L unit lower triangular); K = sqrt(D) L^T.
-  RMat L = RMat::identity(n);
-  RVec D(n);
-  for (std::size_t j = 0; j < n; ++j) {
-    Rational s = M(j, j);
-    for (std::size_t k = 0; k < j; ++k) s -= L(j, k) * L(j, k) * D[k];
-    D[j] = s;
-    if (D[j] <= 0) return std::nullopt;  // not reached for SPD M
-    for (std::size_t i = j + 1; i < n; ++i) {
-      Rational t = M(i, j);
-      for (std::size_t k = 0; k < j; ++k) t -= L(i, k) * L(j, k) * D[k];
-      L(i, j) = t / D[j];
-    }
-  }
+  const Ldlt f = ldlt_positive_pivots(M);
+  if (f.positive_pivots != n) return std::nullopt;  // not reached for SPD M
+  const RMat& L = f.L;
+  const RVec& D = f.D;
   RMat K(n, n);
   for (std::size_t i = 0; i < n; ++i) {
     auto r = exact_sqrt(D[i]);

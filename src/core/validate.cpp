@@ -44,25 +44,11 @@ class Checker {
   std::string file_;
 };
 
-// Exact test of positive definiteness for symmetric M: every pivot D_j of
-// M = L D L^T (no pivoting) is > 0.  Returns the first failing pivot's index,
-// or -1.  The same recurrence as rational_inertia_factor (src/core/model.cpp).
+// Exact test of positive definiteness for symmetric M: every pivot of
+// M = L D L^T is > 0 (linalg.h).  The first failing pivot's index, or -1.
 long first_nonpositive_pivot(const RMat& M) {
-  const std::size_t n = M.rows;
-  RMat L = RMat::identity(n);
-  RVec D(n);
-  for (std::size_t j = 0; j < n; ++j) {
-    Rational s = M(j, j);
-    for (std::size_t k = 0; k < j; ++k) s -= L(j, k) * L(j, k) * D[k];
-    if (s <= 0) return static_cast<long>(j);
-    D[j] = s;
-    for (std::size_t i = j + 1; i < n; ++i) {
-      Rational t = M(i, j);
-      for (std::size_t k = 0; k < j; ++k) t -= L(i, k) * L(j, k) * D[k];
-      L(i, j) = t / D[j];
-    }
-  }
-  return -1;
+  const std::size_t ok = ldlt_positive_pivots(M).positive_pivots;
+  return ok == M.rows ? -1 : static_cast<long>(ok);
 }
 
 void check_inertia(const Checker& c, const Model& m, std::size_t n) {
