@@ -1,5 +1,7 @@
 #include "hull/filtered_hull.h"
 
+#include "hull/cgal_hull.h"
+
 #include "wrenchcert/error.h"
 #include "wrenchcert/linalg.h"
 
@@ -31,7 +33,7 @@ std::FILE* qhull_error_sink() {
 }  // namespace
 
 std::optional<std::vector<std::vector<std::size_t>>> float_hull_candidates(
-    const std::vector<std::vector<double>>& points) {
+    const std::vector<std::vector<double>>& points, QhullProposal mode) {
   if (points.empty()) return std::nullopt;
   const std::size_t h = points.front().size();
   if (h < 2 || points.size() <= h) return std::nullopt;
@@ -49,7 +51,13 @@ std::optional<std::vector<std::vector<std::size_t>>> float_hull_candidates(
   qhT qh_qh;
   qhT* qh = &qh_qh;
   qh_zero(qh, err);
-  char flags[] = "qhull";  // default merging (C-0, Qx in 5-D and up): non-simplicial facets come out whole
+  // merged: qhull's default merging (C-0, Qx in 5-D and up), so non-simplicial
+  // facets come out whole.  joggled: QJ perturbs the input instead of merging,
+  // so every facet comes out a simplex; near-degenerate inputs (where merging
+  // fuses distinct facets) then still give simplices of true facets.
+  char merged_flags[] = "qhull";
+  char joggled_flags[] = "qhull QJ";
+  char* flags = mode == QhullProposal::merged ? merged_flags : joggled_flags;
   int exitcode = qh_new_qhull(qh, static_cast<int>(h), static_cast<int>(points.size()), coords.data(), False, flags,
                               nullptr, err);
   std::optional<std::vector<std::vector<std::size_t>>> out;
@@ -368,6 +376,7 @@ std::optional<std::vector<ConeFacet>> filtered_cone_facets(const ConeFacetBuilde
     uid[k] = it->second;
   }
   std::optional<std::vector<std::vector<std::size_t>>> proposals;
+  std::vector<std::vector<double>> approx_points;
   if (dim == 2) {
     // A 2-D cone: its slice is a segment, whose ends are found exactly.
     std::size_t lo = 0, hi = 0;
@@ -386,38 +395,93 @@ std::optional<std::vector<ConeFacet>> filtered_cone_facets(const ConeFacetBuilde
       for (const auto& q : slice[k]) x.push_back(to_double(q));
       approx.push_back(std::move(x));
     }
-    proposals = float_hull_candidates(approx);
+    approx_points = std::move(approx);
+    proposals = float_hull_candidates(approx_points, QhullProposal::merged);
   }
-  if (!proposals) return std::nullopt;
 
   std::vector<ConeFacet> facets;
   std::map<std::vector<int>, std::size_t> seen;  // tight set -> facet
-  for (const auto& ids : *proposals) {
-    std::vector<std::size_t> on;
-    on.reserve(ids.size());
-    for (auto u : ids) on.push_back(active[representative[u]]);
+  auto add = [&](const std::vector<std::size_t>& on) {
     auto f = builder.facet_through(on);
-    if (!f) return std::nullopt;
-    if (seen.emplace(f->tight, facets.size()).second) facets.push_back(std::move(*f));
-  }
-  std::vector<int> pos_of(builder.generators().size(), -1);
-  for (std::size_t k = 0; k < active.size(); ++k) pos_of[active[k]] = static_cast<int>(k);
-  std::vector<std::vector<int>> on_slice;  // tight sets as distinct slice points
-  on_slice.reserve(facets.size());
-  for (const auto& f : facets) {
-    std::vector<int> ids;
-    for (int t : f.tight) {
-      int k = pos_of[static_cast<std::size_t>(t)];
-      if (k >= 0) ids.push_back(uid[static_cast<std::size_t>(k)]);
+    if (f && seen.emplace(f->tight, facets.size()).second) facets.push_back(std::move(*f));
+    return f.has_value();
+  };
+  // A proposal that is not a facet is mostly qhull's merging at work: in a
+  // near-degenerate input it fuses neighbouring facets into one.  Its true
+  // facets are among the facets of the exact hull of its points and an
+  // interior point (a small CGAL hull); those that verify are kept.  Nothing
+  // here needs to be right: the completeness proof below decides.
+  std::vector<RVec> centroid_sum;
+  auto repair = [&](const std::vector<std::size_t>& ids) {
+    const std::size_t h = slice.front().size();
+    if (ids.size() < h || ids.size() > 2 * h) return;  // a few fused facets: the local hull stays small
+    if (centroid_sum.empty()) {
+      RVec c(h);
+      for (auto k : representative) c = c + slice[k];
+      centroid_sum.push_back(Rational(1, static_cast<long>(representative.size())) * c);
     }
-    std::sort(ids.begin(), ids.end());
-    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-    on_slice.push_back(std::move(ids));
-  }
+    std::vector<RVec> local;
+    for (auto u : ids) local.push_back(slice[representative[u]]);
+    local.push_back(centroid_sum.front());
+    RMat diffs(local.size() - 1, h);
+    for (std::size_t i = 0; i + 1 < local.size(); ++i)
+      for (std::size_t k = 0; k < h; ++k) diffs(i, k) = local[i][k] - local.back()[k];
+    if (rank(diffs) != h) return;
+    for (const auto& simplex : facet_simplices_dd(local, static_cast<int>(h))) {
+      std::vector<std::size_t> on;
+      bool through_centroid = false;
+      for (auto v : simplex) {
+        if (v + 1 == local.size()) through_centroid = true;
+        else on.push_back(active[representative[ids[v]]]);
+      }
+      if (!through_centroid) add(on);
+    }
+  };
+  auto accept = [&](const std::vector<std::vector<std::size_t>>& candidates, bool repairing) {
+    facets.clear();
+    seen.clear();
+    std::vector<const std::vector<std::size_t>*> failed;
+    for (const auto& ids : candidates) {
+      std::vector<std::size_t> on;
+      on.reserve(ids.size());
+      for (auto u : ids) on.push_back(active[representative[u]]);
+      if (!add(on)) failed.push_back(&ids);
+    }
+    // Repair a few fused facets; when many proposals fail, qhull has lost the
+    // input's combinatorics and the exact hull is the cheaper route.
+    if (repairing && failed.size() <= std::max<std::size_t>(4, candidates.size() / 64))
+      for (const auto* ids : failed) repair(*ids);
+  };
   std::vector<RVec> distinct_coords;
   distinct_coords.reserve(representative.size());
   for (auto k : representative) distinct_coords.push_back(coords[k]);
-  if (!facets_complete(on_slice, ModVectors(distinct_coords), dim)) return std::nullopt;
+  std::vector<int> pos_of(builder.generators().size(), -1);
+  for (std::size_t k = 0; k < active.size(); ++k) pos_of[active[k]] = static_cast<int>(k);
+  auto complete = [&] {
+    std::vector<std::vector<int>> on_slice;  // tight sets as distinct slice points
+    on_slice.reserve(facets.size());
+    for (const auto& f : facets) {
+      std::vector<int> ids;
+      for (int t : f.tight) {
+        int k = pos_of[static_cast<std::size_t>(t)];
+        if (k >= 0) ids.push_back(uid[static_cast<std::size_t>(k)]);
+      }
+      std::sort(ids.begin(), ids.end());
+      ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+      on_slice.push_back(std::move(ids));
+    }
+    return facets_complete(on_slice, ModVectors(distinct_coords), dim);
+  };
+  if (!proposals) return std::nullopt;
+  accept(*proposals, dim > 2);
+  if (complete()) return facets;
+  if (dim <= 2) return std::nullopt;
+  // Second proposal: joggled input, every facet a simplex (of a true facet
+  // where the joggle did not change the combinatorics).
+  proposals = float_hull_candidates(approx_points, QhullProposal::joggled);
+  if (!proposals) return std::nullopt;
+  accept(*proposals, false);
+  if (!complete()) return std::nullopt;
   return facets;
 }
 

@@ -23,8 +23,9 @@ namespace wrenchcert::internal {
 /// affinely spanning R^h), from qhull in floating point: per facet the
 /// indices of its vertices.  nullopt if qhull reports an error (e.g. a
 /// precision problem or a flat input).  Thread-safe (reentrant qhull_r).
+enum class QhullProposal { merged, joggled };
 std::optional<std::vector<std::vector<std::size_t>>> float_hull_candidates(
-    const std::vector<std::vector<double>>& points);
+    const std::vector<std::vector<double>>& points, QhullProposal mode = QhullProposal::merged);
 
 /// Exact signs of a.g for a fixed list of integer vectors g (all of one
 /// length), with an interval filter: most signs are decided in double
