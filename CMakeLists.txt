@@ -112,7 +112,11 @@ add_library(wrenchcert_tools STATIC
   src/tools/sweep_expression.cpp
   src/tools/sweep_spec.cpp
   src/tools/sweep_run.cpp
-  src/tools/sweep_output.cpp)
+  src/tools/sweep_output.cpp
+  src/tools/parallel.cpp
+  src/tools/shard.cpp
+  src/tools/journal.cpp
+  src/tools/batch.cpp)
 wrenchcert_layer(wrenchcert_tools)
 target_link_libraries(wrenchcert_tools PUBLIC wrenchcert_analysis PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen> wrenchcert::internal_glpk)
 
@@ -138,7 +142,8 @@ add_executable(wrenchcert_cli
   src/cli/cmd_crosscheck.cpp
   src/cli/cmd_draw.cpp
   src/cli/cmd_export.cpp
-  src/cli/cmd_sweep.cpp)
+  src/cli/cmd_sweep.cpp
+  src/cli/cmd_batch.cpp)
 set_target_properties(wrenchcert_cli PROPERTIES OUTPUT_NAME wrenchcert)
 target_include_directories(wrenchcert_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(wrenchcert_cli PRIVATE wrenchcert::wrenchcert CLI11::CLI11)

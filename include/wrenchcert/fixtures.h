@@ -21,6 +21,11 @@ namespace wrenchcert {
 std::uint64_t fnv1a64(std::string_view bytes);
 /// The same as 16 lower-case hex digits.
 std::string fnv1a64_hex(std::string_view bytes);
+/// FNV-1a 64 continued: the hash of (earlier bytes + `bytes`) from the hash
+/// `state` of the earlier bytes, for inputs read in pieces; hex64 prints a
+/// hash as 16 lower-case hex digits.
+std::uint64_t fnv1a64_continue(std::uint64_t state, std::string_view bytes);
+std::string hex64(std::uint64_t hash);
 
 /// The reference file of one case: exact values (rational strings), signs,
 /// verdicts, decimals, facet count, the internal-force certificate

@@ -28,3 +28,6 @@
 #include "wrenchcert/sweep.h"
 #include "wrenchcert/validate.h"
 #include "wrenchcert/version.h"
+// Scale-out (docs/scale-out.md).
+#include "wrenchcert/batch.h"
+#include "wrenchcert/shard.h"

@@ -65,6 +65,8 @@ CLI::Validator finite_non_negative();
 CLI::Validator integer_in(long long min, long long max);
 /// One of `words`, ignoring case; the value is lowered to the listed word.
 CLI::Validator one_of(std::vector<std::string> words);
+/// A shard "K/N", 0 <= K < N (parse_shard, docs/scale-out.md#sharding).
+CLI::Validator shard_validator();
 
 struct Registrar {
   explicit Registrar(Command c) { registry().push_back(std::move(c)); }

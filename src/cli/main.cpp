@@ -4,6 +4,7 @@
 #include "cli/cli.h"
 #include "core/printable.h"
 #include "wrenchcert/analyze.h"
+#include "wrenchcert/shard.h"
 
 #include <algorithm>
 #include <charconv>
@@ -81,6 +82,15 @@ CLI::Validator one_of(std::vector<std::string> words) {
         return "expected " + list + ", got \"" + s + "\"";
       },
       list);
+}
+
+CLI::Validator shard_validator() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        std::string why;
+        return parse_shard(s, &why) ? std::string() : why;
+      },
+      "K/N");
 }
 
 void Common::add_limit_options(CLI::App* sub) {

@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <utility>
@@ -70,15 +71,6 @@ std::string parent_directory(const std::string& path) {
   return p.empty() ? std::string(".") : p.string();
 }
 
-// An existing non-regular target (a device, a FIFO): written in place.
-void write_in_place(const std::string& path, std::string_view bytes) {
-  int raw = ::open(path.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
-  if (raw < 0) throw OutputError(path, os_reason(errno));
-  Fd fd(raw);
-  if (!write_all(fd.fd, bytes)) throw OutputError(path, os_reason(errno));
-  if (::close(fd.release()) != 0) throw OutputError(path, os_reason(errno));
-}
-
 }  // namespace
 
 void ignore_sigxfsz() {
@@ -130,13 +122,26 @@ InputBytes read_input(const std::string& path, std::size_t max_bytes, const std:
   return in;
 }
 
-void write_file_atomic(const std::string& path, std::string_view bytes) {
+namespace {
+
+// Replace `path` atomically by what `write_content(fd)` writes (false with
+// errno set on failure): a temporary file in the target's directory,
+// fsync'ed, closed and renamed (docs/robustness.md#outputs).
+void replace_atomically(const std::string& path, const std::function<bool(int)>& write_content) {
   ignore_sigxfsz();
   std::string target = path;
   struct stat st;
   const bool exists = ::stat(path.c_str(), &st) == 0;
   if (exists && S_ISDIR(st.st_mode)) throw OutputError(path, os_reason(EISDIR));
-  if (exists && !S_ISREG(st.st_mode)) return write_in_place(path, bytes);
+  if (exists && !S_ISREG(st.st_mode)) {
+    // An existing non-regular target (a device, a FIFO): written in place.
+    int raw = ::open(path.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
+    if (raw < 0) throw OutputError(path, os_reason(errno));
+    Fd fd(raw);
+    if (!write_content(fd.fd)) throw OutputError(path, os_reason(errno));
+    if (::close(fd.release()) != 0) throw OutputError(path, os_reason(errno));
+    return;
+  }
   if (exists) {
     // Replace the file a symlink points to, not the link itself, as a plain
     // open() would.
@@ -158,7 +163,7 @@ void write_file_atomic(const std::string& path, std::string_view bytes) {
   // open(O_CREAT, 0666) would have given it.
   const mode_t mode = exists ? (st.st_mode & 0777) : (0666 & ~current_umask());
   if (::fchmod(fd.fd, mode) != 0) fail(errno);
-  if (!write_all(fd.fd, bytes)) fail(errno);
+  if (!write_content(fd.fd)) fail(errno);
   if (::fsync(fd.fd) != 0) fail(errno);
   if (::close(fd.release()) != 0) fail(errno);
   if (::rename(tmp.c_str(), target.c_str()) != 0) fail(errno);
@@ -169,6 +174,12 @@ void write_file_atomic(const std::string& path, std::string_view bytes) {
     (void)::fsync(dir);
     ::close(dir);
   }
+}
+
+}  // namespace
+
+void write_file_atomic(const std::string& path, std::string_view bytes) {
+  replace_atomically(path, [&](int fd) { return write_all(fd, bytes); });
 }
 
 void flush_stdout() {
@@ -272,6 +283,147 @@ void OutputPlan::validate() const {
         throw UsageError(o.option, o.path + " is named twice as an output (also as " + e.path + ")");
     seen.push_back(std::move(s));
   }
+}
+
+// ------------------------------------------------------------------ streams
+
+LineReader::LineReader(const std::string& path, std::size_t max_line_bytes) : max_line_(max_line_bytes) {
+  const bool from_stdin = path == "-";
+  name_ = from_stdin ? kStdinName : path;
+  int raw = STDIN_FILENO;
+  if (!from_stdin) {
+    do raw = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY);
+    while (raw < 0 && errno == EINTR);
+    if (raw < 0) read_failed(name_, errno);
+  }
+  Fd fd(from_stdin ? -1 : raw);  // standard input is not ours to close
+  struct stat st;
+  if (::fstat(raw, &st) != 0) read_failed(name_, errno);
+  if (S_ISDIR(st.st_mode)) read_failed(name_, EISDIR);
+  identity_ = {st.st_dev, st.st_ino};
+  if (S_ISREG(st.st_mode)) size_ = static_cast<std::uint64_t>(st.st_size);
+  own_fd_ = !from_stdin;
+  fd_ = own_fd_ ? fd.release() : raw;
+}
+
+LineReader::~LineReader() {
+  if (own_fd_ && fd_ >= 0) ::close(fd_);
+}
+
+// Refill the buffer (its unread part kept); false at the end of the input.
+bool LineReader::fill() {
+  if (eof_) return false;
+  buffer_.erase(0, pos_);
+  pos_ = 0;
+  char buf[1 << 16];
+  for (;;) {
+    ssize_t n = ::read(fd_, buf, sizeof buf);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      read_failed(name_, errno);
+    }
+    if (n == 0) {
+      eof_ = true;
+      return false;
+    }
+    const std::string_view got(buf, static_cast<std::size_t>(n));
+    if (on_bytes) on_bytes(got);
+    consumed_ += got.size();
+    buffer_.append(got);
+    return true;
+  }
+}
+
+bool LineReader::next(Line& line) {
+  line = Line{};
+  std::uint64_t start = consumed_ - (buffer_.size() - pos_);
+  for (;;) {
+    std::size_t nl = buffer_.find('\n', pos_);
+    if (nl != std::string::npos) {
+      const std::size_t n = nl - pos_;
+      line.length += n;
+      if (!line.too_long && line.length <= max_line_) line.text.append(buffer_, pos_, n);
+      else {
+        line.too_long = true;
+        line.text.clear();
+      }
+      pos_ = nl + 1;
+      line.newline = true;
+      break;
+    }
+    // No newline in the buffer: keep what fits, drop the rest of a long line.
+    const std::size_t n = buffer_.size() - pos_;
+    line.length += n;
+    if (!line.too_long && line.length <= max_line_) line.text.append(buffer_, pos_, n);
+    else {
+      line.too_long = true;
+      line.text.clear();
+    }
+    pos_ = buffer_.size();
+    if (!fill()) {
+      if (line.length == 0 && consumed_ == start) return false;
+      break;
+    }
+  }
+  line.number = ++line_number_;
+  line.end = consumed_ - (buffer_.size() - pos_);
+  return true;
+}
+
+WorkFile::WorkFile(std::string path, std::string work_path, std::uint64_t keep)
+    : path_(std::move(path)), work_path_(std::move(work_path)) {
+  ignore_sigxfsz();
+  int raw = ::open(work_path_.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC | O_NOCTTY | (keep == 0 ? O_TRUNC : 0), 0666);
+  if (raw < 0) throw OutputError(work_path_, os_reason(errno));
+  Fd fd(raw);
+  if (keep > 0 && (::ftruncate(fd.fd, static_cast<off_t>(keep)) != 0 || ::lseek(fd.fd, 0, SEEK_END) < 0))
+    throw OutputError(work_path_, os_reason(errno));
+  fd_ = fd.release();
+}
+
+WorkFile::~WorkFile() {
+  // Not committed: what was written stays in the work file (best effort).
+  if (fd_ >= 0) {
+    (void)write_all(fd_, buffer_);
+    ::close(fd_);
+  }
+}
+
+void WorkFile::append(std::string_view bytes) {
+  buffer_.append(bytes);
+  if (buffer_.size() >= (1u << 16)) flush();
+}
+
+void WorkFile::flush() {
+  if (!write_all(fd_, buffer_)) throw OutputError(work_path_, os_reason(errno));
+  buffer_.clear();
+}
+
+void WorkFile::discard() {
+  if (fd_ >= 0) ::close(std::exchange(fd_, -1));
+  buffer_.clear();
+  ::unlink(work_path_.c_str());
+}
+
+void WorkFile::commit(std::string_view header, std::uint64_t skip) {
+  flush();
+  if (::close(std::exchange(fd_, -1)) != 0) throw OutputError(work_path_, os_reason(errno));
+  int raw = ::open(work_path_.c_str(), O_RDONLY | O_CLOEXEC);
+  if (raw < 0) throw OutputError(work_path_, os_reason(errno));
+  Fd in(raw);
+  if (::lseek(in.fd, static_cast<off_t>(skip), SEEK_SET) < 0) throw OutputError(work_path_, os_reason(errno));
+  replace_atomically(path_, [&](int out) {
+    if (!write_all(out, header)) return false;
+    char buf[1 << 16];
+    for (;;) {
+      ssize_t n = ::read(in.fd, buf, sizeof buf);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) return false;
+      if (n == 0) return true;
+      if (!write_all(out, std::string_view(buf, static_cast<std::size_t>(n)))) return false;
+    }
+  });
+  ::unlink(work_path_.c_str());
 }
 
 }  // namespace wrenchcert::internal

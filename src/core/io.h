@@ -7,6 +7,8 @@
 #include <sys/types.h>
 
 #include <cstddef>
+#include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -50,6 +52,78 @@ InputBytes read_input(const std::string& path, std::size_t max_bytes,
 /// failure the temporary file is removed and OutputError(path, strerror) is
 /// thrown; the old target is untouched.
 void write_file_atomic(const std::string& path, std::string_view bytes);
+
+/// The lines of a file or of standard input, read in bounded pieces, for
+/// inputs far larger than memory (`batch`'s JSONL corpora,
+/// docs/scale-out.md).  Memory is bounded by max_line_bytes plus a 64 KiB
+/// buffer, whatever the size of the input.
+class LineReader {
+ public:
+  struct Line {
+    std::string text;           ///< without its '\n' (a '\r' before it is kept); empty when too_long
+    std::uint64_t number = 0;   ///< 1-based line number
+    std::uint64_t length = 0;   ///< bytes of the line without its '\n'
+    std::uint64_t end = 0;      ///< byte offset just after the line (and its '\n')
+    bool too_long = false;      ///< longer than max_line_bytes: the text was skipped, not kept
+    bool newline = false;       ///< ended by '\n' (false only for a last line without one)
+  };
+  /// Opens `path` ("-": standard input, named kStdinName).  Throws
+  /// InputError(name, "", reason) as read_input does.
+  LineReader(const std::string& path, std::size_t max_line_bytes);
+  ~LineReader();
+  LineReader(const LineReader&) = delete;
+  LineReader& operator=(const LineReader&) = delete;
+  /// The next line; false at the end of the input.  Throws InputError when
+  /// reading fails.
+  bool next(Line& line);
+  /// Called with every byte read, in order (e.g. to hash the whole input).
+  std::function<void(std::string_view)> on_bytes;
+  const std::string& name() const { return name_; }
+  const FileIdentity& identity() const { return identity_; }
+  /// The size of a regular file (0 for a pipe or a device), and the bytes
+  /// read so far: enough for a progress bar.
+  std::uint64_t size() const { return size_; }
+  std::uint64_t consumed() const { return consumed_; }
+
+ private:
+  bool fill();
+  int fd_ = -1;
+  bool own_fd_ = false, eof_ = false;
+  std::size_t max_line_;
+  std::string name_, buffer_;
+  std::size_t pos_ = 0;
+  std::uint64_t size_ = 0, consumed_ = 0, line_number_ = 0;
+  FileIdentity identity_;
+};
+
+/// An output written in pieces, put in place atomically at the end: the
+/// pieces go to `work_path` (a journal that outlives a killed process, so a
+/// rerun can resume from it, docs/scale-out.md#resume); commit() writes
+/// `header` followed by the work file's bytes after its first `skip` bytes
+/// to a temporary file, fsyncs it, renames it over `path` (as
+/// write_file_atomic does) and removes the work file.  Until commit() the
+/// final `path` is untouched.
+class WorkFile {
+ public:
+  /// Opens `work_path` keeping its first `keep` bytes (the rest is cut off;
+  /// keep = 0 starts an empty file).  Throws OutputError.
+  WorkFile(std::string path, std::string work_path, std::uint64_t keep = 0);
+  ~WorkFile();
+  WorkFile(const WorkFile&) = delete;
+  WorkFile& operator=(const WorkFile&) = delete;
+  /// Buffered; flush() hands the buffer to the operating system (no fsync),
+  /// so complete lines survive a killed process.  Throw OutputError.
+  void append(std::string_view bytes);
+  void flush();
+  void commit(std::string_view header, std::uint64_t skip);
+  /// Close and remove the work file (a failed run that is not resumable).
+  void discard();
+  const std::string& work_path() const { return work_path_; }
+
+ private:
+  std::string path_, work_path_, buffer_;
+  int fd_ = -1;
+};
 
 /// Write `bytes` to standard output and flush, checked: OutputError
 /// ("standard output", strerror) on failure.  std::cout is flushed first so

@@ -15,8 +15,7 @@ namespace fs = std::filesystem;
 
 namespace wrenchcert {
 
-std::uint64_t fnv1a64(std::string_view bytes) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
+std::uint64_t fnv1a64_continue(std::uint64_t h, std::string_view bytes) {
   for (unsigned char c : bytes) {
     h ^= c;
     h *= 0x100000001b3ull;
@@ -24,11 +23,15 @@ std::uint64_t fnv1a64(std::string_view bytes) {
   return h;
 }
 
-std::string fnv1a64_hex(std::string_view bytes) {
+std::uint64_t fnv1a64(std::string_view bytes) { return fnv1a64_continue(0xcbf29ce484222325ull, bytes); }
+
+std::string hex64(std::uint64_t hash) {
   char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a64(bytes)));
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(hash));
   return buf;
 }
+
+std::string fnv1a64_hex(std::string_view bytes) { return hex64(fnv1a64(bytes)); }
 
 const char* to_string(FixtureQuantity q) {
   switch (q) {
