@@ -116,7 +116,10 @@ add_library(wrenchcert_tools STATIC
   src/tools/parallel.cpp
   src/tools/shard.cpp
   src/tools/journal.cpp
-  src/tools/batch.cpp)
+  src/tools/batch.cpp
+  src/tools/certify.cpp
+  src/tools/merge.cpp
+  src/tools/sweep_shard.cpp)
 wrenchcert_layer(wrenchcert_tools)
 target_link_libraries(wrenchcert_tools PUBLIC wrenchcert_analysis PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen> wrenchcert::internal_glpk)
 
@@ -143,7 +146,9 @@ add_executable(wrenchcert_cli
   src/cli/cmd_draw.cpp
   src/cli/cmd_export.cpp
   src/cli/cmd_sweep.cpp
-  src/cli/cmd_batch.cpp)
+  src/cli/cmd_batch.cpp
+  src/cli/cmd_merge.cpp
+  src/cli/sweep_outputs.cpp)
 set_target_properties(wrenchcert_cli PROPERTIES OUTPUT_NAME wrenchcert)
 target_include_directories(wrenchcert_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(wrenchcert_cli PRIVATE wrenchcert::wrenchcert CLI11::CLI11)

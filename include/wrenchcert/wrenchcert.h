@@ -30,4 +30,7 @@
 #include "wrenchcert/version.h"
 // Scale-out (docs/scale-out.md).
 #include "wrenchcert/batch.h"
+#include "wrenchcert/certify.h"
+#include "wrenchcert/merge.h"
 #include "wrenchcert/shard.h"
+#include "wrenchcert/sweep_shard.h"

@@ -2,7 +2,9 @@
 // (docs/crosscheck.md): exact reference answers for other projects' fixtures.
 #include "cli/cli.h"
 #include "core/printable.h"
+#include "tools/journal.h"
 #include "wrenchcert/analyze.h"
+#include "wrenchcert/certify.h"
 #include "wrenchcert/fixtures.h"
 
 #include <filesystem>
@@ -17,7 +19,8 @@ namespace {
 
 struct CertifyArgs {
   std::vector<std::string> cases;
-  std::string out;
+  std::string out, shard;
+  bool resume = false;
   Common* common = nullptr;
 } certify_args;
 
@@ -27,10 +30,37 @@ struct VerifyArgs {
   Common* common = nullptr;
 } verify_args;
 
+// --shard: the cases index mod N = K into one shard file (docs/scale-out.md#certify).
+int run_certify_shard_command() {
+  std::set<std::string> stems;
+  for (const auto& p : certify_args.cases)
+    if (!stems.insert(certify_stem(p)).second)
+      throw UsageError(p, "case files need distinct names (two cases would write " + certify_stem(p) + ".reference.json)");
+  CertifyShardOptions options;
+  options.shard = *parse_shard(certify_args.shard);
+  options.resume = certify_args.resume;
+  options.limits = certify_args.common->limits;
+  internal::OutputPlan plan;
+  for (std::size_t i = 0; i < certify_args.cases.size(); ++i)
+    if (options.shard.takes(i) && certify_args.cases[i] != "-") plan.add_input_path(certify_args.cases[i]);
+  plan.add_output("--out", certify_args.out);
+  plan.add_output("--out", internal::Journal::journal_path(certify_args.out));
+  plan.validate();
+  CertifySummary s = run_certify_shard(certify_args.cases, certify_args.out, options, [](const std::string& message) {
+    std::cerr << "wrenchcert: error: " << internal::printable(message) << "\n";
+  });
+  std::string report = "certify: shard " + certify_args.shard + ", " + std::to_string(s.written + s.bad) + " of " +
+                       std::to_string(certify_args.cases.size()) + " case(s), " + std::to_string(s.bad) + " bad input";
+  if (options.resume) report += ", " + std::to_string(s.reused) + " reused";
+  internal::write_stdout(report + "; wrote " + internal::printable(certify_args.out) + "\n");
+  return code(s.bad ? ExitCode::bad_input : ExitCode::ok);
+}
+
 int run_certify() {
+  if (!certify_args.shard.empty()) return run_certify_shard_command();
   // Every case is read once and every output path validated (the directory
-  // created if missing) before anything is computed; everything is computed
-  // before the first file is written.
+  // created if missing) before anything is computed; without --resume
+  // everything is computed before the first file is written.
   internal::refuse_stdin_twice(certify_args.cases);
   internal::OutputPlan plan;
   plan.add_output_directory("--out", certify_args.out);
@@ -50,7 +80,7 @@ int run_certify() {
       bad_input(e);
       continue;
     }
-    std::string stem = p == "-" ? std::string("stdin") : fs::path(p).stem().string();
+    std::string stem = certify_stem(p);
     if (!stems.insert(stem).second)
       throw UsageError(p, "case files need distinct names (two cases would write " + stem + ".reference.json)");
     std::string path = (fs::path(certify_args.out) / (stem + ".reference.json")).string();
@@ -59,15 +89,29 @@ int run_certify() {
   }
   plan.validate();
   std::vector<std::pair<std::string, std::string>> files;  // path, content
+  std::string report;
   for (const auto& [path, m] : todo) {
+    // --resume: a current reference is kept; the others are written as soon
+    // as they are computed, so a killed run keeps what it has finished.
+    if (certify_args.resume && reference_is_current(path, m.source_text)) {
+      report += "kept " + internal::printable(path) + " (current)\n";
+      files.emplace_back(path, std::string());
+      continue;
+    }
     try {
-      files.emplace_back(path, reference_json(m, analyze(m), m.source_text).dump(2) + "\n");
+      files.emplace_back(path, reference_text(m));
     } catch (const InputError& e) {  // validate(Model) inside analyze
       bad_input(e);
+      continue;
+    }
+    if (certify_args.resume) {
+      internal::write_file_atomic(path, files.back().second);
+      files.back().second.clear();
+      report += "wrote " + internal::printable(path) + "\n";
     }
   }
-  std::string report;
   for (const auto& [path, text] : files) {
+    if (certify_args.resume) break;
     internal::write_file_atomic(path, text);
     report += "wrote " + internal::printable(path) + "\n";
   }
@@ -125,7 +169,9 @@ WRENCHCERT_COMMAND(Command{
       certify_args.common = &common;
       CLI::App* sub = app.add_subcommand("certify", "write exact reference answers (DIR/<case>.reference.json)");
       sub->add_option("CASE", certify_args.cases, "case files (JSON, docs/case-format.md; - for standard input)")->required();
-      sub->add_option("--out", certify_args.out, "output directory (created if missing)")->required();
+      sub->add_option("--out", certify_args.out, "output directory (created if missing); with --shard the shard file")->required();
+      sub->add_option("--shard", certify_args.shard, "certify the cases index mod N = K into the shard file --out (wrenchcert merge)")->check(shard_validator());
+      sub->add_flag("--resume", certify_args.resume, "keep the references whose case hash and version match; write each new one when computed");
       common.add_limit_options(sub);
       return sub;
     },

@@ -1,28 +1,44 @@
 // `wrenchcert sweep SPEC [-j N] [--out PREFIX] [--refine-width W] [--map FILE] [--zmap FILE]`
+// `wrenchcert sweep SPEC [--refine GRID] --shard K/N --out FILE` (docs/scale-out.md#sweeps)
 //
 // Writes only what it is asked for (docs/sweep.md#outputs): --out PREFIX
 // writes PREFIX.json and PREFIX.csv, --map and --zmap the pictures; with none
 // of them the JSON goes to standard output.
 #include "cli/cli.h"
+#include "cli/sweep_outputs.h"
 #include "core/printable.h"
-#include "wrenchcert/draw.h"
-#include "wrenchcert/sweep.h"
+#include "wrenchcert/sweep_shard.h"
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace wrenchcert::cli {
 namespace {
 
 struct SweepArgs {
-  std::string spec_path, out, width, old_width, map, zmap;
+  std::string spec_path, out, width, old_width, map, zmap, shard, refine;
   CLI::Option* old_width_option = nullptr;
   CLI::Option* out_option = nullptr;
+  CLI::Option* digits_option = nullptr;
   int jobs = 0, digits = 17;
   bool quiet = false;
   Common* common = nullptr;
 } args;
+
+// Progress bar for a person watching a long sweep.
+void progress_bar(std::size_t done, std::size_t total) {
+  if (total < 200) return;
+  if (done % 16 != 0 && done != total) return;
+  int width = 40, filled = static_cast<int>(width * done / std::max<std::size_t>(total, 1));
+  std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu analyses", filled, "========================================",
+               width - filled, "", done, total);
+  std::fflush(stderr);
+}
+
+// Shard files are wrenchcert's own output: bounded generously.
+constexpr std::size_t kMaxShardFileBytes = std::size_t(1) << 32;
 
 int run_sweep_command() {
   // --width is the picture width in pixels in `draw`; one name, one meaning.
@@ -35,20 +51,32 @@ int run_sweep_command() {
   internal::InputBytes in = internal::read_input(args.spec_path, args.common->limits.max_file_bytes);
   plan.add_input(in);
   SweepSpec spec = parse_sweep_spec(in.bytes, in.name);
-  const bool files = args.out_option->count() > 0;
-  if (files && args.out.empty()) throw UsageError("--out", "an empty prefix (it would write .json and .csv)");
-  if (files) {
-    plan.add_output("--out", args.out + ".json");
-    plan.add_output("--out", args.out + ".csv");
-  }
-  std::optional<PictureFormat> map_format, zmap_format;
-  if (!args.map.empty()) {
-    map_format = picture_format_for_path(args.map);
-    plan.add_output("--map", args.map);
-  }
-  if (!args.zmap.empty()) {
-    zmap_format = picture_format_for_path(args.zmap);
-    plan.add_output("--zmap", args.zmap);
+  const bool sharded = !args.shard.empty(), refine = !args.refine.empty();
+  SweepOutputs outputs;
+  outputs.out = args.out;
+  outputs.files = args.out_option->count() > 0;
+  outputs.map = args.map;
+  outputs.zmap = args.zmap;
+  outputs.digits = args.digits;
+  internal::InputBytes grid;
+  if (refine && !sharded)
+    throw UsageError("--refine", "the refine pass runs as shards: add --shard K/N (--shard 0/1 on one machine), then "
+                                 "merge the grid map with the refine shards (docs/scale-out.md#sweeps)");
+  if (sharded) {
+    // A shard writes its shard file only; merge writes the sweep's outputs.
+    if (!args.map.empty() || !args.zmap.empty())
+      throw UsageError(args.map.empty() ? "--zmap" : "--map", "a shard run writes its shard file only; merge draws the pictures");
+    if (args.digits_option->count() > 0) throw UsageError("--digits", "shard files are exact; give --digits to merge");
+    if (!outputs.files || args.out.empty()) throw UsageError("--out", "--shard needs --out FILE, the shard file to write");
+    if (!args.width.empty() && !refine)
+      throw UsageError("--refine-width", "applies to the refine pass (--refine GRID --shard K/N), not to the grid pass");
+    plan.add_output("--out", args.out);
+    if (refine) {
+      grid = internal::read_input(args.refine, kMaxShardFileBytes, "the 4 GiB limit of shard files");
+      plan.add_input(grid);
+    }
+  } else {
+    outputs.add_to(plan);
   }
   if (!args.width.empty()) {
     auto w = parse_rational(args.width);
@@ -59,41 +87,23 @@ int run_sweep_command() {
   SweepOptions opt;
   opt.jobs = args.jobs;
   opt.limits = args.common->limits;
-  // A progress bar only for a person watching a long sweep.
-  if (!args.quiet && isatty(STDERR_FILENO)) {
-    opt.progress = [](std::size_t done, std::size_t total) {
-      if (total < 200) return;
-      if (done % 16 != 0 && done != total) return;
-      int width = 40, filled = static_cast<int>(width * done / std::max<std::size_t>(total, 1));
-      std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu analyses", filled, "========================================",
-                   width - filled, "", done, total);
-      std::fflush(stderr);
-    };
+  if (!args.quiet && isatty(STDERR_FILENO)) opt.progress = progress_bar;
+  if (sharded) {
+    const Shard shard = *parse_shard(args.shard);
+    const ShardText spec_file{in.name, in.bytes};
+    const std::string text = refine ? sweep_refine_shard(spec, spec_file, ShardText{grid.name, grid.bytes}, shard, opt)
+                                    : sweep_grid_shard(spec, spec_file, shard, opt);
+    if (opt.progress) std::fprintf(stderr, "\r%70s\r", "");
+    internal::write_file_atomic(args.out, text);
+    const ShardHeader h = read_shard_text_header(ShardText{args.out, text});
+    internal::write_stdout("sweep: " + std::string(refine ? "refine" : "grid") + " shard " + args.shard + ", " +
+                           std::to_string(h.shard.count(h.items)) + " of " + std::to_string(h.items) +
+                           (refine ? " boundary cells" : " grid points") + "; wrote " + internal::printable(args.out) + "\n");
+    return code(ExitCode::ok);
   }
   SweepResult r = run_sweep(spec, opt);
   if (opt.progress) std::fprintf(stderr, "\r%70s\r", "");
-  // Everything is computed before anything is written.
-  std::string json_text = sweep_to_json(r, args.digits).dump(2) + "\n";
-  if (!files && !map_format && !zmap_format) {
-    internal::write_stdout(json_text);
-    return code(ExitCode::ok);
-  }
-  std::string csv = files ? sweep_to_csv(r, args.digits) : std::string();
-  std::string map = map_format ? draw_verdict_map(r, *map_format) : std::string();
-  std::string zmap = zmap_format ? draw_z_map(r, *zmap_format) : std::string();
-  std::string wrote;
-  auto put = [&](const std::string& path, const std::string& bytes) {
-    internal::write_file_atomic(path, bytes);
-    wrote += (wrote.empty() ? "" : ", ") + internal::printable(path);
-  };
-  if (files) {
-    put(args.out + ".json", json_text);
-    put(args.out + ".csv", csv);
-  }
-  if (map_format) put(args.map, map);
-  if (zmap_format) put(args.zmap, zmap);
-  internal::write_stdout("sweep: " + std::to_string(r.grid.size()) + " grid points, " + std::to_string(r.boundaries.size()) +
-                         " boundary intervals, " + std::to_string(r.analyses) + " analyses; wrote " + wrote + "\n");
+  outputs.write(r);
   return code(ExitCode::ok);
 }
 
@@ -110,7 +120,9 @@ WRENCHCERT_COMMAND(Command{
       args.old_width_option = sub->add_option("--width", args.old_width)->group("");
       sub->add_option("--map", args.map, "also draw the verdict map (.svg or .png)");
       sub->add_option("--zmap", args.zmap, "also draw the heat map of z (.svg or .png)");
-      sub->add_option("--digits", args.digits, "significant digits of decimals")->check(integer_in(15, 1000))->capture_default_str();
+      args.digits_option = sub->add_option("--digits", args.digits, "significant digits of decimals")->check(integer_in(15, 1000))->capture_default_str();
+      sub->add_option("--shard", args.shard, "compute shard K of N only and write it to --out FILE (docs/scale-out.md#sweeps)")->check(shard_validator());
+      sub->add_option("--refine", args.refine, "with --shard: refine the boundary cells of this merged grid map");
       sub->add_flag("-q,--quiet", args.quiet, "no progress bar");
       common.add_limit_options(sub);
       return sub;

@@ -47,7 +47,7 @@ set(RANK_top 6)
 set(PUBLIC_core rational linalg model pyramid case_io error exact_json input_limits io validate version certificate_check)
 set(PUBLIC_hull polyhedron box_truncation)
 set(PUBLIC_analysis stability internal_force analyze report certificate)
-set(PUBLIC_tools crosscheck fixtures sweep export shard batch)
+set(PUBLIC_tools crosscheck fixtures sweep export shard batch certify merge sweep_shard)
 set(PUBLIC_draw draw)
 set(PUBLIC_top wrenchcert)
 
