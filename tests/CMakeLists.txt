@@ -97,3 +97,18 @@ add_test(NAME consumer_add_subdirectory
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer/add_subdirectory
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 set_tests_properties(consumer_add_subdirectory PROPERTIES LABELS consumer TIMEOUT 3600 PROCESSORS 2)
+
+# --- Dask over the Python module (examples/cluster/dask_batch.py,
+# docs/scale-out.md#dask): registered only when the module's target exists.
+# Deferred to the end of the top-level directory, so that the order in which
+# tests/ and the module's directory are added does not matter.
+function(wrenchcert_add_dask_test)
+  if(TARGET wrenchcert_python)
+    add_test(NAME scale_out.dask_batch
+             COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python
+                     bash ${PROJECT_SOURCE_DIR}/tests/scale_out/dask_test.sh $<TARGET_FILE:wrenchcert_cli>
+                     ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/tests/dask_batch)
+    set_tests_properties(scale_out.dask_batch PROPERTIES TIMEOUT 300 PROCESSORS 2)
+  endif()
+endfunction()
+cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL wrenchcert_add_dask_test)
