@@ -374,3 +374,25 @@ TEST_F(ScaleOut, GnuParallelBatchWithJoblogResume) {
 }
 
 }  // namespace
+
+namespace {
+
+// The fenced block after `marker` in docs/scale-out.md.
+std::string doc_block(const std::string& marker) {
+  const std::string doc = read_file(kSource + "/docs/scale-out.md");
+  const std::string open = "<!-- " + marker + " -->\n```\n";
+  const auto a = doc.find(open);
+  if (a == std::string::npos) return "(no block " + marker + ")";
+  const auto b = doc.find("```", a + open.size());
+  return doc.substr(a + open.size(), b - a - open.size());
+}
+
+TEST_F(ScaleOut, DocumentedErrorLinesAreTheProgramsOutput) {
+  const std::string corpus = kSource + "/docs/examples/bad_lines.jsonl";
+  EXPECT_EQ(doc_block("scale-out example corpus"), read_file(corpus));
+  CliRun r = sh("cd '" + kSource + "' && \"$W\" batch docs/examples/bad_lines.jsonl");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(doc_block("scale-out example output"), r.out) << "docs/scale-out.md's example is stale: paste the program's output";
+}
+
+}  // namespace
