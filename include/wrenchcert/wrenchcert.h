@@ -28,3 +28,9 @@
 #include "wrenchcert/sweep.h"
 #include "wrenchcert/validate.h"
 #include "wrenchcert/version.h"
+// Scale-out (docs/scale-out.md).
+#include "wrenchcert/batch.h"
+#include "wrenchcert/certify.h"
+#include "wrenchcert/merge.h"
+#include "wrenchcert/shard.h"
+#include "wrenchcert/sweep_shard.h"
