@@ -84,6 +84,7 @@ add_library(wrenchcert_hull STATIC
   src/hull/origin_in_hull.cpp
   src/hull/float_guidance.cpp
   src/hull/glpk.cpp
+  src/hull/hull_limits.cpp
   src/hull/box_truncation.cpp
   src/hull/lineality.cpp)
 wrenchcert_layer(wrenchcert_hull)

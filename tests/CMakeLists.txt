@@ -26,6 +26,7 @@ add_executable(wrenchcert_tests
   bad_input_test.cpp
   cases_test.cpp
   cli_io_test.cpp
+  facet_limit_test.cpp
   certificate_test.cpp
   check_cli_test.cpp
   cliff_routes_test.cpp

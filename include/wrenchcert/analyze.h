@@ -34,6 +34,10 @@ struct Analysis {
   InternalForceResult internal_force;
 };
 
+/// The options whose bounds come from the input limits (--max-generators,
+/// --max-facets), everything else at its default.
+AnalyzeOptions analyze_options(const InputLimits& limits);
+
 /// Build P, decide stability and internal force, exactly.
 /// Checks the model first (validate.h): throws InputError for an
 /// inconsistent model, InternalError (a std::logic_error) only on an

@@ -4,6 +4,7 @@
 // file instead of the reference files (wrenchcert merge writes those).
 #pragma once
 
+#include "wrenchcert/analyze.h"
 #include "wrenchcert/case_io.h"
 #include "wrenchcert/shard.h"
 
@@ -18,7 +19,7 @@ namespace wrenchcert {
 /// (model.source_text are the file's bytes): reference_json(...) written
 /// with two-space indentation and a final newline.  Throws InputError
 /// (validate) as analyze does.
-std::string reference_text(const Model& model);
+std::string reference_text(const Model& model, const AnalyzeOptions& options = {});
 
 /// The file stem certify names a case's reference after ("stdin" for "-").
 std::string certify_stem(const std::string& case_argument);

@@ -13,6 +13,11 @@ struct InputLimits {
   int max_edges = 64;                         ///< pyramid edges per contact
   std::size_t max_generators = 1024;          ///< columns of W in total
   std::size_t max_joints = 16;
+  /// Facets of P (of the sliced cone's exact hull); the hull stops as soon
+  /// as it has more.  Facet counts, unlike generator counts, are known only
+  /// while the hull is built: a few contacts with 64-edge pyramids already
+  /// give thousands (docs/robustness.md#input-limits).
+  std::size_t max_facets = 20000;
 };
 
 }  // namespace wrenchcert

@@ -14,6 +14,8 @@
 // Epeck / Epeck_d) computes them instead.
 #pragma once
 
+#include "wrenchcert/input_limits.h"
+
 #include "wrenchcert/model.h"
 
 #include <cstddef>
@@ -55,6 +57,10 @@ enum class HullMethod {
 /// Every route checks every facet against every generator exactly.
 struct HullOptions {
   HullMethod method = HullMethod::automatic;
+  /// build_polyhedron throws InputError (no file; "/contacts" or "/matrix/W")
+  /// naming --max-facets when P has more facets, or when the exact hull's
+  /// work bound for that many facets is passed first.
+  std::size_t max_facets = InputLimits{}.max_facets;
 };
 
 /// Which route produced P's H-representation (the report words it:

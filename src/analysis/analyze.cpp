@@ -43,6 +43,13 @@ void check_generator_count(const Model& model, const WrenchData& data, std::size
 
 }  // namespace
 
+AnalyzeOptions analyze_options(const InputLimits& limits) {
+  AnalyzeOptions options;
+  options.max_generators = limits.max_generators;
+  options.hull.max_facets = limits.max_facets;
+  return options;
+}
+
 Analysis analyze(const Model& model, const AnalyzeOptions& options) {
   auto stage = [&](const std::string& s) {
     if (options.progress) options.progress(s);
@@ -56,7 +63,13 @@ Analysis analyze(const Model& model, const AnalyzeOptions& options) {
     stage("building the exact polyhedron P (" + std::to_string(a.data.free.size()) + " free columns, " +
           std::to_string(a.data.force_controlled.size()) + " force-controlled contacts)");
     check_generator_count(model, a.data, options.max_generators);
-    a.polyhedron = build_polyhedron(a.data, options.hull);
+    try {
+      a.polyhedron = build_polyhedron(a.data, options.hull);
+    } catch (const InputError& e) {
+      if (!e.file().empty()) throw;
+      // The hull's work bound (--max-facets), named with the case.
+      throw InputError(model.source, model.matrix_mode ? "/matrix/W" : "/contacts", e.expected());
+    }
     stage("stability measure over " + std::to_string(a.polyhedron->facets.size()) + " facets");
     a.stability = analyze_stability(model, a.data, *a.polyhedron);
   }

@@ -23,14 +23,13 @@ int run_analyze() {
   Model model = read_case(args.case_path, args.common->limits, plan);
   if (!args.certificate.empty()) plan.add_output("--certificate", args.certificate);
   plan.validate();
-  AnalyzeOptions options;
+  AnalyzeOptions options = analyze_options(args.common->limits);
   if (isatty(STDERR_FILENO)) {
     // Stage lines on a terminal only, overwritten in place; stdout stays clean.
     options.progress = [](const std::string& s) {
       std::cerr << "\r\033[K[wrenchcert] " << (s == "done" ? std::string() : s) << (s == "done" ? "\r\033[K" : "") << std::flush;
     };
   }
-  options.max_generators = args.common->limits.max_generators;
   Analysis a = analyze(model, options);
   ReportOptions ro;
   ro.digits = args.digits;

@@ -99,7 +99,7 @@ int run_certify() {
       continue;
     }
     try {
-      files.emplace_back(path, reference_text(m));
+      files.emplace_back(path, reference_text(m, analyze_options(certify_args.common->limits)));
     } catch (const InputError& e) {  // validate(Model) inside analyze
       bad_input(e);
       continue;

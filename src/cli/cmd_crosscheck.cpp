@@ -32,7 +32,7 @@ int run_crosscheck() {
   for (const auto& p : args.cases) {
     try {
       Model m = read_case(p, args.common->limits, plan);
-      results.push_back(crosscheck(m, analyze(m), opt));
+      results.push_back(crosscheck(m, analyze(m, analyze_options(args.common->limits)), opt));
     } catch (const InputError& e) {
       std::cerr << "wrenchcert: error: " << internal::printable(e.what()) << "\n";
       const std::string name = p == "-" ? std::string(internal::kStdinName) : p;

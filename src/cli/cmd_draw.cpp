@@ -18,7 +18,7 @@ int run_draw() {
   const PictureFormat format = picture_format_for_path(args.out);
   plan.add_output("--out", args.out);
   plan.validate();
-  Analysis a = analyze(model);
+  Analysis a = analyze(model, analyze_options(args.common->limits));
   DrawOptions o;
   o.width = args.width;
   o.height = args.height;

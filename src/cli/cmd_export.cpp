@@ -18,7 +18,7 @@ int run_export() {
   const bool to_stdout = args.out.empty() || args.out == "-";
   if (!to_stdout) plan.add_output("--out", args.out);
   plan.validate();
-  Analysis a = analyze(model);
+  Analysis a = analyze(model, analyze_options(args.common->limits));
   const ExportFormat format = args.format == "ine" ? ExportFormat::ine : args.format == "off" ? ExportFormat::off : ExportFormat::ext;
   std::string text = export_polyhedron(model, a, format);
   if (to_stdout) internal::write_stdout(text);

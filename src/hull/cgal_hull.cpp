@@ -1,6 +1,7 @@
 // CGAL translation unit: the dD triangulation and 3-D hull templates live here only.
 #include "hull/cgal_hull.h"
 #include "hull/cgal_triangulation.h"
+#include "hull/hull_limits.h"
 
 #include "wrenchcert/error.h"
 
@@ -39,7 +40,11 @@ std::vector<std::size_t> spatial_order(const std::vector<KPoint>& pts) {
 // The finite faces of the infinite cells are the boundary simplices;
 // neighbours whose opposite vertex is coplanar (exact orientation) belong to
 // the same facet.
-std::vector<std::vector<std::size_t>> facet_simplices_dd(const std::vector<RVec>& pts, int h) {
+std::vector<std::vector<std::size_t>> facet_simplices_dd(const std::vector<RVec>& pts, int h, std::size_t max_facets) {
+  const std::size_t cell_budget = triangulation_cell_budget(max_facets, h);
+  // Too few cells even for a start (in high dimension each costs h^3 exact
+  // operations): refuse before the first insertion.
+  if (cell_budget < 4 * static_cast<std::size_t>(h + 1)) facet_limit_exceeded(max_facets);
   Triangulation tri(h);
   std::unordered_map<const void*, std::size_t> index_of;  // first point at each vertex
   std::vector<KPoint> kp;
@@ -54,6 +59,7 @@ std::vector<std::vector<std::size_t>> facet_simplices_dd(const std::vector<RVec>
     auto vh = hint == Triangulation::Full_cell_handle() ? tri.insert(kp[i]) : tri.insert(kp[i], hint);
     index_of.emplace(static_cast<const void*>(&*vh), i);
     hint = vh->full_cell();
+    if (tri.number_of_full_cells() > cell_budget) facet_limit_exceeded(max_facets);
   }
   if (tri.current_dimension() != h) internal_error("facet_simplices_dd", "the slice is not full-dimensional");
   std::map<const void*, std::size_t> id;
@@ -97,6 +103,7 @@ std::vector<std::vector<std::size_t>> facet_simplices_dd(const std::vector<RVec>
     for (int j = 0; j <= h; ++j)
       if (!tri.is_infinite(cells[ci]->vertex(j))) simplex.push_back(index_of.at(static_cast<const void*>(&*cells[ci]->vertex(j))));
     out.push_back(std::move(simplex));
+    if (out.size() > max_facets) facet_limit_exceeded(max_facets);
   }
   return out;
 }

@@ -1,6 +1,7 @@
 #include "hull/filtered_hull.h"
 
 #include "hull/cgal_hull.h"
+#include "hull/hull_limits.h"
 
 #include "wrenchcert/error.h"
 #include "wrenchcert/linalg.h"
@@ -15,6 +16,8 @@ extern "C" {
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <string>
+#include <memory>
 #include <unordered_map>
 
 namespace wrenchcert::internal {
@@ -23,17 +26,31 @@ namespace wrenchcert::internal {
 
 namespace {
 
-// qhull reports problems on a FILE; they become a nullopt here, so its text
-// goes to /dev/null (opened once, shared read-only by all threads).
-std::FILE* qhull_error_sink() {
-  static std::FILE* sink = std::fopen("/dev/null", "w");
-  return sink;
+// qhull's error FILE, one per run: its text is dropped (problems become a
+// nullopt), and it is where qhull's progress report ('TFn', every n created
+// facets) arrives, so a write is the moment to look at qhull's work so far.
+// Past the budget, STOPadd ('TA') makes qhull's build loop end cleanly.
+struct QhullWatch {
+  qhT* qh = nullptr;
+  std::size_t budget = 0;  ///< facets qhull may create (0: unbounded)
+  bool exceeded = false;
+};
+
+ssize_t qhull_watch_write(void* cookie, const char*, size_t size) {
+  auto* w = static_cast<QhullWatch*>(cookie);
+  if (w->qh && w->budget && !w->exceeded && w->qh->facet_id > w->budget) {
+    w->exceeded = true;
+    w->qh->STOPadd = 1;
+  }
+  return static_cast<ssize_t>(size);
 }
 
 }  // namespace
 
 std::optional<std::vector<std::vector<std::size_t>>> float_hull_candidates(
-    const std::vector<std::vector<double>>& points, QhullProposal mode) {
+    const std::vector<std::vector<double>>& points, QhullProposal mode, std::size_t facet_budget,
+    bool* budget_exceeded) {
+  if (budget_exceeded) *budget_exceeded = false;
   if (points.empty()) return std::nullopt;
   const std::size_t h = points.front().size();
   if (h < 2 || points.size() <= h) return std::nullopt;
@@ -46,22 +63,30 @@ std::optional<std::vector<std::vector<std::size_t>>> float_hull_candidates(
       coords.push_back(x);
     }
   }
-  std::FILE* err = qhull_error_sink();
+  QhullWatch watch;
+  watch.budget = facet_budget;
+  cookie_io_functions_t io{nullptr, qhull_watch_write, nullptr, nullptr};
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> err(fopencookie(&watch, "w", io), &std::fclose);
   if (!err) return std::nullopt;
+  std::setvbuf(err.get(), nullptr, _IONBF, 0);
   qhT qh_qh;
   qhT* qh = &qh_qh;
-  qh_zero(qh, err);
+  qh_zero(qh, err.get());
+  watch.qh = qh;
   // merged: qhull's default merging (C-0, Qx in 5-D and up), so non-simplicial
   // facets come out whole.  joggled: QJ perturbs the input instead of merging,
   // so every facet comes out a simplex; near-degenerate inputs (where merging
   // fuses distinct facets) then still give simplices of true facets.
-  char merged_flags[] = "qhull";
-  char joggled_flags[] = "qhull QJ";
-  char* flags = mode == QhullProposal::merged ? merged_flags : joggled_flags;
-  int exitcode = qh_new_qhull(qh, static_cast<int>(h), static_cast<int>(points.size()), coords.data(), False, flags,
-                              nullptr, err);
+  // TF: the progress report that lets the watch see the work (its interval,
+  // a tenth of the budget, bounds the overshoot).
+  std::string flags = mode == QhullProposal::merged ? "qhull" : "qhull QJ";
+  if (facet_budget) flags += " TF" + std::to_string(std::max<std::size_t>(facet_budget / 10, 1));
+  int exitcode = qh_new_qhull(qh, static_cast<int>(h), static_cast<int>(points.size()), coords.data(), False, flags.data(),
+                              nullptr, err.get());
   std::optional<std::vector<std::vector<std::size_t>>> out;
-  if (exitcode == 0) {
+  if (watch.exceeded) {
+    if (budget_exceeded) *budget_exceeded = true;
+  } else if (exitcode == 0) {
     out.emplace();
     facetT* facet;
     vertexT *vertex, **vertexp;
@@ -364,7 +389,7 @@ std::optional<ConeFacet> ConeFacetBuilder::facet_through(const std::vector<std::
 std::optional<std::vector<ConeFacet>> filtered_cone_facets(const ConeFacetBuilder& builder,
                                                            const std::vector<std::size_t>& active,
                                                            const std::vector<RVec>& slice,
-                                                           const std::vector<RVec>& coords, int dim) {
+                                                           const std::vector<RVec>& coords, int dim, std::size_t max_facets) {
   if (dim < 2 || active.size() != slice.size() || active.size() != coords.size() || active.empty()) return std::nullopt;
   // Distinct slice points: parallel generators coincide there.
   std::map<RVec, int> uid_of;  // std::vector's < is the lexicographic order
@@ -396,14 +421,19 @@ std::optional<std::vector<ConeFacet>> filtered_cone_facets(const ConeFacetBuilde
       approx.push_back(std::move(x));
     }
     approx_points = std::move(approx);
-    proposals = float_hull_candidates(approx_points, QhullProposal::merged);
+    bool exceeded = false;
+    proposals = float_hull_candidates(approx_points, QhullProposal::merged, qhull_facet_budget(max_facets, dim - 1), &exceeded);
+    if (exceeded) facet_limit_exceeded(max_facets);
   }
 
   std::vector<ConeFacet> facets;
   std::map<std::vector<int>, std::size_t> seen;  // tight set -> facet
   auto add = [&](const std::vector<std::size_t>& on) {
     auto f = builder.facet_through(on);
-    if (f && seen.emplace(f->tight, facets.size()).second) facets.push_back(std::move(*f));
+    if (f && seen.emplace(f->tight, facets.size()).second) {
+      if (facets.size() == max_facets) facet_limit_exceeded(max_facets);
+      facets.push_back(std::move(*f));
+    }
     return f.has_value();
   };
   // A proposal that is not a facet is mostly qhull's merging at work: in a
@@ -478,7 +508,9 @@ std::optional<std::vector<ConeFacet>> filtered_cone_facets(const ConeFacetBuilde
   if (dim <= 2) return std::nullopt;
   // Second proposal: joggled input, every facet a simplex (of a true facet
   // where the joggle did not change the combinatorics).
-  proposals = float_hull_candidates(approx_points, QhullProposal::joggled);
+  bool exceeded = false;
+  proposals = float_hull_candidates(approx_points, QhullProposal::joggled, qhull_facet_budget(max_facets, dim - 1), &exceeded);
+  if (exceeded) facet_limit_exceeded(max_facets);
   if (!proposals) return std::nullopt;
   accept(*proposals, false);
   if (!complete()) return std::nullopt;

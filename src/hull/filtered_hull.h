@@ -23,9 +23,13 @@ namespace wrenchcert::internal {
 /// affinely spanning R^h), from qhull in floating point: per facet the
 /// indices of its vertices.  nullopt if qhull reports an error (e.g. a
 /// precision problem or a flat input).  Thread-safe (reentrant qhull_r).
+/// `facet_budget` (0: none) bounds qhull's own work: once it has created
+/// more facets than that, it stops, the result is nullopt and
+/// *budget_exceeded (if given) is set.
 enum class QhullProposal { merged, joggled };
 std::optional<std::vector<std::vector<std::size_t>>> float_hull_candidates(
-    const std::vector<std::vector<double>>& points, QhullProposal mode = QhullProposal::merged);
+    const std::vector<std::vector<double>>& points, QhullProposal mode = QhullProposal::merged,
+    std::size_t facet_budget = 0, bool* budget_exceeded = nullptr);
 
 /// Exact signs of a.g for a fixed list of integer vectors g (all of one
 /// length), with an interval filter: most signs are decided in double
@@ -96,11 +100,15 @@ class ConeFacetBuilder {
 /// active[k] on a slicing hyperplane (exact; dim - 1 chart coordinates),
 /// coords[k] its coordinates in a basis of the cone's span (for ranks).
 /// nullopt if qhull fails, a proposal is not a facet, or completeness cannot
-/// be proved; the caller then uses an exact CGAL hull.
+/// be proved; the caller then uses an exact CGAL hull.  Throws (through
+/// facet_limit_exceeded, hull_limits.h) as soon as more than `max_facets`
+/// distinct facets are accepted, or once qhull has created more than
+/// qhull_facet_budget(max_facets) facets on its way.
 std::optional<std::vector<ConeFacet>> filtered_cone_facets(const ConeFacetBuilder& builder,
                                                            const std::vector<std::size_t>& active,
                                                            const std::vector<RVec>& slice,
-                                                           const std::vector<RVec>& coords, int dim);
+                                                           const std::vector<RVec>& coords, int dim,
+                                                           std::size_t max_facets = static_cast<std::size_t>(-1));
 
 /// Completeness of a facet list of a pointed cone Q = cone(g_0..g_{m-1}) of
 /// linear dimension `dim` >= 2, where each facet is given by its tight set

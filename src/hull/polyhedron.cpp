@@ -3,6 +3,7 @@
 #include "hull/cgal_hull.h"
 #include "hull/exact_lp.h"
 #include "hull/filtered_hull.h"
+#include "hull/hull_limits.h"
 #include "hull/float_guidance.h"
 #include "hull/lineality.h"
 #include "wrenchcert/error.h"
@@ -341,7 +342,8 @@ ConeFacets cone_facets(const std::vector<RVec>& hom, const Lineality& lin, const
   if (options.method == HullMethod::automatic) {
     std::vector<RVec> active_coords;
     for (auto i : q.active) active_coords.push_back(q.coords[i]);
-    if (auto f = filtered_cone_facets(builder, q.active, slice, active_coords, static_cast<int>(q.dimension()))) {
+    if (auto f = filtered_cone_facets(builder, q.active, slice, active_coords, static_cast<int>(q.dimension()),
+                                      options.max_facets)) {
       out.facets = std::move(*f);
       out.route = HullRoute::qhull_verified;
       return out;
@@ -349,7 +351,7 @@ ConeFacets cone_facets(const std::vector<RVec>& hom, const Lineality& lin, const
   }
   const bool use_hull3 = h == 3 && options.method != HullMethod::triangulation_dd;
   std::vector<std::vector<std::size_t>> facet_simplices =
-      use_hull3 ? facet_simplices_hull3(slice) : facet_simplices_dd(slice, h);
+      use_hull3 ? facet_simplices_hull3(slice) : facet_simplices_dd(slice, h, options.max_facets);
   out.route = use_hull3 ? HullRoute::cgal_convex_hull_3 : HullRoute::cgal_triangulation_dd;
   for (const auto& simplex : facet_simplices) {
     std::vector<std::size_t> on;
@@ -357,6 +359,7 @@ ConeFacets cone_facets(const std::vector<RVec>& hom, const Lineality& lin, const
     auto f = builder.facet_through(on);
     if (!f) internal_error("cone_facets", "a CGAL hull facet is not a facet (not unique, or a generator violates it)");
     out.facets.push_back(std::move(*f));
+    if (out.facets.size() > options.max_facets) facet_limit_exceeded(options.max_facets);
   }
   return out;
 }
@@ -547,9 +550,18 @@ Polyhedron build_polyhedron(const WrenchData& data, const HullOptions& options) 
 
   const RVec c = slicing_functional(q, P.generators, c_hat, N);
   const std::vector<RVec> slice = slice_points(q, c);
-  ConeFacets cone = cone_facets(hom, lin, aff, q, slice, options);
+  // The cone has at most one facet more than P (the face at infinity).
+  HullOptions cone_options = options;
+  cone_options.max_facets = options.max_facets == static_cast<std::size_t>(-1) ? options.max_facets : options.max_facets + 1;
+  ConeFacets cone;
+  try {
+    cone = cone_facets(hom, lin, aff, q, slice, cone_options);
+  } catch (const InputError&) {
+    facet_limit_exceeded(options.max_facets);  // said with P's bound, not the cone's
+  }
   P.construction.route = cone.route;
   P.facets = polyhedron_facets(std::move(cone.facets), P.generators, P.equations, n);
+  if (P.facets.size() > options.max_facets) facet_limit_exceeded(options.max_facets);
   if (lin.basis.empty()) P.vertices = pointed_vertices(P, v.points.size());
   return P;
 }

@@ -121,8 +121,7 @@ std::string batch_result_line(const BatchItem& item, const BatchContext& context
   if (item.error) return *item.error;
   try {
     Model m = parse_case(item.case_text, item.source, context.limits);
-    AnalyzeOptions options;
-    options.max_generators = context.limits.max_generators;
+    AnalyzeOptions options = analyze_options(context.limits);
     Analysis a = analyze(m, options);
     ReportOptions ro;
     ro.digits = context.digits;

@@ -17,8 +17,8 @@ namespace wrenchcert {
 
 using nlohmann::json;
 
-std::string reference_text(const Model& model) {
-  return reference_json(model, analyze(model), model.source_text).dump(2) + "\n";
+std::string reference_text(const Model& model, const AnalyzeOptions& options) {
+  return reference_json(model, analyze(model, options), model.source_text).dump(2) + "\n";
 }
 
 std::string certify_stem(const std::string& case_argument) {
@@ -103,7 +103,7 @@ CertifySummary run_certify_shard(const std::vector<std::string>& cases, const st
       } else {
         try {
           Model m = parse_case(in.bytes, in.name, options.limits);
-          line = prefix + "\"reference\":" + reference_json(m, analyze(m), m.source_text).dump() + "}";
+          line = prefix + "\"reference\":" + reference_json(m, analyze(m, analyze_options(options.limits)), m.source_text).dump() + "}";
         } catch (const InputError& e) {
           line = error(e.what(), e.json_path());
         }

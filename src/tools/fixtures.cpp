@@ -344,7 +344,7 @@ std::vector<FixtureOutcome> verify_fixtures(const std::vector<Fixture>& fixtures
     if (!cache.count(f.case_path) && !bad.count(f.case_path)) {
       try {
         Model m = load_case(f.case_path, limits);
-        Analysis a = analyze(m);
+        Analysis a = analyze(m, analyze_options(limits));
         cache.emplace(f.case_path, std::make_pair(std::move(m), std::move(a)));
       } catch (const InputError& e) {
         // One bad case must not hide the verdicts on the others.

@@ -22,7 +22,7 @@ std::string verdict_label(const SweepSample& s, BoundaryKind k) {
 
 SweepSample sample_at(const SweepSpec& spec, const std::vector<Rational>& values, const InputLimits& limits) {
   Model m = instantiate_model(spec, values, limits);
-  Analysis a = analyze(m);
+  Analysis a = analyze(m, analyze_options(limits));
   SweepSample s;
   s.values = values;
   if (a.stability) {

@@ -1,0 +1,34 @@
+#include "hull/hull_limits.h"
+
+#include "wrenchcert/error.h"
+
+#include <algorithm>
+#include <string>
+
+namespace wrenchcert::internal {
+
+void facet_limit_exceeded(std::size_t max_facets) {
+  throw InputError("", "",
+                   "P has more than " + std::to_string(max_facets) +
+                       " facets, or its hull needs more work than that many would (the exact hull stopped there); "
+                       "raise --max-facets to compute them");
+}
+
+namespace {
+
+// max(base x max_facets, floor) x (5 / h)^3, at least 1, saturating.  The
+// floor keeps a small --max-facets a bound on the facets, not on the work.
+std::size_t scaled_budget(std::size_t max_facets, unsigned base, std::size_t floor, int h) {
+  const unsigned __int128 hh = static_cast<unsigned __int128>(std::max(h, 1));
+  const unsigned __int128 v = std::max<unsigned __int128>(static_cast<unsigned __int128>(max_facets) * base, floor) *
+                              125 / (hh * hh * hh);
+  return v > static_cast<std::size_t>(-1) ? static_cast<std::size_t>(-1) : std::max<std::size_t>(static_cast<std::size_t>(v), 1);
+}
+
+}  // namespace
+
+std::size_t qhull_facet_budget(std::size_t max_facets, int h) { return scaled_budget(max_facets, 32, 1u << 18, h); }
+
+std::size_t triangulation_cell_budget(std::size_t max_facets, int h) { return scaled_budget(max_facets, 8, 1u << 16, h); }
+
+}  // namespace wrenchcert::internal

@@ -1,0 +1,26 @@
+// The work bound of the exact hull (HullOptions::max_facets, --max-facets):
+// facet counts are known only while a hull is built, so each route checks
+// its own count as it goes and stops with the same message.
+#pragma once
+
+#include <cstddef>
+
+namespace wrenchcert::internal {
+
+/// Throws InputError (no file, no pointer: analyze() names the case) saying
+/// that P has more than `max_facets` facets and naming --max-facets.
+[[noreturn]] void facet_limit_exceeded(std::size_t max_facets);
+
+/// The facets qhull may create on the way in dimension h (it deletes most
+/// of them again) before the route gives up: 32 x max_facets (at least
+/// 2^18) at h = 5, scaled by (5 / h)^3 as each costs more in higher dimension.
+std::size_t qhull_facet_budget(std::size_t max_facets, int h);
+
+/// The cells a dD triangulation in dimension h may hold before the route
+/// gives up: a triangulation's cells, unlike its boundary, are not bounded
+/// by the facet count, and each costs about h^3 (its orientation tests are
+/// h x h determinants), so the budget is 8 x max_facets cells (at least
+/// 2^16) at h = 5, scaled by (5 / h)^3.
+std::size_t triangulation_cell_budget(std::size_t max_facets, int h);
+
+}  // namespace wrenchcert::internal

@@ -1,0 +1,103 @@
+// --max-facets (HullOptions::max_facets, docs/robustness.md#input-limits):
+// every hull route stops, deterministically, once P has more facets than the
+// bound, with an InputError that names the case, "/matrix/W" or "/contacts",
+// and the option.  Expected facet counts come from the upper bound theorem:
+// the cone over the moment curve, columns (1, t, ..., t^5) for t = 1..n, is
+// the cone over the cyclic polytope C(n, 5), which has exactly
+// C(n - 3, 2) + C(n - 3, 2) = (n - 3)(n - 4) facets (McMullen).
+#include "wrenchcert/analyze.h"
+#include "wrenchcert/case_io.h"
+
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <unistd.h>
+
+using namespace wrenchcert;
+
+namespace {
+
+// A matrix-mode case whose W (and W0) columns are (1, t, ..., t^(rows-1)), t = 1..cols.
+std::string moment_curve_case(int rows, int cols) {
+  std::string w = "[";
+  for (int i = 0; i < rows; ++i) {
+    w += i ? ", [" : "[";
+    for (int t = 1; t <= cols; ++t) {
+      Integer v = 1;
+      for (int k = 0; k < i; ++k) v *= t;
+      w += (t > 1 ? ", \"" : "\"") + v.get_str() + "\"";
+    }
+    w += "]";
+  }
+  w += "]";
+  return "{\"name\": \"moment curve\", \"matrix\": {\"W0\": " + w + ", \"W\": " + w + "}}";
+}
+
+std::size_t cyclic_facets_5d(std::size_t n) { return (n - 3) * (n - 4); }
+
+void expect_facet_limit(const Model& m, const AnalyzeOptions& o, const std::string& pointer) {
+  try {
+    analyze(m, o);
+    ADD_FAILURE() << "the hull did not stop at " << o.hull.max_facets << " facets";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "cyclic.json");
+    EXPECT_EQ(e.json_path(), pointer);
+    EXPECT_NE(std::string(e.what()).find("--max-facets"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+
+TEST(FacetLimit, CyclicPolytopeAtTheBoundIsComputedAndOneBelowIsRefused) {
+  const std::size_t n = 24, facets = cyclic_facets_5d(n);  // 420
+  const Model m = parse_case(moment_curve_case(6, static_cast<int>(n)), "cyclic.json");
+  for (HullMethod method : {HullMethod::automatic, HullMethod::cgal}) {
+    AnalyzeOptions o;
+    o.hull.method = method;
+    o.hull.max_facets = facets;
+    const Analysis a = analyze(m, o);
+    ASSERT_TRUE(a.polyhedron);
+    EXPECT_EQ(a.polyhedron->facets.size(), facets);
+    o.hull.max_facets = facets - 1;
+    expect_facet_limit(m, o, "/matrix/W");
+  }
+}
+
+TEST(FacetLimit, AnalyzeOptionsFromLimitsCarryTheBound) {
+  InputLimits limits;
+  limits.max_facets = 17;
+  limits.max_generators = 99;
+  const AnalyzeOptions o = analyze_options(limits);
+  EXPECT_EQ(o.hull.max_facets, 17u);
+  EXPECT_EQ(o.max_generators, 99u);
+  EXPECT_EQ(AnalyzeOptions{}.hull.max_facets, InputLimits{}.max_facets);
+}
+
+// 64 rows: each triangulation cell costs 64 x 64 determinants, and the
+// default budget is too small to start; refused at once, not after hours.
+TEST(FacetLimit, SixtyFourDimensionalMomentCurveIsRefusedAtOnce) {
+  const Model m = parse_case(moment_curve_case(64, 70), "cyclic.json");
+  expect_facet_limit(m, AnalyzeOptions{}, "/matrix/W");
+}
+
+TEST(FacetLimit, CommandsPassTheOption) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("wrenchcert_facet_limit_" + std::to_string(::getpid()));
+  fs::create_directories(dir / "work");
+  std::ofstream(dir / "work" / "cyclic.json") << moment_curve_case(6, 24);
+  for (const std::string cmd : {"analyze", "crosscheck", "export --format ext"}) {
+    auto r = testing_support::run_shell(dir / "work", dir, "\"$W\" " + cmd + " cyclic.json --max-facets 419");
+    EXPECT_EQ(r.status, 2) << cmd << ": " << r.err;
+    EXPECT_NE(r.err.find("at /matrix/W: P has more than 419 facets"), std::string::npos) << cmd << ": " << r.err;
+    EXPECT_NE(r.err.find("--max-facets"), std::string::npos) << r.err;
+    if (cmd != "crosscheck") EXPECT_EQ(r.out, "") << cmd;  // crosscheck reports the bad case and goes on
+    r = testing_support::run_shell(dir / "work", dir, "\"$W\" " + cmd + " cyclic.json --max-facets 420");
+    EXPECT_EQ(r.status, 0) << cmd << ": " << r.err;
+  }
+  fs::remove_all(dir);
+}
