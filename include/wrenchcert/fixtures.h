@@ -53,6 +53,10 @@ struct Fixture {
 /// A file with no fixture is an InputError too: nothing checked is no pass.
 std::vector<Fixture> load_fixtures(const std::string& path);
 
+/// The same from the text of a fixtures file named `source` (CSV when `csv`):
+/// relative case paths resolve against source's directory.
+std::vector<Fixture> parse_fixtures(const std::string& text, const std::string& source, bool csv = false);
+
 struct FixtureOutcome {
   Fixture fixture;
   bool pass = false;

@@ -277,11 +277,13 @@ void compare_measure(FixtureOutcome& o, const SignedMeasure& m, bool squared) {
 
 std::vector<Fixture> load_fixtures(const std::string& path) {
   internal::InputBytes in = internal::read_input(path, 16u << 20, "the 16 MiB limit of fixtures files");
-  std::string ext = lower(fs::path(path).extension().string());
-  const bool csv = ext == ".csv";
-  std::vector<Fixture> out = csv ? load_csv(in.name, in.bytes) : load_json(in.name, in.bytes);
+  return parse_fixtures(in.bytes, in.name, lower(fs::path(path).extension().string()) == ".csv");
+}
+
+std::vector<Fixture> parse_fixtures(const std::string& text, const std::string& source, bool csv) {
+  std::vector<Fixture> out = csv ? load_csv(source, text) : load_json(source, text);
   if (out.empty())
-    throw InputError(in.name, csv ? "" : "/fixtures", "at least one fixture (an empty fixtures file checks nothing)");
+    throw InputError(source, csv ? "" : "/fixtures", "at least one fixture (an empty fixtures file checks nothing)");
   return out;
 }
 
