@@ -65,7 +65,12 @@ if(WRENCHCERT_BUILD_TESTS)
       "WRENCHCERT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
     # One CTest test per file (ctest -R python.), pytest's own report inside.
     foreach(test
-        tests/test_analyze.py)
+        tests/test_analyze.py
+        tests/test_build.py
+        tests/test_exact.py
+        tests/test_errors.py
+        tests/test_tools.py
+        tests/test_threads.py)
       get_filename_component(name ${test} NAME_WE)
       get_filename_component(dir ${CMAKE_CURRENT_SOURCE_DIR}/${test} DIRECTORY)
       string(REGEX REPLACE "^test_" "" name ${name})

@@ -138,7 +138,11 @@ class ExactReal:
         return f"{'-' if self._sign < 0 else ''}sqrt({self._squared})"
 
     def __repr__(self) -> str:
-        return f"ExactReal({str(self)!r})"
+        try:
+            return f"ExactReal({str(self)!r})"
+        except ValueError:  # more digits than Python prints (sys.set_int_max_str_digits)
+            digits = self._squared.numerator.bit_length() * 30103 // 100000
+            return f"ExactReal(<sign {self._sign:+d}, squared with a numerator of about {digits} digits>)"
 
     def __format__(self, spec: str) -> str:
         return format(str(self), spec) if not spec or spec[-1] == "s" else format(float(self), spec)
@@ -170,6 +174,8 @@ class ExactReal:
             return self._cmp_exact(other)
         if isinstance(other, bool) or not isinstance(other, (numbers.Real, Decimal)):
             return NotImplemented
+        if isinstance(other, numbers.Integral):
+            other = int(other)  # numpy integers: Python ints, so that Fraction arithmetic stays exact Python
         if isinstance(other, Decimal) and not other.is_finite():
             other = float(other)  # Decimal("NaN"), Decimal("Infinity")
         if isinstance(other, float) or not isinstance(other, (numbers.Rational, Decimal)):
