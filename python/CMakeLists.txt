@@ -35,8 +35,10 @@ set(wrenchcert_python_files
   _build.py
   _errors.py
   _exact.py
+  _exact.pyi
   _wrenchcert.pyi
   testing.py
+  testing.pyi
   py.typed)
 set(wrenchcert_python_outputs)
 foreach(file ${wrenchcert_python_files})
@@ -70,7 +72,10 @@ if(WRENCHCERT_BUILD_TESTS)
         tests/test_exact.py
         tests/test_errors.py
         tests/test_tools.py
-        tests/test_threads.py)
+        tests/test_threads.py
+        tests/test_testing.py
+        tests/test_packaging.py
+        ../examples/python/test_grasp_table.py)
       get_filename_component(name ${test} NAME_WE)
       get_filename_component(dir ${CMAKE_CURRENT_SOURCE_DIR}/${test} DIRECTORY)
       string(REGEX REPLACE "^test_" "" name ${name})

@@ -8,6 +8,8 @@ import subprocess
 
 import pytest
 
+pytest_plugins = ["pytester"]  # test_testing.py runs inner pytest sessions
+
 SOURCE_DIR = pathlib.Path(os.environ.get("WRENCHCERT_SOURCE_DIR", pathlib.Path(__file__).resolve().parents[2]))
 CLI = os.environ.get("WRENCHCERT_CLI", str(SOURCE_DIR / "build" / "wrenchcert"))
 SEED = SOURCE_DIR / "cases" / "seed" / "seed_force_controlled.json"

@@ -1,0 +1,3 @@
+# The project's top-level conftest.py: wrenchcert's pytest plugin provides
+# the fixture wrenchcert_exact (docs/python.md#testing).
+pytest_plugins = ["wrenchcert.testing"]

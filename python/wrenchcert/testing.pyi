@@ -1,0 +1,16 @@
+# Type stubs of wrenchcert.testing (docs/python.md#testing).
+from typing import Any, Dict, List, Optional, Tuple
+
+from . import Analysis, CaseSource, FixtureOutcome, Number
+
+__all__: List[str]
+
+def assert_exact(case: CaseSource, quantity: str, value: Any, tolerance: Optional[Number] = None) -> FixtureOutcome: ...
+
+class ExactChecker:
+    def __init__(self) -> None: ...
+    def analysis(self, case: CaseSource) -> Analysis: ...
+    def __call__(self, case: CaseSource, quantity: str, value: Any,
+                 tolerance: Optional[Number] = None) -> FixtureOutcome: ...
+
+def wrenchcert_exact() -> ExactChecker: ...
