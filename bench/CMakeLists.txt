@@ -21,3 +21,8 @@ target_compile_options(wrenchcert_bench PRIVATE -Wall -Wextra)
 # the three-way facet-count check on them (exit status 3 on a mismatch).
 add_test(NAME bench_smoke COMMAND wrenchcert_bench --smoke --benchmark_min_time=0)
 set_tests_properties(bench_smoke PROPERTIES TIMEOUT 120)
+
+# The C++ side of bench/python_overhead.py (Python call overhead).
+add_executable(wrenchcert_python_overhead python_overhead.cpp families.cpp)
+target_link_libraries(wrenchcert_python_overhead PRIVATE wrenchcert::wrenchcert)
+target_compile_options(wrenchcert_python_overhead PRIVATE -Wall -Wextra)

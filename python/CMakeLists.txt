@@ -75,6 +75,7 @@ if(WRENCHCERT_BUILD_TESTS)
         tests/test_threads.py
         tests/test_testing.py
         tests/test_packaging.py
+        tests/test_docs.py
         ../examples/python/test_grasp_table.py)
       get_filename_component(name ${test} NAME_WE)
       get_filename_component(dir ${CMAKE_CURRENT_SOURCE_DIR}/${test} DIRECTORY)
