@@ -29,8 +29,9 @@ option(WRENCHCERT_BUILD_BENCH "Build the benchmarks (bench/)" ${WRENCHCERT_TOP_L
 option(WRENCHCERT_INSTALL "Generate the install rules and the CMake package (wrenchcertConfig.cmake)" ${WRENCHCERT_TOP_LEVEL})
 option(WRENCHCERT_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 # The Python module (python/, docs/python.md): ON by default when pybind11,
-# the Python 3 development files and numpy are found (python/detect.cmake).
-if(WRENCHCERT_TOP_LEVEL)
+# the Python 3 development files and numpy are found (python/detect.cmake),
+# except in sanitizer builds (an ASan module cannot load into a plain python3).
+if(WRENCHCERT_TOP_LEVEL AND NOT WRENCHCERT_SANITIZE)
   include(${PROJECT_SOURCE_DIR}/python/detect.cmake)
 endif()
 option(WRENCHCERT_PYTHON "Build the Python module wrenchcert (pybind11)" ${WRENCHCERT_PYTHON_AVAILABLE})
