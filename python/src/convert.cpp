@@ -79,6 +79,13 @@ py::array fraction_array(const std::vector<const RVec*>& rows, std::size_t n) {
   return out;
 }
 
+py::array fraction_vector(const RVec& v) {
+  py::object fraction = py::module_::import("fractions").attr("Fraction");
+  py::array out = py::module_::import("numpy").attr("empty")(v.size(), "dtype"_a = "object");
+  for (std::size_t i = 0; i < v.size(); ++i) out.attr("__setitem__")(i, to_fraction(v[i], fraction));
+  return out;
+}
+
 py::array_t<double> float_array(const std::vector<const RVec*>& rows, std::size_t n) {
   py::array_t<double> out({rows.size(), n});
   auto a = out.mutable_unchecked<2>();

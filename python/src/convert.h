@@ -37,6 +37,8 @@ Rational to_rational(py::handle h);
 py::list fraction_list(const RVec& v);
 /// Rows of equal length as a numpy object array of Fractions (shape rows x n).
 py::array fraction_array(const std::vector<const RVec*>& rows, std::size_t n);
+/// A vector as a 1-D numpy object array of Fractions.
+py::array fraction_vector(const RVec& v);
 /// The same rows as float64 (each entry the double nearest to it), shape rows x n.
 py::array_t<double> float_array(const std::vector<const RVec*>& rows, std::size_t n);
 /// A vector as a 1-D float64 array.

@@ -50,6 +50,13 @@ py::object read_only(py::array a) {
   return std::move(a);
 }
 
+// A view built on first use and kept (read-only, so the kept one cannot change).
+template <class Make>
+py::object cached(py::object& slot, Make make) {
+  if (!slot) slot = read_only(make());
+  return slot;
+}
+
 // Facet or equation rows of P as row pointers (for the array builders).
 template <class Row>
 std::vector<const RVec*> normals(const std::vector<Row>& rows) {
@@ -72,6 +79,7 @@ struct PyPolyhedron {
   std::shared_ptr<const Model> model;
   py::object A, b, A_exact, b_exact, A_eq, b_eq, A_eq_exact, b_eq_exact;
   const Polyhedron& P() const { return *analysis->polyhedron; }
+  std::size_t n() const { return static_cast<std::size_t>(P().n); }
 };
 
 py::object PyAnalysis::polyhedron() {
@@ -202,45 +210,28 @@ A_eq, b_eq (and _exact).)doc")
       .def_property_readonly("construction", [](const PyPolyhedron& p) { return construction_text(p.P().construction); },
                              "the route that computed the facets (as in the JSON report)")
       .def_property_readonly("A", [](PyPolyhedron& p) {
-        if (!p.A) p.A = read_only(float_array(normals(p.P().facets), static_cast<std::size_t>(p.P().n)));
-        return p.A;
+        return cached(p.A, [&] { return float_array(normals(p.P().facets), p.n()); });
       }, "facet normals, float64, shape (facets, n)")
       .def_property_readonly("b", [](PyPolyhedron& p) {
-        if (!p.b) p.b = read_only(float_vector(offsets(p.P().facets)));
-        return p.b;
+        return cached(p.b, [&] { return float_vector(offsets(p.P().facets)); });
       }, "facet offsets, float64, shape (facets,)")
       .def_property_readonly("A_exact", [](PyPolyhedron& p) {
-        if (!p.A_exact) p.A_exact = read_only(fraction_array(normals(p.P().facets), static_cast<std::size_t>(p.P().n)));
-        return p.A_exact;
+        return cached(p.A_exact, [&] { return fraction_array(normals(p.P().facets), p.n()); });
       }, "facet normals, exact (object array of Fractions)")
       .def_property_readonly("b_exact", [](PyPolyhedron& p) {
-        if (!p.b_exact) {
-          RVec b = offsets(p.P().facets);
-          std::vector<const RVec*> rows{&b};
-          p.b_exact = read_only(fraction_array(rows, b.size()).attr("reshape")(b.size()));
-        }
-        return p.b_exact;
+        return cached(p.b_exact, [&] { return fraction_vector(offsets(p.P().facets)); });
       }, "facet offsets, exact (object array of Fractions)")
       .def_property_readonly("A_eq", [](PyPolyhedron& p) {
-        if (!p.A_eq) p.A_eq = read_only(float_array(normals(p.P().equations), static_cast<std::size_t>(p.P().n)));
-        return p.A_eq;
+        return cached(p.A_eq, [&] { return float_array(normals(p.P().equations), p.n()); });
       }, "affine-hull equation normals, float64, shape (equations, n)")
       .def_property_readonly("b_eq", [](PyPolyhedron& p) {
-        if (!p.b_eq) p.b_eq = read_only(float_vector(offsets(p.P().equations)));
-        return p.b_eq;
+        return cached(p.b_eq, [&] { return float_vector(offsets(p.P().equations)); });
       })
       .def_property_readonly("A_eq_exact", [](PyPolyhedron& p) {
-        if (!p.A_eq_exact)
-          p.A_eq_exact = read_only(fraction_array(normals(p.P().equations), static_cast<std::size_t>(p.P().n)));
-        return p.A_eq_exact;
+        return cached(p.A_eq_exact, [&] { return fraction_array(normals(p.P().equations), p.n()); });
       })
       .def_property_readonly("b_eq_exact", [](PyPolyhedron& p) {
-        if (!p.b_eq_exact) {
-          RVec b = offsets(p.P().equations);
-          std::vector<const RVec*> rows{&b};
-          p.b_eq_exact = read_only(fraction_array(rows, b.size()).attr("reshape")(b.size()));
-        }
-        return p.b_eq_exact;
+        return cached(p.b_eq_exact, [&] { return fraction_vector(offsets(p.P().equations)); });
       })
       .def("__repr__", [](const PyPolyhedron& p) {
         const Polyhedron& P = p.P();

@@ -39,9 +39,12 @@ __all__ = [
 ]
 
 
+_DEFAULT_LIMITS = Limits()  # never handed out: _limits(None) is only read
+
+
 def _limits(limits):
     if limits is None:
-        return Limits()
+        return _DEFAULT_LIMITS
     if isinstance(limits, Limits):
         return limits
     if isinstance(limits, dict):
@@ -147,7 +150,7 @@ def analyze(case, *, quality=False, certificate=False, hull="automatic", limits=
         raise NotImplementedError("analyze(quality=True): the grasp-quality measures are not in this build of "
                                   "wrenchcert (issue 14)")
     _flag(certificate, "certificate")
-    c = load_case(case, limits=limits)
+    c = case if isinstance(case, Case) and limits is None else load_case(case, limits=limits)
     return _wrenchcert._analyze(c, certificate, hull, _limits(limits).max_generators)
 
 
