@@ -15,8 +15,8 @@ and Python so that both see the same machine load:
   roundtrip  C++: load_case(file) + analyze + to_json(...).dump(2).
              Python: wrenchcert.analyze(path).to_json().
 
-and prints the medians of the rounds' medians, the overhead (Python - C++) /
-C++, and the time of two Python threads analysing spatial_12x8 against one
+and prints the median and the best of the rounds' medians, the overhead
+(Python - C++) / C++ of each, and the time of two Python threads analysing spatial_12x8 against one
 (2.0: no parallelism; the GIL is released during analyses).  The numbers in
 docs/python.md#performance come from this script.
 """
@@ -114,15 +114,19 @@ def main():
         one, two = thread_ratio(paths["spatial_12x8"])
     cpus = len(os.sched_getaffinity(0))
     print(f"wrenchcert {wrenchcert.__version__}, Python {sys.version.split()[0]}, {cpus} CPUs, "
-          f"load average {os.getloadavg()[0]:.1f}; median of {args.rounds} rounds (each the median of "
-          + ", ".join(f"{r} runs of {f}" for f, r in FAMILIES.items()) + ")\n")
-    print("| case | call | C++ | Python | overhead |")
-    print("|---|---|---|---|---|")
+          f"load average {os.getloadavg()[0]:.1f}; {args.rounds} rounds, each the median of "
+          + ", ".join(f"{r} runs of {f}" for f, r in FAMILIES.items()) + "\n")
+    # Median and best round: the best is the least disturbed by other jobs.
+    print("| case | call | C++ median | Python median | overhead | C++ best | Python best | overhead |")
+    print("|---|---|---|---|---|---|---|---|")
     for family in FAMILIES:
         for call in ("analyze", "roundtrip"):
-            c = statistics.median(r[family][call] for r in cpp)
-            p = statistics.median(r[family][call] for r in py)
-            print(f"| {family} | {call} | {fmt(c)} | {fmt(p)} | {100 * (p - c) / c:+.1f} % |")
+            cells = []
+            for pick in (statistics.median, min):
+                c = pick(r[family][call] for r in cpp)
+                p = pick(r[family][call] for r in py)
+                cells.append(f"{fmt(c)} | {fmt(p)} | {100 * (p - c) / c:+.1f} %")
+            print(f"| {family} | {call} | " + " | ".join(cells) + " |")
     print(f"\nspatial_12x8, 6 analyses per thread: one thread {one:.3f} s, two threads {two:.3f} s, "
           f"ratio {two / one:.2f} (2.0 = no parallelism)")
 
