@@ -14,6 +14,7 @@ Errors are wrenchcert.InputError (with .path, .pointer, .message: the CLI's
 text), OutputError, InternalError; verdicts are values, never exceptions.
 """
 
+import json as _json
 import os as _os
 
 from . import _build
@@ -183,8 +184,7 @@ def check(certificate, *, case=None, limits=None):
             raise ValueError("this Analysis has no certificate: use analyze(case, certificate=True)")
         text, source = certificate.certificate.encode(), "<certificate>"
     elif isinstance(certificate, dict):
-        import json
-        text, source = json.dumps(certificate).encode(), "<dict>"
+        text, source = _json.dumps(certificate).encode(), "<dict>"
     elif isinstance(certificate, (bytes, bytearray)):
         text, source = bytes(certificate), "<string>"
     elif _build.is_json_text(certificate):
