@@ -28,6 +28,13 @@ option(WRENCHCERT_BUILD_TESTS "Build the test suite" ${WRENCHCERT_TOP_LEVEL})
 option(WRENCHCERT_BUILD_BENCH "Build the benchmarks (bench/)" ${WRENCHCERT_TOP_LEVEL})
 option(WRENCHCERT_INSTALL "Generate the install rules and the CMake package (wrenchcertConfig.cmake)" ${WRENCHCERT_TOP_LEVEL})
 option(WRENCHCERT_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+# The Python module (python/, docs/python.md): ON by default when pybind11,
+# the Python 3 development files and numpy are found (python/detect.cmake),
+# except in sanitizer builds (an ASan module cannot load into a plain python3).
+if(WRENCHCERT_TOP_LEVEL AND NOT WRENCHCERT_SANITIZE)
+  include(${PROJECT_SOURCE_DIR}/python/detect.cmake)
+endif()
+option(WRENCHCERT_PYTHON "Build the Python module wrenchcert (pybind11)" ${WRENCHCERT_PYTHON_AVAILABLE})
 
 if(WRENCHCERT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -164,4 +171,7 @@ if(WRENCHCERT_BUILD_TESTS)
 endif()
 if(WRENCHCERT_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(WRENCHCERT_PYTHON)
+  add_subdirectory(python)
 endif()
