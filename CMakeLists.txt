@@ -85,7 +85,9 @@ add_library(wrenchcert_hull STATIC
   src/hull/float_guidance.cpp
   src/hull/glpk.cpp
   src/hull/box_truncation.cpp
-  src/hull/lineality.cpp)
+  src/hull/lineality.cpp
+  src/hull/hull_volume.cpp
+  src/hull/minkowski_sum.cpp)
 wrenchcert_layer(wrenchcert_hull)
 # Eigen is header-only: BUILD_INTERFACE keeps it out of the installed link interface.
 target_link_libraries(wrenchcert_hull PUBLIC wrenchcert_core
@@ -99,7 +101,10 @@ add_library(wrenchcert_analysis STATIC
   src/analysis/analyze.cpp
   src/analysis/certificate.cpp
   src/analysis/certificate_completeness.cpp
-  src/analysis/report.cpp)
+  src/analysis/report.cpp
+  src/analysis/quality.cpp
+  src/analysis/generator_margin.cpp
+  src/analysis/support_region.cpp)
 wrenchcert_layer(wrenchcert_analysis)
 target_link_libraries(wrenchcert_analysis PUBLIC wrenchcert_hull)
 

@@ -37,6 +37,59 @@ void expect_measure(const SignedMeasure& m, const nlohmann::json& ex, const char
   EXPECT_EQ(*m.squared, *parse_rational(sq)) << what << ": got " << to_string(*m.squared) << ", expected " << sq;
 }
 
+// The grasp and balance measures of an "expected.quality" block (docs/case-format.md#the-expected-block).
+void expect_quality(const QualityResult& q, const nlohmann::json& ex, const std::string& path) {
+  if (ex.contains("force_closure")) {
+    ASSERT_TRUE(q.force_closure.available()) << path << ": " << q.force_closure.unavailable;
+    EXPECT_EQ(q.force_closure.value->force_closure, ex["force_closure"].get<bool>()) << path;
+  }
+  for (auto [key, m] : {std::pair{std::string("epsilon_l1"), &q.epsilon_l1}, std::pair{std::string("epsilon_linf"), &q.epsilon_linf}}) {
+    if (!ex.contains(key + "_sign") && !ex.contains(key + "_squared")) continue;
+    ASSERT_TRUE(m->available()) << path << " " << key << ": " << m->unavailable;
+    if (ex.contains(key + "_sign")) EXPECT_EQ(m->value->sign, ex[key + "_sign"].get<int>()) << path << " " << key;
+    if (ex.contains(key + "_squared"))
+      EXPECT_EQ(m->value->squared, *parse_rational(ex[key + "_squared"].get<std::string>()))
+          << path << " " << key << ": got " << to_string(m->value->squared);
+  }
+  if (ex.contains("volume_l1")) {
+    ASSERT_TRUE(q.volume_l1.available()) << path << ": " << q.volume_l1.unavailable;
+    EXPECT_EQ(*q.volume_l1.value, *parse_rational(ex["volume_l1"].get<std::string>())) << path << ": got " << to_string(*q.volume_l1.value);
+  }
+  if (ex.contains("generator_margin") || ex.contains("generator_margin_sign")) {
+    ASSERT_TRUE(q.generator_margin.available()) << path << ": " << q.generator_margin.unavailable;
+    const GeneratorMargin& g = *q.generator_margin.value;
+    if (ex.contains("generator_margin")) {
+      const std::string want = ex["generator_margin"].get<std::string>();
+      if (want == "inf") EXPECT_EQ(g.status, MarginStatus::unbounded) << path;
+      else if (want == "infeasible") EXPECT_EQ(g.status, MarginStatus::infeasible) << path;
+      else {
+        ASSERT_EQ(g.status, MarginStatus::finite) << path;
+        EXPECT_EQ(g.t, *parse_rational(want)) << path << ": got " << to_string(g.t);
+      }
+    }
+    if (ex.contains("generator_margin_sign")) {
+      ASSERT_EQ(g.status, MarginStatus::finite) << path;
+      EXPECT_EQ(sgn(g.t), ex["generator_margin_sign"].get<int>()) << path << ": got " << to_string(g.t);
+    }
+  }
+  if (ex.contains("support_region")) {
+    ASSERT_TRUE(q.support_region.available()) << path << ": " << q.support_region.unavailable;
+    const SupportRegion& r = *q.support_region.value;
+    const auto& er = ex["support_region"];
+    EXPECT_EQ(to_string(r.kind), er["kind"].get<std::string>()) << path;
+    for (auto [key, got] : {std::pair{"vertices", &r.vertices}, std::pair{"rays", &r.rays}}) {
+      if (!er.contains(key)) continue;
+      std::vector<RVec> want;
+      for (const auto& v : er[key]) {
+        RVec x;
+        for (const auto& c : v) x.push_back(*parse_rational(c.get<std::string>()));
+        want.push_back(std::move(x));
+      }
+      EXPECT_EQ(*got, want) << path << " support_region." << key;
+    }
+  }
+}
+
 class CaseFile : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CaseFile, MatchesExpected) {
@@ -45,7 +98,9 @@ TEST_P(CaseFile, MatchesExpected) {
   if (!doc.contains("expected")) GTEST_SKIP() << "no expected block";
   const auto& ex = doc["expected"];
   Model model = load_case(path);
-  Analysis a = analyze(model);
+  AnalyzeOptions options;
+  options.quality = ex.contains("quality");
+  Analysis a = analyze(model, options);
   if (ex.contains("stability")) {
     const auto& es = ex["stability"];
     ASSERT_TRUE(a.stability.has_value());
@@ -61,6 +116,7 @@ TEST_P(CaseFile, MatchesExpected) {
   }
   if (ex.contains("internal_force"))
     EXPECT_EQ(to_string(a.internal_force.verdict), ex["internal_force"]["verdict"].get<std::string>()) << path;
+  if (ex.contains("quality")) expect_quality(*a.quality, ex["quality"], path);
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, CaseFile, ::testing::ValuesIn(case_files()), case_name);

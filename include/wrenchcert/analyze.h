@@ -5,6 +5,7 @@
 #include "wrenchcert/input_limits.h"
 #include "wrenchcert/internal_force.h"
 #include "wrenchcert/polyhedron.h"
+#include "wrenchcert/quality.h"
 #include "wrenchcert/stability.h"
 #include "wrenchcert/version.h"  // version(), which callers have long reached through this header
 
@@ -22,6 +23,10 @@ struct AnalyzeOptions {
   /// count is the product of their vertex counts: a few force-controlled
   /// contacts with many-edged pyramids would otherwise run for hours.
   std::size_t max_generators = InputLimits{}.max_generators;
+  /// Also compute the grasp and balance measures (quality.h; the CLI's
+  /// analyze --quality): off by default, since GWS_L1's hull and the LPs cost
+  /// more than the rest.  They use `hull` and `max_generators` too.
+  bool quality = false;
   /// Called with a short description as each stage starts (e.g. to show
   /// progress on a terminal); empty = silent.  Never affects results.
   std::function<void(const std::string& stage)> progress;
@@ -32,9 +37,11 @@ struct Analysis {
   std::optional<Polyhedron> polyhedron;      ///< absent in matrix mode without W
   std::optional<StabilityResult> stability;  ///< absent in matrix mode without W
   InternalForceResult internal_force;
+  std::optional<QualityResult> quality;      ///< present when AnalyzeOptions::quality was set
 };
 
-/// Build P, decide stability and internal force, exactly.
+/// Build P, decide stability and internal force (and, when asked, the
+/// grasp and balance measures), exactly.
 /// Checks the model first (validate.h): throws InputError for an
 /// inconsistent model, InternalError (a std::logic_error) only on an
 /// internal invariant failure.

@@ -28,16 +28,23 @@ std::string fnv1a64_hex(std::string_view bytes);
 /// `case_bytes` are the exact bytes of the case file.
 nlohmann::json reference_json(const Model& model, const Analysis& analysis, const std::string& case_bytes);
 
-/// The quantities a fixture may name.
-enum class FixtureQuantity { z, z_squared, z1, z1_squared, stability_verdict, internal_force_verdict, facets };
+/// The quantities a fixture may name (the last eight are the grasp and
+/// balance measures of quality.h; their cases are analysed with them).
+enum class FixtureQuantity {
+  z, z_squared, z1, z1_squared, stability_verdict, internal_force_verdict, facets,
+  force_closure, epsilon_l1, epsilon_l1_squared, epsilon_linf, epsilon_linf_squared, volume_l1, generator_margin,
+  support_region_vertex_count
+};
 const char* to_string(FixtureQuantity q);
+/// One of the grasp and balance measures (needs Analysis::quality).
+bool is_quality_quantity(FixtureQuantity q);
 
 /// One expected answer.
 struct Fixture {
   std::string case_text;   ///< the "case" field as written
   std::string case_path;   ///< resolved (relative to the fixtures file's directory)
   FixtureQuantity quantity = FixtureQuantity::z;
-  std::string value_text;  ///< the value as written ("0.186", "4489/129200", "stable", "inf")
+  std::string value_text;  ///< the value as written ("0.186", "4489/129200", "stable", "inf", "true", "infeasible")
   std::optional<Rational> value;      ///< numeric quantities (absent for "inf" and verdicts)
   bool value_infinite = false;        ///< "inf" / "+inf" / "infinity"
   std::optional<Rational> tolerance;  ///< >= 0; absent: compare exactly
@@ -48,7 +55,8 @@ struct Fixture {
 /// "tolerance"?}]} or, when the name ends in .csv, CSV with the header
 /// case,quantity,value[,tolerance].  Throws InputError (file, JSON path or
 /// "line N/column") on anything malformed, e.g. an unknown quantity, a
-/// verdict with a tolerance, a negative tolerance.  "-" reads standard input
+/// verdict (or force_closure, or generator_margin "infeasible") with a
+/// tolerance, a negative tolerance.  "-" reads standard input
 /// (JSON; its relative case paths are relative to the working directory).
 /// A file with no fixture is an InputError too: nothing checked is no pass.
 std::vector<Fixture> load_fixtures(const std::string& path);
@@ -62,7 +70,8 @@ struct FixtureOutcome {
   bool bad_input = false;         ///< the case file could not be read or is invalid (pass is false)
 };
 
-/// Compare one fixture with an analysis of its case, exactly.
+/// Compare one fixture with an analysis of its case, exactly.  A quality
+/// quantity needs the analysis made with AnalyzeOptions::quality.
 FixtureOutcome check_fixture(const Fixture& f, const Model& model, const Analysis& analysis);
 
 /// Check every fixture (each case is loaded and analysed once).  A case file

@@ -71,6 +71,10 @@ struct Model {
   PyramidFit pyramid_fit = PyramidFit::inscribed;
   std::vector<Contact> contacts;
   std::vector<KnownWrench> known_wrenches;  ///< gravity first, then external
+  /// The case's quality.torque_scale: the factor lambda of the moments in the
+  /// grasp measures' wrenches (docs/theory.md#9-grasp-and-balance-measures);
+  /// > 0, default 1; always 1 in matrix mode (W is used as given).
+  Rational torque_scale = 1;
 
   /// Matrix mode (docs/case-format.md#matrix-mode): the user gives W0
   /// (internal force) and optionally W (stability, all columns free k >= 0).

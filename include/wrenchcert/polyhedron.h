@@ -110,4 +110,15 @@ std::optional<KPolyhedron> nonnegative_solutions(const RMat& A, const RVec& tau)
 /// Build P from the model's wrench data.
 Polyhedron build_polyhedron(const WrenchData& data, const HullOptions& options = {});
 
+/// conv(points) + cone(rays) in R^n from its V-representation, by the same
+/// exact routes as build_polyhedron (docs/theory.md#hull): `generators` are
+/// the points (is_point) and rays, each of length n >= 1, at least one
+/// point.  Repeated points become one generator (the first, with the
+/// sources of all), zero rays are dropped; P.generators lists the points
+/// first, then the rays, each in the given order, so facets' `tight` index
+/// that list.  `sources` are carried along untouched.  Throws
+/// std::invalid_argument on a wrong length, n < 1 or no point.
+Polyhedron build_polyhedron_from_generators(int n, const std::vector<Generator>& generators,
+                                            const HullOptions& options = {});
+
 }  // namespace wrenchcert

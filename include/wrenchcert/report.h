@@ -26,6 +26,8 @@ std::string to_text(const Model& model, const Analysis& analysis, const ReportOp
 std::string construction_text(const HullConstruction& construction);
 const char* measure_note(MeasureBasis basis);
 const char* hull_method_text(InternalForceHullMethod method);
+/// How a grasp wrench space's epsilon was obtained ("quality.epsilon_l1.note").
+const char* epsilon_note(EpsilonBasis basis);
 
 /// A measure as decimal text: "inf", "unavailable" (no exact square), or
 /// sign * sqrt(squared) rounded to `significant` digits from the exact square.

@@ -23,7 +23,8 @@ namespace wrenchcert {
 /// jacobian on other contacts; unique contact names; the inertia M n x n,
 /// symmetric and positive definite (every pivot of M = L D L^T > 0, decided in
 /// rationals); inertia_factor K, when given, with K^T K = M exactly; every
-/// matrix's storage matching its shape.  Not checked: the resource limits of
+/// matrix's storage matching its shape; torque_scale > 0 (exactly 1 in
+/// matrix mode).  Not checked: the resource limits of
 /// InputLimits (they guard against hostile files, not against code).
 void validate(const Model& model);
 

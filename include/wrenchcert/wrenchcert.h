@@ -22,6 +22,7 @@
 #include "wrenchcert/model.h"
 #include "wrenchcert/polyhedron.h"
 #include "wrenchcert/pyramid.h"
+#include "wrenchcert/quality.h"
 #include "wrenchcert/rational.h"
 #include "wrenchcert/report.h"
 #include "wrenchcert/stability.h"

@@ -62,6 +62,13 @@ Analysis analyze(const Model& model, const AnalyzeOptions& options) {
   }
   stage("internal force (" + std::to_string(a.data.w0.size()) + " columns of W0)");
   a.internal_force = judge_internal_force(model, a.data, a.polyhedron ? &*a.polyhedron : nullptr);
+  if (options.quality) {
+    stage("grasp and balance measures (GWS hulls, generator margin, support region)");
+    QualityOptions qo;
+    qo.hull = options.hull;
+    qo.max_generators = options.max_generators;
+    a.quality = analyze_quality(model, a.data, qo);
+  }
   stage("done");
   return a;
 }

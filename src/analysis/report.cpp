@@ -62,6 +62,18 @@ const char* hull_method_text(InternalForceHullMethod m) {
   return "?";
 }
 
+const char* epsilon_note(EpsilonBasis b) {
+  switch (b) {
+    case EpsilonBasis::facets: return "min over the GWS's facets a.w <= b of b^2 / |a|^2 (the origin is interior)";
+    case EpsilonBasis::origin_on_boundary: return "the origin lies on a facet of the GWS";
+    case EpsilonBasis::lower_dimensional: return "the GWS is lower-dimensional and contains the origin";
+    case EpsilonBasis::nearest_point:
+      return "minus the distance from the origin to the GWS, by an exact QP (checked: x.g >= x.x for every point g)";
+    case EpsilonBasis::not_force_closure: return "no force closure: the origin is on the boundary of GWS_Linf";
+  }
+  return "?";
+}
+
 std::string measure_decimal(const SignedMeasure& m, int significant) {
   if (m.infinite) return "inf";
   if (!m.squared) return "unavailable";
@@ -89,7 +101,7 @@ json decimal_number(const std::string& text) {
   return nullptr;
 }
 
-json measure_json(const SignedMeasure& m, int digits) {
+json measure_json(const SignedMeasure& m, int digits, const char* note = nullptr) {
   json j;
   j["sign"] = m.sign;
   j["infinite"] = m.infinite;
@@ -104,7 +116,7 @@ json measure_json(const SignedMeasure& m, int digits) {
     j["decimal"] = decimal_number(d);
     j["decimal_text"] = d;
   }
-  j["note"] = measure_note(m.basis);
+  j["note"] = note ? note : measure_note(m.basis);
   return j;
 }
 
@@ -172,6 +184,128 @@ std::string pyramid_words(const Model& model, int c) {
            ": infeasible for that pyramid, and so for the friction cone inside it";
   return "inside its modelled inscribed friction pyramid" + built +
          ": infeasible for that pyramid, not necessarily for the larger friction cone it approximates";
+}
+
+// --- the grasp and balance measures (docs/theory.md#9-grasp-and-balance-measures)
+
+SignedMeasure as_signed(const GwsEpsilon& e) {
+  SignedMeasure m;
+  m.sign = e.sign;
+  m.squared = e.squared;
+  m.value = e.value;
+  return m;
+}
+
+const char* axis_name(int i) { return i == 0 ? "x" : i == 1 ? "y" : "z"; }
+
+std::string margin_exact(const GeneratorMargin& g) {
+  switch (g.status) {
+    case MarginStatus::finite: return to_string(g.t);
+    case MarginStatus::unbounded: return "inf";
+    case MarginStatus::infeasible: return "infeasible";
+  }
+  return "?";
+}
+
+std::string margin_decimal(const GeneratorMargin& g, int digits) {
+  return g.status == MarginStatus::finite ? to_decimal(g.t, digits) : margin_exact(g);
+}
+
+json unavailable_json(const std::string& reason) { return {{"unavailable", reason}}; }
+
+json gws_json(const std::optional<Polyhedron>& P) {
+  if (!P) return nullptr;
+  return {{"dimension", P->dimension}, {"vertex_count", P->vertices.size()}, {"facet_count", P->facets.size()}};
+}
+
+json quality_json(const QualityResult& q, int digits) {
+  json j;
+  j["torque_scale"] = to_string(q.torque_scale);
+  j["wrench_count"] = q.wrenches.size();
+  if (q.force_closure.available()) j["force_closure"] = q.force_closure.value->force_closure;
+  else j["force_closure"] = unavailable_json(q.force_closure.unavailable);
+  for (auto [key, m] : {std::pair{"epsilon_l1", &q.epsilon_l1}, std::pair{"epsilon_linf", &q.epsilon_linf}})
+    j[key] = m->available() ? measure_json(as_signed(*m->value), digits, epsilon_note(m->value->basis))
+                            : unavailable_json(m->unavailable);
+  if (q.volume_l1.available()) {
+    const std::string d = to_decimal(*q.volume_l1.value, digits);
+    j["volume_l1"] = {{"exact", to_string(*q.volume_l1.value)}, {"decimal", decimal_number(d)}, {"decimal_text", d}};
+  } else {
+    j["volume_l1"] = unavailable_json(q.volume_l1.unavailable);
+  }
+  if (q.generator_margin.available()) {
+    const GeneratorMargin& g = *q.generator_margin.value;
+    const std::string d = margin_decimal(g, digits);
+    j["generator_margin"] = {{"exact", margin_exact(g)},
+                             {"decimal", g.status == MarginStatus::infeasible ? json(nullptr) : decimal_number(d)},
+                             {"decimal_text", d}};
+  } else {
+    j["generator_margin"] = unavailable_json(q.generator_margin.unavailable);
+  }
+  if (q.support_region.available()) {
+    const SupportRegion& r = *q.support_region.value;
+    json axes = json::array(), vertices = json::array(), rays = json::array();
+    for (int a : r.axes) axes.push_back(axis_name(a));
+    for (const auto& v : r.vertices) vertices.push_back(exact_vector(v));
+    for (const auto& v : r.rays) rays.push_back(exact_vector(v));
+    j["support_region"] = {{"kind", to_string(r.kind)}, {"axes", axes}, {"vertices", vertices}, {"rays", rays}};
+  } else {
+    j["support_region"] = unavailable_json(q.support_region.unavailable);
+  }
+  j["gws_l1"] = gws_json(q.gws_l1);
+  j["gws_linf"] = gws_json(q.gws_linf);
+  return j;
+}
+
+std::string epsilon_text(const Measured<GwsEpsilon>& m, int digits) {
+  if (!m.available()) return "unavailable: " + m.unavailable;
+  return measure_text(as_signed(*m.value), digits) + ": " + epsilon_note(m.value->basis);
+}
+
+void quality_text(std::ostream& o, const Model& model, const QualityResult& q, int digits) {
+  o << "Grasp and balance measures (torque scale " << to_string(q.torque_scale) << "; "
+    << q.wrenches.size() << " free edge wrench(es) in R^" << model.wrench_dim << ")\n";
+  if (!q.force_closure.available()) {
+    o << "  force closure: unavailable: " << q.force_closure.unavailable << "\n";
+  } else if (q.force_closure.value->force_closure) {
+    o << "  force closure: yes (the wrenches positively span R^" << model.wrench_dim << ")\n";
+  } else {
+    o << "  force closure: no (y = " << fmt_vec(q.force_closure.value->separating_direction)
+      << " has y . w <= 0 for every wrench)\n";
+  }
+  o << "  epsilon_L1   = " << epsilon_text(q.epsilon_l1, digits) << "\n";
+  o << "  epsilon_Linf = " << epsilon_text(q.epsilon_linf, digits) << "\n";
+  if (q.volume_l1.available())
+    o << "  volume_L1    = " << to_string(*q.volume_l1.value) << "  (" << to_decimal(*q.volume_l1.value, digits) << ")\n";
+  else
+    o << "  volume_L1: unavailable: " << q.volume_l1.unavailable << "\n";
+  if (q.generator_margin.available()) {
+    const GeneratorMargin& g = *q.generator_margin.value;
+    o << "  generator margin = " << margin_exact(g);
+    if (g.status == MarginStatus::finite) o << "  (" << margin_decimal(g, digits) << ")";
+    if (g.status == MarginStatus::unbounded) o << "  (the free wrenches positively span their own span and balance q)";
+    if (g.status == MarginStatus::infeasible) o << "  (no multipliers of the free wrenches balance q, whatever their signs)";
+    o << "\n";
+  } else {
+    o << "  generator margin: unavailable: " << q.generator_margin.unavailable << "\n";
+  }
+  if (!q.support_region.available()) {
+    o << "  support region: unavailable: " << q.support_region.unavailable << "\n";
+    return;
+  }
+  const SupportRegion& r = *q.support_region.value;
+  o << "  support region of the centre of mass (in ";
+  for (std::size_t i = 0; i < r.axes.size(); ++i) o << (i ? ", " : "") << axis_name(r.axes[i]);
+  o << "): " << to_string(r.kind);
+  if (!r.vertices.empty()) {
+    o << ", " << (r.kind == RegionKind::polygon ? "vertices counter-clockwise" : "points") << ":";
+    for (const auto& v : r.vertices) o << " " << fmt_vec(v);
+  }
+  if (!r.rays.empty()) {
+    o << ", rays:";
+    for (const auto& v : r.rays) o << " " << fmt_vec(v);
+  }
+  o << "\n";
 }
 
 }  // namespace
@@ -292,6 +426,7 @@ json to_json(const Model& model, const Analysis& a, const ReportOptions& options
   ij["W0"] = cols;
   ij["zero_columns"] = f.zero_columns;
   j["internal_force"] = ij;
+  if (a.quality) j["quality"] = quality_json(*a.quality, digits);
   return j;
 }
 
@@ -389,6 +524,10 @@ std::string to_text(const Model& model, const Analysis& a, const ReportOptions& 
   }
   o << "  methods: exact LP says " << (f.lp_may ? "may" : "never") << ", exact hull says " << (f.hull_may ? "may" : "never")
     << " (they must agree)\n";
+  if (a.quality) {
+    o << "\n";
+    quality_text(o, model, *a.quality, digits);
+  }
   return o.str();
 }
 

@@ -2,6 +2,7 @@
 
 #include "hull/exact_lp.h"
 #include "analysis/nearest_facet.h"
+#include "analysis/nearest_point.h"
 
 #include "wrenchcert/error.h"
 
@@ -42,9 +43,37 @@ SignedMeasure measure_from_squared(int sign, const Rational& sq) {
 
 Rational quad(const RMat& m, const RVec& x) { return dot(x, m * x); }
 
-// Q in P minimising Q^T D Q (D = M^-1) or |K^-1 Q|_1 (D empty, kinv given):
-// variables Q (free), lambda (points, sum 1), mu (rays), [s (|.|_1 bounds)].
-ProgramSolution nearest_point_program(const Polyhedron& P, const RMat* metric_inv, const RMat* kinv) {
+// Squared binding value max_i (a . l_i)^2 with l_i = K e_i (or a_i^2 M_ii for diagonal M),
+// and the binding axis i.
+struct Binding { Rational value; std::size_t axis; int sign; };
+Binding z1_binding(const RVec& a, const Model& m, const std::optional<RMat>& k, bool diagonal) {
+  Binding b{0, 0, 0};
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    Rational v, al;
+    if (k) {
+      al = 0;
+      for (std::size_t r = 0; r < a.size(); ++r) al += a[r] * (*k)(r, i);
+      v = al * al;
+    } else if (diagonal) {
+      al = a[i];
+      v = a[i] * a[i] * m.inertia(i, i);
+    }
+    if (v > b.value) b = {v, i, sgn(al)};
+  }
+  return b;
+}
+
+bool is_diagonal(const RMat& m) {
+  for (std::size_t i = 0; i < m.rows; ++i)
+    for (std::size_t j = 0; j < m.cols; ++j)
+      if (i != j && m(i, j) != 0) return false;
+  return true;
+}
+
+}  // namespace
+
+// Variables Q (free), lambda (points, sum 1), mu (rays), [s (|.|_1 bounds)].
+ProgramSolution internal::nearest_point_program(const Polyhedron& P, const RMat* metric_inv, const RMat* kinv) {
   const std::size_t n = static_cast<std::size_t>(P.n), G = P.generators.size();
   const std::size_t extra = kinv ? n : 0, nv = n + G + extra;
   Program p;
@@ -83,35 +112,6 @@ ProgramSolution nearest_point_program(const Polyhedron& P, const RMat* metric_in
   if (s.status != ProgramStatus::optimal) internal_error("nearest_point_program", "the nearest-point program is not optimal");
   return s;
 }
-
-// Squared binding value max_i (a . l_i)^2 with l_i = K e_i (or a_i^2 M_ii for diagonal M),
-// and the binding axis i.
-struct Binding { Rational value; std::size_t axis; int sign; };
-Binding z1_binding(const RVec& a, const Model& m, const std::optional<RMat>& k, bool diagonal) {
-  Binding b{0, 0, 0};
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    Rational v, al;
-    if (k) {
-      al = 0;
-      for (std::size_t r = 0; r < a.size(); ++r) al += a[r] * (*k)(r, i);
-      v = al * al;
-    } else if (diagonal) {
-      al = a[i];
-      v = a[i] * a[i] * m.inertia(i, i);
-    }
-    if (v > b.value) b = {v, i, sgn(al)};
-  }
-  return b;
-}
-
-bool is_diagonal(const RMat& m) {
-  for (std::size_t i = 0; i < m.rows; ++i)
-    for (std::size_t j = 0; j < m.cols; ++j)
-      if (i != j && m(i, j) != 0) return false;
-  return true;
-}
-
-}  // namespace
 
 std::size_t internal::facet_minimising(const Polyhedron& P, FacetWeight weight, const RMat& matrix) {
   if (P.facets.empty()) internal_error("facet_minimising", "called without facets");

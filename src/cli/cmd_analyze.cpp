@@ -1,4 +1,4 @@
-// `wrenchcert analyze CASE [--json] [--certificate FILE]`
+// `wrenchcert analyze CASE [--json] [--certificate FILE] [--quality]`
 #include "cli/cli.h"
 #include "wrenchcert/analyze.h"
 #include "wrenchcert/certificate.h"
@@ -14,6 +14,7 @@ namespace {
 struct AnalyzeArgs {
   std::string case_path, certificate;
   bool json = false;
+  bool quality = false;
   int digits = 17;
   Common* common = nullptr;
 } args;
@@ -31,6 +32,7 @@ int run_analyze() {
     };
   }
   options.max_generators = args.common->limits.max_generators;
+  options.quality = args.quality;
   Analysis a = analyze(model, options);
   ReportOptions ro;
   ro.digits = args.digits;
@@ -50,6 +52,9 @@ WRENCHCERT_COMMAND(Command{
       sub->add_option("CASE", args.case_path, "case file (JSON, docs/case-format.md; - for standard input)")->required();
       sub->add_flag("--json", args.json, "print JSON instead of the readable report");
       sub->add_option("--certificate", args.certificate, "also write a checkable certificate (docs/certificates.md)");
+      sub->add_flag("--quality", args.quality,
+                    "also compute the grasp and balance measures: force closure, epsilon of GWS_L1 and GWS_Linf, "
+                    "volume of GWS_L1, generator margin, support region (docs/theory.md)");
       sub->add_option("--digits", args.digits, "significant digits of decimals")->check(integer_in(15, 1000))->capture_default_str();
       common.add_limit_options(sub);
       return sub;

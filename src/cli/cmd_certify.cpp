@@ -61,7 +61,9 @@ int run_certify() {
   std::vector<std::pair<std::string, std::string>> files;  // path, content
   for (const auto& [path, m] : todo) {
     try {
-      files.emplace_back(path, reference_json(m, analyze(m), m.source_text).dump(2) + "\n");
+      AnalyzeOptions options;
+      options.quality = true;  // a reference file carries the grasp and balance measures too
+      files.emplace_back(path, reference_json(m, analyze(m, options), m.source_text).dump(2) + "\n");
     } catch (const InputError& e) {  // validate(Model) inside analyze
       bad_input(e);
     }

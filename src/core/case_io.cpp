@@ -198,7 +198,7 @@ Model parse_case(const std::string& text, const std::string& source, const Input
   json doc = parse_json_exact(text, source);
   Reader root(doc, "", source, limits);
   root.expect_object({"name", "description", "dimension", "object", "friction", "contacts", "external_wrenches",
-                      "matrix", "expected", "comment"});
+                      "matrix", "quality", "expected", "comment"});
   Model m;
   m.source = source;
   m.source_text = text;
@@ -208,6 +208,9 @@ Model parse_case(const std::string& text, const std::string& source, const Input
   if (root.has("matrix")) {
     for (const char* k : {"dimension", "object", "friction", "contacts", "external_wrenches"})
       if (root.has(k)) root.at(k).fail("a matrix-mode case (\"matrix\") takes no geometry fields");
+    if (root.has("quality"))
+      root.at("quality").fail("a matrix-mode case takes no \"quality\" settings (matrix.W's columns are the wrenches as given; "
+                              "torque_scale applies to contact moments)");
     m.matrix_mode = true;
     read_matrix_mode(root, m);
     return m;
@@ -279,6 +282,17 @@ Model parse_case(const std::string& text, const std::string& source, const Input
       w.expect_object({"name", "wrench"});
       m.known_wrenches.push_back({w.has("name") ? w.at("name").str() : "external " + std::to_string(i),
                                   w.at("wrench").vector(n)});
+    }
+  }
+
+  // Settings of the grasp and balance measures.
+  if (root.has("quality")) {
+    Reader qs = root.at("quality");
+    qs.expect_object({"torque_scale"});
+    if (qs.has("torque_scale")) {
+      m.torque_scale = qs.at("torque_scale").number();
+      if (m.torque_scale <= 0)
+        qs.at("torque_scale").fail("expected a torque scale > 0 (the factor of the moments in the grasp wrenches)");
     }
   }
 

@@ -594,7 +594,7 @@ CertificateCheck check_reference(const json& ref, const std::string& source, con
   if (rd.number(rd.at(ref, "format_version", ""), "/format_version") != 1)
     throw InputError(source, "/format_version", "expected reference format version 1");
   rd.only(ref, "", {"format", "format_version", "tool_version", "case", "case_name", "case_hash", "stability", "facets",
-                    "internal_force", "quantities", "certificate"});
+                    "internal_force", "quantities", "quality", "certificate"});
   const json& cert = rd.at(ref, "certificate", "");
   std::optional<std::size_t> facet_count;
   CertificateCheck out;
@@ -631,7 +631,11 @@ CertificateCheck check_reference(const json& ref, const std::string& source, con
     require(rd.text(rd.at(ri, "verdict", "/internal_force"), "/internal_force/verdict") == iv, "/internal_force/verdict",
             "the certificate proves " + iv);
     const json& q = rd.at(ref, "quantities", "");
-    rd.only(q, "/quantities", {"stability.verdict", "z", "z_squared", "z1", "z1_squared", "facets", "internal_force.verdict"});
+    // The grasp and balance measures (docs/crosscheck.md#reference-files) are
+    // accepted but not yet certified: the message below says so.
+    rd.only(q, "/quantities", {"stability.verdict", "z", "z_squared", "z1", "z1_squared", "facets", "internal_force.verdict",
+                               "force_closure", "epsilon_l1", "epsilon_l1_squared", "epsilon_linf", "epsilon_linf_squared",
+                               "volume_l1", "generator_margin", "support_region.vertex_count"});
     require(rd.text(rd.at(q, "internal_force.verdict", "/quantities"), "/quantities/internal_force.verdict") == iv,
             "/quantities/internal_force.verdict", "the certificate proves " + iv);
     if (cert.contains("stability")) {
@@ -661,7 +665,8 @@ CertificateCheck check_reference(const json& ref, const std::string& source, con
               "the certificate proves " + std::to_string(*facet_count) + " facets");
     }
     out.verified.push_back("reference file: case hash, case name and verdicts match the certificate" +
-                           std::string(facet_count ? ", and the facet count" : "") + "; decimals not checked");
+                           std::string(facet_count ? ", and the facet count" : "") + "; decimals not checked" +
+                           (ref.contains("quality") ? "; the grasp and balance measures (quality) are not certified" : ""));
   } catch (const CertificateFailure& f) {
     out = failed(f.claim, f.message);
     out.reference = true;

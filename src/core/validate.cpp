@@ -96,6 +96,8 @@ void check_matrix_mode(const Checker& c, const Model& m) {
   if (m.weight != 0) c.fail("/weight", std::string("expected 0 (give gravity as a known wrench): ") + geometry);
   check_known_wrenches(c, m, rows);
   check_inertia(c, m, rows);
+  if (m.torque_scale != 1)
+    c.fail("/torque_scale", "expected 1: matrix_W's columns are the wrenches as given (torque_scale scales contact moments)");
 }
 
 void check_contact(const Checker& c, const Model& m, std::size_t index) {
@@ -160,6 +162,9 @@ void check_geometry(const Checker& c, const Model& m) {
                  " (the model does not add it itself; or set weight = 0)");
   }
   check_inertia(c, m, n);
+  if (m.torque_scale <= 0)
+    c.fail("/torque_scale", "expected a torque scale > 0, got " + to_string(m.torque_scale) +
+                                " (the factor of the moments in the grasp wrenches; 1 leaves them unscaled)");
   std::set<std::string> names;
   for (std::size_t i = 0; i < m.contacts.size(); ++i) {
     check_contact(c, m, i);

@@ -7,9 +7,6 @@
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/convex_hull_3.h>
-#include <CGAL/Spatial_sort_traits_adapter_d.h>
-#include <CGAL/property_map.h>
-#include <CGAL/spatial_sort.h>
 
 #include <map>
 #include <numeric>
@@ -23,16 +20,6 @@ using namespace cgal_dd;
 // Exact predicates and constructions in 3-D, for planar tasks' hulls.
 using Epeck3 = CGAL::Exact_predicates_exact_constructions_kernel;
 using Mesh3 = CGAL::Surface_mesh<Epeck3::Point_3>;
-
-// Indices of `pts` in Hilbert-curve order (CGAL spatial sort, exact predicates).
-std::vector<std::size_t> spatial_order(const std::vector<KPoint>& pts) {
-  std::vector<std::size_t> order(pts.size());
-  std::iota(order.begin(), order.end(), 0);
-  using Map = CGAL::Pointer_property_map<KPoint>::const_type;
-  using Traits = CGAL::Spatial_sort_traits_adapter_d<Kernel, Map>;
-  CGAL::spatial_sort(order.begin(), order.end(), Traits(CGAL::make_property_map(pts)));
-  return order;
-}
 
 }  // namespace
 

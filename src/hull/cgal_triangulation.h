@@ -10,7 +10,11 @@
 #include <CGAL/gmpxx.h>
 #include <CGAL/Epeck_d.h>
 #include <CGAL/Triangulation.h>
+#include <CGAL/Spatial_sort_traits_adapter_d.h>
+#include <CGAL/property_map.h>
+#include <CGAL/spatial_sort.h>
 
+#include <numeric>
 #include <vector>
 
 namespace wrenchcert::internal::cgal_dd {
@@ -28,6 +32,19 @@ inline KPoint to_point(const RVec& x) {
   c.reserve(x.size());
   for (const auto& v : x) c.emplace_back(v);
   return KPoint(static_cast<int>(x.size()), c.begin(), c.end());
+}
+
+/// Indices of `pts` in Hilbert-curve order (CGAL spatial sort, exact
+/// predicates): inserting in this order, each time starting the walk from the
+/// last vertex, keeps point location short (what Triangulation::insert(range)
+/// does) while the caller keeps the point -> index correspondence.
+inline std::vector<std::size_t> spatial_order(const std::vector<KPoint>& pts) {
+  std::vector<std::size_t> order(pts.size());
+  std::iota(order.begin(), order.end(), 0);
+  using Map = CGAL::Pointer_property_map<KPoint>::const_type;
+  using Traits = CGAL::Spatial_sort_traits_adapter_d<Kernel, Map>;
+  CGAL::spatial_sort(order.begin(), order.end(), Traits(CGAL::make_property_map(pts)));
+  return order;
 }
 
 }  // namespace wrenchcert::internal::cgal_dd

@@ -109,4 +109,82 @@ std::optional<RVec> float_guided_separator(const std::vector<RVec>& vectors) {
   return primitive_integer(y);
 }
 
+std::optional<VerifiedOptimum> float_guided_optimum(const std::vector<RVec>& rows, const RVec& b, const RVec& c,
+                                                    const std::vector<bool>& nonneg) {
+  const std::size_t nv = c.size(), m = rows.size();
+  if (nv == 0 || m == 0 || b.size() != m || nonneg.size() != nv) return std::nullopt;
+  GlpkProblem lp = make_glpk_problem();
+  glp_set_obj_dir(lp.get(), GLP_MIN);
+  glp_add_rows(lp.get(), static_cast<int>(m));
+  glp_add_cols(lp.get(), static_cast<int>(nv));
+  std::vector<int> ia{0}, ja{0};
+  std::vector<double> ar{0.0};
+  for (std::size_t i = 0; i < m; ++i) {
+    if (rows[i].size() != nv) return std::nullopt;
+    const double rhs = to_double(b[i]);
+    if (!std::isfinite(rhs)) return std::nullopt;
+    glp_set_row_bnds(lp.get(), static_cast<int>(i) + 1, GLP_FX, rhs, rhs);
+    for (std::size_t j = 0; j < nv; ++j) {
+      if (rows[i][j] == 0) continue;
+      const double v = to_double(rows[i][j]);
+      if (!std::isfinite(v)) return std::nullopt;
+      ia.push_back(static_cast<int>(i) + 1);
+      ja.push_back(static_cast<int>(j) + 1);
+      ar.push_back(v);
+    }
+  }
+  for (std::size_t j = 0; j < nv; ++j) {
+    const double cj = to_double(c[j]);
+    if (!std::isfinite(cj)) return std::nullopt;
+    glp_set_obj_coef(lp.get(), static_cast<int>(j) + 1, cj);
+    glp_set_col_bnds(lp.get(), static_cast<int>(j) + 1, nonneg[j] ? GLP_LO : GLP_FR, 0.0, 0.0);
+  }
+  if (ar.size() > 1) glp_load_matrix(lp.get(), static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
+  glp_smcp parm = guidance_simplex_parameters(lp);
+  if (glp_simplex(lp.get(), &parm) != 0 || glp_get_status(lp.get()) != GLP_OPT) return std::nullopt;
+  // Exact: x_B from A_B x_B = b; y from the dual equations of the basic
+  // columns and of the free columns GLPK left nonbasic (at 0).
+  std::vector<std::size_t> basic, tight;
+  for (std::size_t j = 0; j < nv; ++j) {
+    const int st = glp_get_col_stat(lp.get(), static_cast<int>(j) + 1);
+    if (st == GLP_BS) basic.push_back(j);
+    if (st == GLP_BS || !nonneg[j]) tight.push_back(j);
+  }
+  VerifiedOptimum out;
+  out.x.assign(nv, Rational(0));
+  if (!basic.empty()) {
+    RMat ab(m, basic.size());
+    for (std::size_t i = 0; i < m; ++i)
+      for (std::size_t k = 0; k < basic.size(); ++k) ab(i, k) = rows[i][basic[k]];
+    auto xb = solve(ab, b);
+    if (!xb) return std::nullopt;
+    for (std::size_t k = 0; k < basic.size(); ++k) out.x[basic[k]] = (*xb)[k];
+  }
+  RMat at(tight.size(), m);
+  RVec ct(tight.size());
+  for (std::size_t k = 0; k < tight.size(); ++k) {
+    for (std::size_t i = 0; i < m; ++i) at(k, i) = rows[i][tight[k]];
+    ct[k] = c[tight[k]];
+  }
+  if (tight.empty()) {
+    out.y.assign(m, Rational(0));
+  } else {
+    auto y = solve(at, ct);
+    if (!y) return std::nullopt;
+    out.y = std::move(*y);
+  }
+  // The proof: primal feasible, dual feasible, equal objective values.
+  for (std::size_t i = 0; i < m; ++i)
+    if (dot(rows[i], out.x) != b[i]) return std::nullopt;
+  for (std::size_t j = 0; j < nv; ++j) {
+    if (nonneg[j] && out.x[j] < 0) return std::nullopt;
+    Rational aty = 0;
+    for (std::size_t i = 0; i < m; ++i) aty += rows[i][j] * out.y[i];
+    if (nonneg[j] ? aty > c[j] : aty != c[j]) return std::nullopt;
+  }
+  out.value = dot(c, out.x);
+  if (out.value != dot(b, out.y)) return std::nullopt;
+  return out;
+}
+
 }  // namespace wrenchcert::internal

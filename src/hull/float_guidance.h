@@ -28,4 +28,23 @@ std::optional<RVec> float_guided_nonnegative_solution(const std::vector<RVec>& r
 /// "no separator exists".
 std::optional<RVec> float_guided_separator(const std::vector<RVec>& vectors);
 
+/// An optimal primal-dual pair, verified exactly, of the linear program
+///   minimise c.x  s.t.  A x = b,  x_j >= 0 where nonneg[j], x_j free elsewhere,
+/// and its dual
+///   maximise b.y  s.t.  (A^T y)_j <= c_j where nonneg[j], = c_j elsewhere.
+struct VerifiedOptimum {
+  RVec x, y;
+  Rational value;  ///< c.x = b.y
+};
+
+/// GLPK solves the program in double only to choose a basis; x (basic
+/// columns from A_B x_B = b, the others 0) and y (from the basic and the
+/// nonbasic free columns' dual equations) are then solved exactly and
+/// returned only if A x = b, the sign conditions, every dual constraint and
+/// c.x = b.y hold exactly: a proof of optimality.  nullopt means "not found
+/// this way" (GLPK failed or found no optimum, or its basis does not verify),
+/// never "infeasible" or "unbounded".  rows: each of length c.size().
+std::optional<VerifiedOptimum> float_guided_optimum(const std::vector<RVec>& rows, const RVec& b, const RVec& c,
+                                                    const std::vector<bool>& nonneg);
+
 }  // namespace wrenchcert::internal

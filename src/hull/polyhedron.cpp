@@ -8,7 +8,9 @@
 #include "wrenchcert/error.h"
 
 #include <algorithm>
+#include <map>
 #include <numeric>
+#include <stdexcept>
 
 namespace wrenchcert {
 
@@ -491,19 +493,13 @@ std::optional<KPolyhedron> nonnegative_solutions(const RMat& A, const RVec& tau)
   return out;
 }
 
-Polyhedron build_polyhedron(const WrenchData& data, const HullOptions& options) {
-  Polyhedron P;
-  P.n = data.n;
-  const std::size_t n = static_cast<std::size_t>(data.n), N = n + 1;
+namespace {
 
-  VRepresentation v = minkowski_generators(data);
-  if (v.infeasible_contact) {
-    P.empty = true;
-    P.empty_contact = *v.infeasible_contact;
-    P.dimension = -1;
-    P.construction = {HullRoute::empty, LinealityRoute::no_rays, 0, 0};
-    return P;
-  }
+// Stages 2-11 on a V-representation with at least one point.
+Polyhedron polyhedron_of(int dim, const VRepresentation& v, const HullOptions& options) {
+  Polyhedron P;
+  P.n = dim;
+  const std::size_t n = static_cast<std::size_t>(dim), N = n + 1;
   P.generators = v.points;
   P.generators.insert(P.generators.end(), v.rays.begin(), v.rays.end());
   P.bounded = v.rays.empty();
@@ -552,6 +548,42 @@ Polyhedron build_polyhedron(const WrenchData& data, const HullOptions& options) 
   P.facets = polyhedron_facets(std::move(cone.facets), P.generators, P.equations, n);
   if (lin.basis.empty()) P.vertices = pointed_vertices(P, v.points.size());
   return P;
+}
+
+}  // namespace
+
+Polyhedron build_polyhedron(const WrenchData& data, const HullOptions& options) {
+  VRepresentation v = minkowski_generators(data);
+  if (v.infeasible_contact) {
+    Polyhedron P;
+    P.n = data.n;
+    P.empty = true;
+    P.empty_contact = *v.infeasible_contact;
+    P.dimension = -1;
+    P.construction = {HullRoute::empty, LinealityRoute::no_rays, 0, 0};
+    return P;
+  }
+  return polyhedron_of(data.n, v, options);
+}
+
+Polyhedron build_polyhedron_from_generators(int n, const std::vector<Generator>& generators,
+                                            const HullOptions& options) {
+  if (n < 1) throw std::invalid_argument("build_polyhedron_from_generators: n must be >= 1");
+  VRepresentation v;
+  std::map<RVec, std::size_t> point_at;  // repeated points: one generator, the sources merged
+  for (const auto& g : generators) {
+    if (g.w.size() != static_cast<std::size_t>(n))
+      throw std::invalid_argument("build_polyhedron_from_generators: a generator's length is not n");
+    if (!g.is_point) {
+      if (!is_zero(g.w)) v.rays.push_back(g);
+      continue;
+    }
+    auto [it, fresh] = point_at.emplace(g.w, v.points.size());
+    if (fresh) v.points.push_back(g);
+    else v.points[it->second].sources.insert(v.points[it->second].sources.end(), g.sources.begin(), g.sources.end());
+  }
+  if (v.points.empty()) throw std::invalid_argument("build_polyhedron_from_generators: no point generator");
+  return polyhedron_of(n, v, options);
 }
 
 }  // namespace wrenchcert

@@ -2,6 +2,7 @@
 
 #include "wrenchcert/certificate.h"
 #include "core/io.h"
+#include "wrenchcert/error.h"
 #include "wrenchcert/report.h"
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -39,29 +41,62 @@ const char* to_string(FixtureQuantity q) {
     case FixtureQuantity::stability_verdict: return "stability.verdict";
     case FixtureQuantity::internal_force_verdict: return "internal_force.verdict";
     case FixtureQuantity::facets: return "facets";
+    case FixtureQuantity::force_closure: return "force_closure";
+    case FixtureQuantity::epsilon_l1: return "epsilon_l1";
+    case FixtureQuantity::epsilon_l1_squared: return "epsilon_l1_squared";
+    case FixtureQuantity::epsilon_linf: return "epsilon_linf";
+    case FixtureQuantity::epsilon_linf_squared: return "epsilon_linf_squared";
+    case FixtureQuantity::volume_l1: return "volume_l1";
+    case FixtureQuantity::generator_margin: return "generator_margin";
+    case FixtureQuantity::support_region_vertex_count: return "support_region.vertex_count";
   }
   return "?";
 }
 
+bool is_quality_quantity(FixtureQuantity q) {
+  switch (q) {
+    case FixtureQuantity::force_closure:
+    case FixtureQuantity::epsilon_l1:
+    case FixtureQuantity::epsilon_l1_squared:
+    case FixtureQuantity::epsilon_linf:
+    case FixtureQuantity::epsilon_linf_squared:
+    case FixtureQuantity::volume_l1:
+    case FixtureQuantity::generator_margin:
+    case FixtureQuantity::support_region_vertex_count: return true;
+    default: return false;
+  }
+}
+
 namespace {
 
-const char* kQuantities = "one of z, z_squared, z1, z1_squared, stability.verdict, internal_force.verdict, facets";
+const char* kQuantities =
+    "one of z, z_squared, z1, z1_squared, stability.verdict, internal_force.verdict, facets, force_closure, epsilon_l1, "
+    "epsilon_l1_squared, epsilon_linf, epsilon_linf_squared, volume_l1, generator_margin, support_region.vertex_count";
 
 std::optional<FixtureQuantity> parse_quantity(const std::string& s) {
   for (auto q : {FixtureQuantity::z, FixtureQuantity::z_squared, FixtureQuantity::z1, FixtureQuantity::z1_squared,
-                 FixtureQuantity::stability_verdict, FixtureQuantity::internal_force_verdict, FixtureQuantity::facets})
+                 FixtureQuantity::stability_verdict, FixtureQuantity::internal_force_verdict, FixtureQuantity::facets,
+                 FixtureQuantity::force_closure, FixtureQuantity::epsilon_l1, FixtureQuantity::epsilon_l1_squared,
+                 FixtureQuantity::epsilon_linf, FixtureQuantity::epsilon_linf_squared, FixtureQuantity::volume_l1,
+                 FixtureQuantity::generator_margin, FixtureQuantity::support_region_vertex_count})
     if (s == to_string(q)) return q;
   return std::nullopt;
 }
 
 bool is_verdict_quantity(FixtureQuantity q) {
-  return q == FixtureQuantity::stability_verdict || q == FixtureQuantity::internal_force_verdict;
+  return q == FixtureQuantity::stability_verdict || q == FixtureQuantity::internal_force_verdict ||
+         q == FixtureQuantity::force_closure;
+}
+
+bool is_count_quantity(FixtureQuantity q) {
+  return q == FixtureQuantity::facets || q == FixtureQuantity::support_region_vertex_count;
 }
 
 const std::vector<std::string>& allowed_verdicts(FixtureQuantity q) {
   static const std::vector<std::string> st{"stable", "unstable_equilibrium", "non_equilibrium", "infeasible"};
   static const std::vector<std::string> in{"never", "may"};
-  return q == FixtureQuantity::stability_verdict ? st : in;
+  static const std::vector<std::string> fc{"true", "false"};
+  return q == FixtureQuantity::stability_verdict ? st : q == FixtureQuantity::force_closure ? fc : in;
 }
 
 std::string lower(std::string s) {
@@ -93,14 +128,23 @@ void finish_fixture(Fixture& f, const std::string& file, const std::string& valu
     if (tol_text) throw InputError(file, tol_where, "no tolerance for a verdict (verdicts compare exactly)");
     return;
   }
+  const char* count_text = f.quantity == FixtureQuantity::facets ? "a facet count (integer >= 0)" : "a vertex count (integer >= 0)";
+  if (f.quantity == FixtureQuantity::generator_margin && f.value_text == "infeasible") {
+    if (tol_text) throw InputError(file, tol_where, "no tolerance for \"infeasible\" (it compares exactly)");
+    return;
+  }
   if (is_inf_text(f.value_text)) {
-    if (f.quantity == FixtureQuantity::facets) throw InputError(file, value_where, "a facet count (integer >= 0)");
+    if (is_count_quantity(f.quantity)) throw InputError(file, value_where, count_text);
     f.value_infinite = true;
   } else {
     f.value = parse_rational(f.value_text, 1000);
-    if (!f.value) throw InputError(file, value_where, "a number (integer, decimal \"0.25\", fraction \"1/3\") or \"inf\"");
-    if (f.quantity == FixtureQuantity::facets && (f.value->get_den() != 1 || *f.value < 0))
-      throw InputError(file, value_where, "a facet count (integer >= 0)");
+    if (!f.value)
+      throw InputError(file, value_where,
+                       f.quantity == FixtureQuantity::generator_margin
+                           ? "a number (integer, decimal \"0.25\", fraction \"1/3\"), \"inf\" or \"infeasible\""
+                           : "a number (integer, decimal \"0.25\", fraction \"1/3\") or \"inf\"");
+    if (is_count_quantity(f.quantity) && (f.value->get_den() != 1 || *f.value < 0))
+      throw InputError(file, value_where, count_text);
   }
   if (tol_text) {
     f.tolerance = parse_rational(*tol_text, 1000);
@@ -111,7 +155,7 @@ void finish_fixture(Fixture& f, const std::string& file, const std::string& valu
 std::string node_text(const nlohmann::json& node, const std::string& file, const std::string& where,
                       const char* expected) {
   if (node.is_string()) return node.get<std::string>();
-  if (node.is_number_integer() || node.is_number_unsigned()) return node.dump();
+  if (node.is_number_integer() || node.is_number_unsigned() || node.is_boolean()) return node.dump();
   throw InputError(file, where, expected);
 }
 
@@ -273,6 +317,86 @@ void compare_measure(FixtureOutcome& o, const SignedMeasure& m, bool squared) {
              (o.pass ? "<=" : ">") + " tolerance, decided exactly)";
 }
 
+SignedMeasure as_signed(const GwsEpsilon& e) {
+  SignedMeasure m;
+  m.sign = e.sign;
+  m.squared = e.squared;
+  m.value = e.value;
+  return m;
+}
+
+std::string margin_exact_text(const GeneratorMargin& g) {
+  return g.status == MarginStatus::finite ? to_string(g.t) : g.status == MarginStatus::unbounded ? "inf" : "infeasible";
+}
+
+void compare_rational(FixtureOutcome& o, const Rational& ref) {
+  const Fixture& f = o.fixture;
+  o.reference = to_string(ref);
+  o.reference_decimal = to_decimal(ref);
+  if (f.value_infinite || !f.value) {
+    o.reason = "expected " + f.value_text + ", the reference is " + o.reference;
+    return;
+  }
+  o.pass = f.tolerance ? abs(ref - *f.value) <= *f.tolerance : ref == *f.value;
+  o.reason = f.tolerance ? std::string(o.pass ? "" : "not ") + "within tolerance " + to_string(*f.tolerance) + " (decided exactly)"
+                         : (o.pass ? "equal exactly" : "not equal exactly");
+}
+
+// The grasp and balance measures (quality.h); their reasons when unavailable.
+void check_quality_fixture(FixtureOutcome& o, const Analysis& a) {
+  const Fixture& f = o.fixture;
+  if (!a.quality) {
+    o.reference = "none";
+    o.reason = "the analysis has no grasp and balance measures (analyse with AnalyzeOptions::quality)";
+    return;
+  }
+  const QualityResult& q = *a.quality;
+  auto missing = [&](const std::string& why) {
+    o.reference = "unavailable";
+    o.reason = "no exact reference value: " + why;
+  };
+  switch (f.quantity) {
+    case FixtureQuantity::force_closure:
+      if (!q.force_closure.available()) return missing(q.force_closure.unavailable);
+      o.reference = q.force_closure.value->force_closure ? "true" : "false";
+      o.pass = o.reference == f.value_text;
+      o.reason = o.pass ? "same answer" : "different answer";
+      return;
+    case FixtureQuantity::epsilon_l1:
+    case FixtureQuantity::epsilon_l1_squared:
+    case FixtureQuantity::epsilon_linf:
+    case FixtureQuantity::epsilon_linf_squared: {
+      const bool l1 = f.quantity == FixtureQuantity::epsilon_l1 || f.quantity == FixtureQuantity::epsilon_l1_squared;
+      const Measured<GwsEpsilon>& m = l1 ? q.epsilon_l1 : q.epsilon_linf;
+      if (!m.available()) return missing(m.unavailable);
+      compare_measure(o, as_signed(*m.value),
+                      f.quantity == FixtureQuantity::epsilon_l1_squared || f.quantity == FixtureQuantity::epsilon_linf_squared);
+      return;
+    }
+    case FixtureQuantity::volume_l1:
+      if (!q.volume_l1.available()) return missing(q.volume_l1.unavailable);
+      return compare_rational(o, *q.volume_l1.value);
+    case FixtureQuantity::generator_margin: {
+      if (!q.generator_margin.available()) return missing(q.generator_margin.unavailable);
+      const GeneratorMargin& g = *q.generator_margin.value;
+      if (g.status == MarginStatus::finite) return compare_rational(o, g.t);
+      o.reference = o.reference_decimal = margin_exact_text(g);
+      o.pass = g.status == MarginStatus::unbounded ? f.value_infinite : f.value_text == "infeasible";
+      o.reason = o.pass ? "both " + o.reference : "the reference is " + o.reference;
+      return;
+    }
+    case FixtureQuantity::support_region_vertex_count: {
+      if (!q.support_region.available()) return missing(q.support_region.unavailable);
+      Rational nv(static_cast<long>(q.support_region.value->vertices.size()));
+      o.reference = to_string(nv);
+      o.pass = f.value && (f.tolerance ? abs(nv - *f.value) <= *f.tolerance : nv == *f.value);
+      o.reason = o.pass ? "same vertex count" : "different vertex count";
+      return;
+    }
+    default: internal_error("check_quality_fixture", "not a quality quantity");
+  }
+}
+
 }  // namespace
 
 std::vector<Fixture> load_fixtures(const std::string& path) {
@@ -309,6 +433,10 @@ FixtureOutcome check_fixture(const Fixture& f, const Model& model, const Analysi
       return o;
     default: break;
   }
+  if (is_quality_quantity(f.quantity)) {
+    check_quality_fixture(o, a);
+    return o;
+  }
   if (!a.stability) {
     o.reference = "none";
     o.reason = "the case has no stability analysis (matrix mode without W)";
@@ -337,11 +465,17 @@ FixtureOutcome check_fixture(const Fixture& f, const Model& model, const Analysi
 std::vector<FixtureOutcome> verify_fixtures(const std::vector<Fixture>& fixtures, const InputLimits& limits) {
   std::map<std::string, std::pair<Model, Analysis>> cache;
   std::map<std::string, std::string> bad;  // case path -> InputError message
+  std::set<std::string> wants_quality;     // cases with a grasp-measure fixture
+  for (const auto& f : fixtures)
+    if (is_quality_quantity(f.quantity)) wants_quality.insert(f.case_path);
   for (const auto& f : fixtures)
     if (!cache.count(f.case_path) && !bad.count(f.case_path)) {
       try {
         Model m = load_case(f.case_path, limits);
-        Analysis a = analyze(m);
+        AnalyzeOptions options;
+        options.quality = wants_quality.count(f.case_path) > 0;
+        options.max_generators = limits.max_generators;
+        Analysis a = analyze(m, options);
         cache.emplace(f.case_path, std::make_pair(std::move(m), std::move(a)));
       } catch (const InputError& e) {
         // One bad case must not hide the verdicts on the others.
@@ -396,6 +530,65 @@ nlohmann::json measure_ref(const SignedMeasure& m) {
   j["note"] = measure_note(m.basis);
   return j;
 }
+// The grasp and balance measures: an object "quality" and their quantities
+// (null when unavailable; the object says why).  Not yet certified:
+// `wrenchcert check` accepts them without checking them.
+void add_quality_reference(nlohmann::json& j, nlohmann::json& q, const QualityResult& r) {
+  using nlohmann::json;
+  auto unavailable = [](const std::string& why) { return json{{"unavailable", why}}; };
+  json o;
+  o["torque_scale"] = to_string(r.torque_scale);
+  if (r.force_closure.available()) {
+    o["force_closure"] = r.force_closure.value->force_closure;
+    q["force_closure"] = r.force_closure.value->force_closure ? "true" : "false";
+  } else {
+    o["force_closure"] = unavailable(r.force_closure.unavailable);
+    q["force_closure"] = nullptr;
+  }
+  for (auto [key, m] : {std::pair{std::string("epsilon_l1"), &r.epsilon_l1}, std::pair{std::string("epsilon_linf"), &r.epsilon_linf}}) {
+    if (m->available()) {
+      const SignedMeasure sm = as_signed(*m->value);
+      json e = measure_ref(sm);
+      e["note"] = epsilon_note(m->value->basis);
+      o[key] = e;
+      q[key] = measure_exact_text(sm);
+      q[key + "_squared"] = to_string(m->value->squared);
+    } else {
+      o[key] = unavailable(m->unavailable);
+      q[key] = q[key + "_squared"] = nullptr;
+    }
+  }
+  if (r.volume_l1.available()) {
+    o["volume_l1"] = {{"exact", to_string(*r.volume_l1.value)}, {"decimal", to_decimal(*r.volume_l1.value)}};
+    q["volume_l1"] = to_string(*r.volume_l1.value);
+  } else {
+    o["volume_l1"] = unavailable(r.volume_l1.unavailable);
+    q["volume_l1"] = nullptr;
+  }
+  if (r.generator_margin.available()) {
+    const GeneratorMargin& g = *r.generator_margin.value;
+    o["generator_margin"] = {{"exact", margin_exact_text(g)},
+                             {"decimal", g.status == MarginStatus::finite ? json(to_decimal(g.t)) : json(margin_exact_text(g))}};
+    q["generator_margin"] = margin_exact_text(g);
+  } else {
+    o["generator_margin"] = unavailable(r.generator_margin.unavailable);
+    q["generator_margin"] = nullptr;
+  }
+  if (r.support_region.available()) {
+    const SupportRegion& s = *r.support_region.value;
+    json vertices = json::array(), rays = json::array(), axes = json::array();
+    for (int x : s.axes) axes.push_back(x == 0 ? "x" : x == 1 ? "y" : "z");
+    for (const auto& v : s.vertices) vertices.push_back(exact_vector(v));
+    for (const auto& v : s.rays) rays.push_back(exact_vector(v));
+    o["support_region"] = {{"kind", to_string(s.kind)}, {"axes", axes}, {"vertices", vertices}, {"rays", rays}};
+    q["support_region.vertex_count"] = s.vertices.size();
+  } else {
+    o["support_region"] = unavailable(r.support_region.unavailable);
+    q["support_region.vertex_count"] = nullptr;
+  }
+  j["quality"] = o;
+}
+
 }  // namespace
 
 nlohmann::json reference_json(const Model& model, const Analysis& a, const std::string& case_bytes) {
@@ -434,6 +627,7 @@ nlohmann::json reference_json(const Model& model, const Analysis& a, const std::
   }
   j["internal_force"] = {{"verdict", to_string(a.internal_force.verdict)}};
   q["internal_force.verdict"] = to_string(a.internal_force.verdict);
+  if (a.quality) add_quality_reference(j, q, *a.quality);
   j["quantities"] = q;
   j["certificate"] = make_certificate(model, a, case_bytes);
   return j;
