@@ -11,7 +11,8 @@
 //   wrenchcert_bench --memory-child FAMILY METHOD   (internal: one run, in a child)
 //
 // Benchmark names are METHOD/FAMILY with METHOD one of parse, analyze, full,
-// hull, glpk_z1, qhull, cddlib.  Any facet-count disagreement is printed as
+// hull, glpk_z1, qhull, cddlib, and quality (analyze with the grasp and
+// balance measures; not in the RESULTS.md tables).  Any facet-count disagreement is printed as
 // "FACET COUNT MISMATCH" and makes the exit status 3.
 #include "baselines.h"
 #include "families.h"
@@ -52,7 +53,7 @@ namespace wc = wrenchcert;
 
 namespace {
 
-enum class Method { parse, analyze, full, hull, glpk_z1, qhull, cddlib };
+enum class Method { parse, analyze, full, hull, glpk_z1, qhull, cddlib, quality };
 const std::vector<Method> kMethods{Method::parse, Method::analyze, Method::full, Method::hull,
                                    Method::glpk_z1, Method::qhull, Method::cddlib};
 const char* name_of(Method m) {
@@ -64,6 +65,7 @@ const char* name_of(Method m) {
     case Method::glpk_z1: return "glpk_z1";
     case Method::qhull: return "qhull";
     case Method::cddlib: return "cddlib";
+    case Method::quality: return "quality";
   }
   return "?";
 }
@@ -133,6 +135,12 @@ long run_once(const Prepared& p, Method m) {
     }
     case Method::qhull: return wb::qhull_facets(p.dvrep).facets;
     case Method::cddlib: return wb::cdd_facets(p.vrep).facets;
+    case Method::quality: {
+      wc::AnalyzeOptions options;
+      options.quality = true;
+      wc::Analysis a = wc::analyze(p.model, options);
+      return static_cast<long>(a.quality->gws_l1 ? a.quality->gws_l1->facets.size() : 0);
+    }
   }
   return 0;
 }
@@ -563,6 +571,10 @@ int main(int argc, char** argv) {
       }
       for (Method m : kMethods) {
         auto* b = register_one(f, m);
+        if (smoke) b->Iterations(1)->Repetitions(1);
+      }
+      if (!f.raised_limits) {
+        auto* b = register_one(f, Method::quality);
         if (smoke) b->Iterations(1)->Repetitions(1);
       }
     }

@@ -138,8 +138,11 @@ struct QualityResult {
 };
 
 /// All measures of docs/theory.md §9.  Preconditions: `data` =
-/// wrench_data(model), model valid (validate.h).  Throws InternalError only
+/// wrench_data(model), model valid (validate.h); `polyhedron`, when given,
+/// is P = build_polyhedron(data) (the support region then translates it
+/// instead of building P without gravity again).  Throws InternalError only
 /// on an internal invariant failure (e.g. a witness that does not verify).
-QualityResult analyze_quality(const Model& model, const WrenchData& data, const QualityOptions& options = {});
+QualityResult analyze_quality(const Model& model, const WrenchData& data, const QualityOptions& options = {},
+                              const Polyhedron* polyhedron = nullptr);
 
 }  // namespace wrenchcert

@@ -67,7 +67,7 @@ Analysis analyze(const Model& model, const AnalyzeOptions& options) {
     QualityOptions qo;
     qo.hull = options.hull;
     qo.max_generators = options.max_generators;
-    a.quality = analyze_quality(model, a.data, qo);
+    a.quality = analyze_quality(model, a.data, qo, a.polyhedron ? &*a.polyhedron : nullptr);
   }
   stage("done");
   return a;

@@ -8,6 +8,7 @@
 #include "analysis/nearest_facet.h"
 #include "analysis/nearest_point.h"
 #include "analysis/support_region.h"
+#include "hull/float_guidance.h"
 #include "hull/hull_volume.h"
 #include "hull/minkowski_sum.h"
 #include "wrenchcert/error.h"
@@ -112,6 +113,15 @@ RVec separating_direction(const Polyhedron& gws, const std::vector<WrenchColumn>
   return y;
 }
 
+// GWS_Linf contains 0; without force closure 0 is on its boundary.
+GwsEpsilon not_force_closure_epsilon() {
+  GwsEpsilon e;
+  e.sign = 0;
+  e.squared = 0;
+  e.basis = EpsilonBasis::not_force_closure;
+  return e;
+}
+
 // The origin outside: the nearest point x of the GWS by an exact QP, checked
 // by its optimality conditions x . g >= x . x for every point g.
 GwsEpsilon epsilon_outside(const Polyhedron& P) {
@@ -140,7 +150,8 @@ GwsEpsilon epsilon_outside(const Polyhedron& P) {
 
 }  // namespace
 
-QualityResult analyze_quality(const Model& model, const WrenchData& data, const QualityOptions& options) {
+QualityResult analyze_quality(const Model& model, const WrenchData& data, const QualityOptions& options,
+                              const Polyhedron* polyhedron) {
   QualityResult q;
   q.torque_scale = model.torque_scale;
   const std::size_t n = static_cast<std::size_t>(data.n);
@@ -149,7 +160,8 @@ QualityResult analyze_quality(const Model& model, const WrenchData& data, const 
   const std::string needs_contacts = "needs contacts: matrix mode has no contacts to sum over or to move the centre of mass between";
 
   q.generator_margin = no_w ? unavailable<GeneratorMargin>(needs_w) : generator_margin(model, data);
-  q.support_region = model.matrix_mode ? unavailable<SupportRegion>(needs_contacts) : support_region(model, data, options.hull);
+  q.support_region =
+      model.matrix_mode ? unavailable<SupportRegion>(needs_contacts) : support_region(model, data, options.hull, polyhedron);
   if (no_w) {
     q.force_closure = unavailable<ForceClosure>(needs_w);
     q.epsilon_l1 = q.epsilon_linf = unavailable<GwsEpsilon>(needs_w);
@@ -167,7 +179,32 @@ QualityResult analyze_quality(const Model& model, const WrenchData& data, const 
     q.volume_l1.value = Rational(0);
   } else {
     std::vector<Generator> points;
-    for (const auto& w : q.wrenches) points.push_back({true, w.wrench, {{w.contact, w.edge}}});
+    std::vector<RVec> cols;
+    for (const auto& w : q.wrenches) {
+      points.push_back({true, w.wrench, {{w.contact, w.edge}}});
+      cols.push_back(w.wrench);
+    }
+    // The common case first: GLPK proposes y with y . w_j > 0 for every j,
+    // verified exactly; then the origin is outside GWS_L1, its epsilon is the
+    // nearest-point QP's and its volume a triangulation's, and no facet of
+    // GWS_L1 is needed (it has many more than P: 4438 against 515 at 12 x 8).
+    if (auto y = float_guided_separator(cols)) {
+      fc.separating_direction = Rational(-1) * *y;
+      Polyhedron V;  // the V-representation only: what the QP reads
+      V.n = data.n;
+      std::set<RVec> seen;
+      std::vector<RVec> distinct;
+      for (const auto& g : points)
+        if (seen.insert(g.w).second) {
+          V.generators.push_back(g);
+          distinct.push_back(g.w);
+        }
+      q.epsilon_l1 = epsilon_value(epsilon_outside(V));
+      q.volume_l1.value = convex_hull_volume(distinct, data.n);
+      q.force_closure.value = fc;
+      q.epsilon_linf = model.matrix_mode ? unavailable<GwsEpsilon>(needs_contacts) : epsilon_value(not_force_closure_epsilon());
+      return q;
+    }
     q.gws_l1 = build_polyhedron_from_generators(data.n, points, options.hull);
     const Polyhedron& G = *q.gws_l1;
     fc.force_closure = origin_interior(G);
@@ -195,9 +232,7 @@ QualityResult analyze_quality(const Model& model, const WrenchData& data, const 
         q.epsilon_l1 = epsilon_value(epsilon_outside(G));
       }
     }
-    std::vector<RVec> distinct;
-    for (const auto& g : G.generators) distinct.push_back(g.w);
-    q.volume_l1.value = G.dimension == data.n ? convex_hull_volume(distinct, data.n) : Rational(0);
+    q.volume_l1.value = polytope_volume(G);
   }
   q.force_closure.value = fc;
 
@@ -206,11 +241,7 @@ QualityResult analyze_quality(const Model& model, const WrenchData& data, const 
   if (model.matrix_mode) {
     q.epsilon_linf = unavailable<GwsEpsilon>(needs_contacts);
   } else if (!fc.force_closure) {
-    GwsEpsilon e;
-    e.sign = 0;
-    e.squared = 0;
-    e.basis = EpsilonBasis::not_force_closure;
-    q.epsilon_linf = epsilon_value(e);
+    q.epsilon_linf = epsilon_value(not_force_closure_epsilon());
   } else {
     std::vector<std::vector<RVec>> summands;
     std::vector<int> contact_of;

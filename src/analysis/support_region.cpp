@@ -127,9 +127,20 @@ void polygon_region(SupportRegion& r, const HullOptions& hull) {
   if (pointed_rays.size() == 2) r.rays.push_back(out);
 }
 
+// P - t: the same facet normals and rays, offsets and points moved.
+Polyhedron translated(const Polyhedron& P, const RVec& t) {
+  Polyhedron out = P;
+  for (auto& g : out.generators)
+    if (g.is_point) g.w = g.w - t;
+  for (auto& f : out.facets) f.b -= dot(f.a, t);
+  for (auto& e : out.equations) e.b -= dot(e.a, t);
+  return out;
+}
+
 }  // namespace
 
-Measured<SupportRegion> support_region(const Model& model, const WrenchData& data, const HullOptions& hull) {
+Measured<SupportRegion> support_region(const Model& model, const WrenchData& data, const HullOptions& hull,
+                                       const Polyhedron* P) {
   Measured<SupportRegion> out;
   const std::size_t d = static_cast<std::size_t>(model.dimension);
   int axis = -1, nonzero = 0;
@@ -146,15 +157,21 @@ Measured<SupportRegion> support_region(const Model& model, const WrenchData& dat
   for (int i = 0; i < static_cast<int>(d); ++i)
     if (i != axis) r.axes.push_back(i);
 
-  // P' = P without the gravity wrench (parse_case puts it first; validate checks that).
-  WrenchData base = data;
-  RVec F(d);
+  // P' = P without the gravity wrench (parse_case puts it first; validate
+  // checks that): a translate of P, whose hull analyze has built already.
+  RVec F(d), gravity(static_cast<std::size_t>(data.n));
   if (model.weight != 0) {
-    base.q_known = base.q_known - model.known_wrenches.front().wrench;
+    gravity = model.known_wrenches.front().wrench;
     const Rational len = *exact_sqrt(dot(model.gravity_direction, model.gravity_direction));
     F = (model.weight / len) * model.gravity_direction;
   }
-  r.base = build_polyhedron(base, hull);
+  if (P) {
+    r.base = translated(*P, gravity);
+  } else {
+    WrenchData base = data;
+    base.q_known = base.q_known - gravity;
+    r.base = build_polyhedron(base, hull);
+  }
   if (r.base.empty) {
     r.kind = RegionKind::empty;
     out.value = std::move(r);

@@ -14,7 +14,10 @@
 namespace wrenchcert::internal {
 
 /// Unavailable (with the reason) unless gravity_direction is along a
-/// coordinate axis.  Precondition: geometry mode, data = wrench_data(model).
-Measured<SupportRegion> support_region(const Model& model, const WrenchData& data, const HullOptions& hull);
+/// coordinate axis.  Precondition: geometry mode, data = wrench_data(model);
+/// P, when given, is build_polyhedron(data): P' is then its translate by
+/// minus the gravity wrench, else it is built from data without gravity.
+Measured<SupportRegion> support_region(const Model& model, const WrenchData& data, const HullOptions& hull,
+                                       const Polyhedron* P = nullptr);
 
 }  // namespace wrenchcert::internal

@@ -59,9 +59,16 @@ Rational convex_hull_volume(const std::vector<RVec>& points, int n) {
 
   Triangulation tri(n);
   std::unordered_map<const void*, std::size_t> index_of;  // the first point at each vertex
+  // CGAL gets the integer points, translated to the first one: the same
+  // triangulation up to a similarity, and exact predicates on integers are
+  // much cheaper than on the fractions (no gcds).
   std::vector<KPoint> kp;
   kp.reserve(points.size());
-  for (const auto& p : points) kp.push_back(to_point(p));
+  for (const auto& p : ip) {
+    RVec x(un);
+    for (std::size_t k = 0; k < un; ++k) x[k] = Rational(p[k] - ip.front()[k]);
+    kp.push_back(to_point(x));
+  }
   Triangulation::Full_cell_handle hint;
   for (std::size_t i : spatial_order(kp)) {
     auto vh = hint == Triangulation::Full_cell_handle() ? tri.insert(kp[i]) : tri.insert(kp[i], hint);
@@ -87,6 +94,54 @@ Rational convex_hull_volume(const std::vector<RVec>& points, int n) {
   Rational v(sum, denominator);
   v.canonicalize();
   return v;
+}
+
+Rational polytope_volume(const Polyhedron& P) {
+  const int n = P.n;
+  if (P.empty || P.dimension < n) return 0;
+  if (!P.bounded || !P.lineality.empty() || P.vertices.empty())
+    internal_error("polytope_volume", "the polyhedron is not a full-dimensional polytope");
+  const std::size_t un = static_cast<std::size_t>(n);
+  const RVec& v0 = P.generators[static_cast<std::size_t>(P.vertices.front())].w;
+  Rational total = 0;
+  Integer factorial = 1;
+  for (int k = 2; k <= n; ++k) factorial *= k;
+  for (const auto& f : P.facets) {
+    const Rational height = f.b - dot(f.a, v0);  // >= 0; 0 when v0 lies on F
+    if (height == 0) continue;
+    if (f.tight.size() == un) {  // a simplex: |det(g_i - v0)| / n!, each row scaled to integers
+      std::vector<std::vector<Integer>> m(un, std::vector<Integer>(un));
+      Integer scale = factorial;
+      for (std::size_t i = 0; i < un; ++i) {
+        RVec row = P.generators[static_cast<std::size_t>(f.tight[i])].w - v0;
+        Integer l = 1;
+        for (const auto& x : row) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), x.get_den().get_mpz_t());
+        for (std::size_t c = 0; c < un; ++c) m[i][c] = row[c].get_num() * (l / row[c].get_den());
+        scale *= l;
+      }
+      Rational v(abs_determinant(std::move(m)), scale);
+      v.canonicalize();
+      total += v;
+      continue;
+    }
+    std::size_t k = 0;
+    while (f.a[k] == 0) ++k;
+    Rational base = 1;  // vol_0 of a point
+    if (n > 1) {
+      std::vector<RVec> projected;
+      for (int t : f.tight) {
+        const RVec& w = P.generators[static_cast<std::size_t>(t)].w;
+        RVec x;
+        for (std::size_t c = 0; c < un; ++c)
+          if (c != k) x.push_back(w[c]);
+        projected.push_back(std::move(x));
+      }
+      base = convex_hull_volume(projected, n - 1);
+    }
+    const Rational ak = f.a[k] < 0 ? Rational(-f.a[k]) : f.a[k];
+    total += height * base / (ak * n);
+  }
+  return total;
 }
 
 }  // namespace wrenchcert::internal
