@@ -46,6 +46,7 @@ add_executable(wrenchcert_tests
   lineality_test.cpp
   polyhedron_test.cpp
   properties_test.cpp
+  quality_test.cpp
   stability_test.cpp
   sweep_test.cpp
   text_output_test.cpp)

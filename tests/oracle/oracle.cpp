@@ -234,6 +234,40 @@ std::string to_string(const Measure& m) {
   return os.str();
 }
 
+Q polytope_volume(const std::vector<Vec>& points, int n) {
+  if (points.empty()) return 0;
+  if (n == 1) {
+    Q lo = points[0][0], hi = points[0][0];
+    for (const auto& p : points) {
+      if (p[0] < lo) lo = p[0];
+      if (p[0] > hi) hi = p[0];
+    }
+    return hi - lo;
+  }
+  const HRep h = cdd_hrep(points, {}, n);
+  if (h.dim < n) return 0;
+  Vec c(static_cast<std::size_t>(n), Q(0));
+  for (const auto& p : points)
+    for (int k = 0; k < n; ++k) c[static_cast<std::size_t>(k)] += p[static_cast<std::size_t>(k)];
+  for (auto& x : c) x /= static_cast<long>(points.size());
+  Q total = 0;
+  for (const auto& f : h.facets) {
+    std::size_t k = 0;
+    while (sgn(f.a[k]) == 0) ++k;
+    std::vector<Vec> on;
+    for (const auto& p : points)
+      if (dot(f.a, p) == f.b) {
+        Vec x;
+        for (std::size_t j = 0; j < p.size(); ++j)
+          if (j != k) x.push_back(p[j]);
+        on.push_back(std::move(x));
+      }
+    Q ak = abs(f.a[k]);
+    total += (f.b - dot(f.a, c)) / (ak * n) * polytope_volume(on, n - 1);
+  }
+  return total;
+}
+
 bool contains(const HRep& h, const Vec& x) {
   if (h.empty) return false;
   for (const auto& e : h.equations)

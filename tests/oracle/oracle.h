@@ -157,6 +157,17 @@ Measure z1_measure_facets(const HRep& h, const Vec& Mdiag);
 Measure z1_measure_gen(const HRep& h, const std::vector<Vec>& points,
                        const std::vector<Vec>& rays, const Vec& Mdiag);
 
+// n-volume of conv(points) (points of length n >= 1; 0 when they do not
+// affinely span R^n), by the cone decomposition over cddlib's facets: with
+// c the points' centroid (interior) and, per facet a.x <= b, k a coordinate
+// with a_k != 0,
+//   vol = sum_F (b - a.c) / (n |a_k|) * vol_{n-1}(the facet's points with
+//         coordinate k dropped),
+// recursively (dropping x_k maps aff F affinely onto R^(n-1); the (n-1)-volume
+// scales by |a_k|/|a| and the height is (b - a.c)/|a|); in R^1: max - min.
+// Cost grows with the number of faces: intended for ~20 points in R^6.
+Q polytope_volume(const std::vector<Vec>& points, int n);
+
 // ------------------------------------------------------- internal force
 // Spec section 3: is 0 a convex combination of the columns (each a vector in
 // R^n)?  Caratheodory: iff it is a convex combination of an affinely

@@ -563,3 +563,28 @@ TEST(OracleCdd, R6AgainstBruteForceAndLarger) {
     EXPECT_GE(tight, 5);  // a facet of a pointed 6-cone contains >= 5 rays
   }
 }
+
+// Volumes known in closed form: the unit cube, the standard simplex
+// (1/n!), the cross-polytope conv{+-e_i} (2^n/n!), a segment, a flat set.
+TEST(OracleVolume, ClosedForms) {
+  std::vector<Vec> cube;
+  for (int m = 0; m < 8; ++m) cube.push_back({Q(m & 1), Q((m >> 1) & 1), Q((m >> 2) & 1)});
+  EXPECT_EQ(oracle::polytope_volume(cube, 3), 1);
+  std::vector<Vec> simplex{Vec(4, Q(0))};
+  for (int i = 0; i < 4; ++i) {
+    Vec e(4, Q(0));
+    e[static_cast<std::size_t>(i)] = 1;
+    simplex.push_back(e);
+  }
+  EXPECT_EQ(oracle::polytope_volume(simplex, 4), Q(1, 24));
+  std::vector<Vec> cross;
+  for (int i = 0; i < 4; ++i)
+    for (int s : {1, -1}) {
+      Vec e(4, Q(0));
+      e[static_cast<std::size_t>(i)] = s;
+      cross.push_back(e);
+    }
+  EXPECT_EQ(oracle::polytope_volume(cross, 4), Q(2, 3));  // 2^4 / 4! = 16/24
+  EXPECT_EQ(oracle::polytope_volume({{Q(-2)}, {Q(3, 2)}, {Q(0)}}, 1), Q(7, 2));
+  EXPECT_EQ(oracle::polytope_volume({{Q(0), Q(0), Q(0)}, {Q(1), Q(0), Q(0)}, {Q(0), Q(1), Q(0)}, {Q(1), Q(1), Q(0)}}, 3), 0);
+}
