@@ -13,7 +13,10 @@
 // Fixed seeds; a failure prints the case.
 #include "wrenchcert/analyze.h"
 #include "wrenchcert/case_io.h"
+#include "wrenchcert/certificate_check.h"
 #include "wrenchcert/error.h"
+#include "wrenchcert/exact_json.h"
+#include "wrenchcert/fixtures.h"
 
 #include "hull/hull_volume.h"
 
@@ -22,6 +25,8 @@
 #include "oracle.h"
 #include "test_support.h"
 
+#include <filesystem>
+#include <fstream>
 #include <random>
 #include <set>
 
@@ -71,6 +76,7 @@ TEST(Quality, SeedByHand) {
   EXPECT_EQ(q.epsilon_l1.value->sign, -1);
   EXPECT_EQ(q.epsilon_l1.value->squared, frac(9, 32));  // the midpoint (3/8, 3/8, 0) of w1 w4
   EXPECT_EQ(q.epsilon_l1.value->nearest_point, (RVec{frac(3, 8), frac(3, 8), 0}));
+  EXPECT_EQ(q.epsilon_l1.value->nearest_weights, (RVec{frac(1, 2), 0, 0, frac(1, 2)}));  // unique: a point of an edge
   ASSERT_TRUE(q.epsilon_linf.available());
   EXPECT_EQ(q.epsilon_linf.value->sign, 0);
   EXPECT_EQ(*q.volume_l1.value, frac(1, 12));
@@ -533,4 +539,119 @@ TEST(PeerFixtures, CaronFootIsTheSixteenRows) {
   for (const auto& r : rows) caron.insert(primitive_integer(r));
   EXPECT_EQ(a.polyhedron->facets.size(), 16u);
   EXPECT_EQ(ours, caron);
+}
+
+// --- fixtures, reference files, the command line ----------------------------------
+
+namespace {
+
+std::string write_fixtures(const std::string& name, const std::string& text) {
+  const auto dir = std::filesystem::temp_directory_path() / "wrenchcert_quality_test";
+  std::filesystem::create_directories(dir);
+  const auto p = dir / name;
+  std::ofstream(p, std::ios::binary) << text;
+  return p.string();
+}
+
+std::string fixture(const std::string& case_rel, const std::string& q, const std::string& value, const std::string& tol = "") {
+  std::string e = "{\"case\": \"" + cases_dir() + case_rel + "\", \"quantity\": \"" + q + "\", \"value\": " + value;
+  if (!tol.empty()) e += ", \"tolerance\": " + tol;
+  return e + "}";
+}
+
+}  // namespace
+
+// Values from docs/derivations.md (the quality cases and the seed).
+TEST(QualityFixtures, VerifyFixturesComparesExactly) {
+  const std::string pinch = "quality/planar_antipodal_pinch.json", seed = "seed/seed_force_controlled.json",
+                    box = "quality/planar_box_on_floor_quality.json", slope = "quality/planar_frictionless_slope_quality.json",
+                    table = "quality/spatial_table_four_legs.json", dex = "peers/dexnet_zero_in_hull.json";
+  const std::vector<std::pair<std::string, bool>> entries{
+      {fixture(pinch, "force_closure", "true"), true},
+      {fixture(box, "force_closure", "\"true\""), false},
+      {fixture(pinch, "epsilon_l1_squared", "\"1/3\""), true},
+      {fixture(pinch, "epsilon_l1", "0.57735", "\"1e-5\""), true},   // sqrt(1/3) = 0.5773502...
+      {fixture(pinch, "epsilon_l1", "0.57735"), false},               // irrational: needs a tolerance
+      {fixture(pinch, "epsilon_linf_squared", "\"2/3\""), true},
+      {fixture(seed, "epsilon_l1", "\"-0.5303\"", "\"1e-4\""), true},  // -sqrt(9/32) = -0.53033...
+      {fixture(seed, "epsilon_l1", "\"0.5303\"", "\"1e-4\""), false},  // wrong sign
+      {fixture(pinch, "volume_l1", "\"8/3\""), true},
+      {fixture(pinch, "volume_l1", "2.6667", "\"1e-4\""), true},
+      {fixture(seed, "generator_margin", "\"67/320\""), true},
+      {fixture(pinch, "generator_margin", "\"inf\""), true},
+      {fixture(slope, "generator_margin", "\"infeasible\""), true},
+      {fixture(slope, "generator_margin", "0"), false},
+      {fixture(table, "support_region.vertex_count", "4"), true},
+      {fixture(box, "support_region.vertex_count", "3"), false},
+      {fixture(dex, "epsilon_linf", "0"), false},                      // unavailable in matrix mode
+  };
+  std::string text = "{\"fixtures\": [";
+  for (std::size_t i = 0; i < entries.size(); ++i) text += (i ? "," : "") + entries[i].first;
+  const auto out = verify_fixtures(load_fixtures(write_fixtures("f.json", text + "]}")));
+  ASSERT_EQ(out.size(), entries.size());
+  for (std::size_t i = 0; i < out.size(); ++i)
+    EXPECT_EQ(out[i].pass, entries[i].second) << i << ": " << to_string(out[i].fixture.quantity) << ": " << out[i].reason;
+  EXPECT_EQ(out[0].reference, "true");
+  EXPECT_EQ(out[2].reference, "1/3");
+  EXPECT_EQ(out[6].reference, "-sqrt(9/32)");
+  EXPECT_EQ(out[10].reference, "67/320");
+  EXPECT_EQ(out[12].reference, "infeasible");
+  EXPECT_NE(out[16].reason.find("needs contacts"), std::string::npos) << out[16].reason;
+}
+
+TEST(QualityFixtures, MalformedQualityFixturesAreInputErrors) {
+  const std::string pinch = "quality/planar_antipodal_pinch.json";
+  for (const std::string& e : {fixture(pinch, "force_closure", "true", "\"1\""), fixture(pinch, "force_closure", "\"maybe\""),
+                               fixture(pinch, "generator_margin", "\"infeasible\"", "\"1\""),
+                               fixture(pinch, "support_region.vertex_count", "\"3/2\""),
+                               fixture(pinch, "volume_l1", "\"big\"")})
+    EXPECT_THROW(load_fixtures(write_fixtures("bad.json", "{\"fixtures\": [" + e + "]}")), InputError) << e;
+}
+
+// certify's reference file carries the measures; check accepts it and says
+// they are not certified.
+TEST(QualityFixtures, ReferenceFileCarriesTheMeasures) {
+  const Model m = load_case(cases_dir() + "quality/planar_pinch_on_floor_frictionless.json");
+  const json ref = reference_json(m, with_quality(m), m.source_text);
+  EXPECT_EQ(ref["quantities"]["force_closure"], "false");
+  EXPECT_EQ(ref["quantities"]["volume_l1"], "1/3");
+  EXPECT_EQ(ref["quantities"]["generator_margin"], "1/2");
+  EXPECT_EQ(ref["quantities"]["epsilon_l1_squared"], "0");
+  EXPECT_EQ(ref["quantities"]["support_region.vertex_count"], 2);
+  EXPECT_EQ(ref["quality"]["support_region"]["kind"], "interval");
+  const CertificateCheck c = check_certificate(parse_json_exact(ref.dump(), "<ref>"), "<ref>");
+  ASSERT_TRUE(c.ok) << c.failed_claim << ": " << c.message;
+  bool said = false;
+  for (const auto& v : c.verified) said = said || v.find("not certified") != std::string::npos;
+  EXPECT_TRUE(said);
+}
+
+TEST(QualityCli, AnalyzeQualityTextAndJson) {
+  namespace fs = std::filesystem;
+  const fs::path scratch = fs::temp_directory_path() / "wrenchcert_quality_cli";
+  fs::create_directories(scratch);
+  auto r = testing_support::run_shell(WRENCHCERT_SOURCE_DIR, scratch,
+                                      "\"$W\" analyze cases/quality/planar_box_on_floor_quality.json --quality --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  const json& q = j["quality"];
+  for (const char* k : {"torque_scale", "force_closure", "epsilon_l1", "epsilon_linf", "volume_l1", "generator_margin",
+                        "support_region"})
+    EXPECT_TRUE(q.contains(k)) << k;
+  EXPECT_EQ(q["force_closure"], false);
+  EXPECT_EQ(q["epsilon_l1"]["sign"], -1);
+  EXPECT_EQ(q["epsilon_l1"]["squared"], "1");
+  EXPECT_EQ(q["epsilon_l1"]["decimal"], -1.0);
+  EXPECT_EQ(q["generator_margin"]["exact"], "1/4");
+  EXPECT_EQ(q["support_region"]["vertices"], json::parse(R"([["-1"], ["1"]])"));
+  EXPECT_EQ(q["support_region"]["axes"], json::parse(R"(["x"])"));
+  r = testing_support::run_shell(WRENCHCERT_SOURCE_DIR, scratch, "\"$W\" analyze cases/peers/dexnet_single_point.json --quality --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(json::parse(r.out)["quality"]["support_region"].contains("unavailable"));
+  r = testing_support::run_shell(WRENCHCERT_SOURCE_DIR, scratch, "\"$W\" analyze cases/quality/planar_cantilever.json --quality");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("Grasp and balance measures"), std::string::npos);
+  EXPECT_NE(r.out.find("unbounded"), std::string::npos);
+  r = testing_support::run_shell(WRENCHCERT_SOURCE_DIR, scratch, "\"$W\" analyze cases/quality/planar_cantilever.json --json");
+  EXPECT_FALSE(json::parse(r.out).contains("quality"));  // only on request
 }

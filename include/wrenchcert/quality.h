@@ -67,7 +67,7 @@ struct GwsEpsilon {
   EpsilonBasis basis = EpsilonBasis::facets;
   int nearest_facet = -1;          ///< facets / origin_on_boundary: index into the GWS polyhedron's facets
   RVec nearest_point;              ///< nearest_point: x in the GWS nearest 0 (x . g >= x . x for every point g of the GWS)
-  RVec nearest_weights;            ///< nearest_point: convex weights of x over the GWS polyhedron's generators
+  RVec nearest_weights;            ///< nearest_point: convex weights of x over QualityResult::wrenches (x = sum_j weight_j w_j)
 };
 
 /// The generator margin: max t s.t. sum_j k_j w0_j = -q, k_j >= t for every
@@ -131,9 +131,15 @@ struct QualityResult {
   Measured<Rational> volume_l1;
   Measured<GeneratorMargin> generator_margin;
   Measured<SupportRegion> support_region;
-  /// The exact hulls the epsilons come from: GWS_L1 = conv{w_ij} (generators:
-  /// the distinct w_ij, sources (contact, edge)), and GWS_Linf when it was
-  /// computed (force closure within the bound).
+  /// The exact hulls the epsilons come from.  GWS_L1 = conv{w_ij}
+  /// (generators: the distinct w_ij, sources (contact, edge) of each copy),
+  /// built unless a verified separator shows the origin strictly outside it
+  /// (epsilon_l1 then rests on nearest_point and its optimality condition).
+  /// GWS_Linf when it was computed (force closure within the bound): its
+  /// generators are vertex sums, each with `sources` (s, p) meaning point p of
+  /// summand s, where summand s is conv({0} u the w_ij of the s-th free
+  /// contact with edges), point 0 is the origin and point p > 0 the p-th
+  /// distinct w_ij of that contact in edge order.
   std::optional<Polyhedron> gws_l1, gws_linf;
 };
 

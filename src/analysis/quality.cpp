@@ -14,6 +14,7 @@
 #include "wrenchcert/error.h"
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 namespace wrenchcert {
@@ -123,8 +124,9 @@ GwsEpsilon not_force_closure_epsilon() {
 }
 
 // The origin outside: the nearest point x of the GWS by an exact QP, checked
-// by its optimality conditions x . g >= x . x for every point g.
-GwsEpsilon epsilon_outside(const Polyhedron& P) {
+// by its optimality conditions x . g >= x . x for every point g.  The convex
+// weights are reported per wrench (the first of equal wrenches carries them).
+GwsEpsilon epsilon_outside(const Polyhedron& P, const std::vector<WrenchColumn>& wrenches) {
   const std::size_t n = static_cast<std::size_t>(P.n);
   const RMat I = RMat::identity(n);
   ProgramSolution s = nearest_point_program(P, &I, nullptr);
@@ -145,6 +147,11 @@ GwsEpsilon epsilon_outside(const Polyhedron& P) {
   }
   if (x != e.nearest_point || total != 1 || e.squared == 0)
     internal_error("epsilon_outside", "the nearest point is not a convex combination away from the origin");
+  std::map<RVec, std::size_t> first;
+  for (std::size_t j = 0; j < wrenches.size(); ++j) first.emplace(wrenches[j].wrench, j);
+  RVec per_wrench(wrenches.size());
+  for (std::size_t g = 0; g < P.generators.size(); ++g) per_wrench[first.at(P.generators[g].w)] += e.nearest_weights[g];
+  e.nearest_weights = std::move(per_wrench);
   return e;
 }
 
@@ -199,7 +206,7 @@ QualityResult analyze_quality(const Model& model, const WrenchData& data, const 
           V.generators.push_back(g);
           distinct.push_back(g.w);
         }
-      q.epsilon_l1 = epsilon_value(epsilon_outside(V));
+      q.epsilon_l1 = epsilon_value(epsilon_outside(V, q.wrenches));
       q.volume_l1.value = convex_hull_volume(distinct, data.n);
       q.force_closure.value = fc;
       q.epsilon_linf = model.matrix_mode ? unavailable<GwsEpsilon>(needs_contacts) : epsilon_value(not_force_closure_epsilon());
@@ -229,7 +236,7 @@ QualityResult analyze_quality(const Model& model, const WrenchData& data, const 
           }
         q.epsilon_l1 = epsilon_value(e);
       } else {
-        q.epsilon_l1 = epsilon_value(epsilon_outside(G));
+        q.epsilon_l1 = epsilon_value(epsilon_outside(G, q.wrenches));
       }
     }
     q.volume_l1.value = polytope_volume(G);

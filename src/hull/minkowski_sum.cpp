@@ -9,7 +9,8 @@ namespace wrenchcert::internal {
 MinkowskiSum minkowski_sum_hull(const std::vector<std::vector<RVec>>& summands, int n, std::size_t max_points,
                                 const HullOptions& options) {
   MinkowskiSum out;
-  std::vector<RVec> current{RVec(static_cast<std::size_t>(n))};  // the empty sum: {0}
+  // The partial sum's vertices, each with its decomposition (summand, point) per summand so far.
+  std::vector<Generator> current{{true, RVec(static_cast<std::size_t>(n)), {}}};  // the empty sum: {0}
   std::optional<Polyhedron> last;
   for (std::size_t i = 0; i < summands.size(); ++i) {
     const auto& s = summands[i];
@@ -19,17 +20,21 @@ MinkowskiSum minkowski_sum_hull(const std::vector<std::vector<RVec>>& summands, 
       out.summed = i;
       return out;
     }
-    std::set<RVec> sums;
-    for (const auto& p : current)
-      for (const auto& q : s) sums.insert(p + q);
+    std::set<RVec> seen;
     std::vector<Generator> gens;
-    gens.reserve(sums.size());
-    for (const auto& w : sums) gens.push_back({true, w, {}});
+    for (const auto& p : current)
+      for (std::size_t j = 0; j < s.size(); ++j) {
+        RVec w = p.w + s[j];
+        if (!seen.insert(w).second) continue;
+        Generator g{true, std::move(w), p.sources};
+        g.sources.emplace_back(static_cast<int>(i), static_cast<int>(j));
+        gens.push_back(std::move(g));
+      }
     last = build_polyhedron_from_generators(n, gens, options);
     if (!last->lineality.empty() || !last->bounded) internal_error("minkowski_sum_hull", "a sum of polytopes is unbounded");
     current.clear();
-    for (int v : last->vertices) current.push_back(last->generators[static_cast<std::size_t>(v)].w);
-    if (current.empty() && last->dimension == 0) current.push_back(last->generators.front().w);  // a single point
+    for (int v : last->vertices) current.push_back(last->generators[static_cast<std::size_t>(v)]);
+    if (current.empty() && last->dimension == 0) current.push_back(last->generators.front());  // a single point
     if (current.empty()) internal_error("minkowski_sum_hull", "a partial sum has no vertex");
   }
   if (!last) {

@@ -13,8 +13,10 @@
 namespace wrenchcert::internal {
 
 struct MinkowskiSum {
-  /// The sum as an exact polytope (generators: the vertex sums of the last
-  /// step), or nullopt when a step would exceed the bound.
+  /// The sum as an exact polytope, or nullopt when a step would exceed the
+  /// bound.  Its generators are the distinct sums of the last step, each
+  /// with its decomposition as `sources`: one (summand index, point index)
+  /// per summand, so that generator = sum of summands[i][point].
   std::optional<Polyhedron> hull;
   std::size_t needed_points = 0;  ///< bound exceeded: the point count that step needed
   std::size_t summed = 0;         ///< bound exceeded: how many summands had been added before it
