@@ -29,6 +29,11 @@ struct Measured {
   std::optional<T> value;
   std::string unavailable;  ///< the reason, when value is empty
   bool available() const { return value.has_value(); }
+  static Measured because(std::string reason) {
+    Measured m;
+    m.unavailable = std::move(reason);
+    return m;
+  }
 };
 
 struct QualityOptions {
@@ -49,7 +54,7 @@ struct ForceClosure {
   RVec separating_direction; ///< no force closure: y
 };
 
-/// How an epsilon was obtained (the report words it: quality_epsilon_note).
+/// How an epsilon was obtained (the report words it: epsilon_note in report.h).
 enum class EpsilonBasis {
   facets,                   ///< origin interior: min over the GWS's facets a.w <= b of b^2 / |a|^2
   origin_on_boundary,       ///< 0 lies on a facet of the GWS
@@ -96,9 +101,9 @@ const char* to_string(RegionKind k);
 struct RegionConstraint {
   RVec a;
   Rational b;
-  int facet = -1;     ///< index into SupportRegion::base.facets, or
-  int equation = -1;  ///< index into base.equations (sign: +1 for a.w <= b, -1 for -a.w <= -b)
-  int equation_sign = 0;
+  int facet = -1;          ///< the facet of SupportRegion::base it comes from, or -1
+  int equation = -1;       ///< or the equation of base, a.w = b read as sign * a.w <= sign * b
+  int equation_sign = 0;   ///< that sign, +1 or -1 (0 for a facet)
 };
 
 struct SupportRegion {

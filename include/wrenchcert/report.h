@@ -29,6 +29,12 @@ const char* hull_method_text(InternalForceHullMethod method);
 /// How a grasp wrench space's epsilon was obtained ("quality.epsilon_l1.note").
 const char* epsilon_note(EpsilonBasis basis);
 
+/// An epsilon as a SignedMeasure (sign, squared, value; basis not_computed:
+/// epsilon_note words its basis), for the helpers that print measures.
+SignedMeasure epsilon_measure(const GwsEpsilon& e);
+/// The generator margin's exact text: "p/q", "inf" or "infeasible".
+std::string generator_margin_exact(const GeneratorMargin& g);
+
 /// A measure as decimal text: "inf", "unavailable" (no exact square), or
 /// sign * sqrt(squared) rounded to `significant` digits from the exact square.
 std::string measure_decimal(const SignedMeasure& m, int significant = 17);

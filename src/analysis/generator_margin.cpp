@@ -49,12 +49,6 @@ std::optional<RVec> strictly_positive_dependency(const std::vector<RVec>& column
 
 namespace {
 
-template <class T>
-Measured<T> unavailable(std::string reason) {
-  Measured<T> m;
-  m.unavailable = std::move(reason);
-  return m;
-}
 
 // Every claim of the result, in exact arithmetic (a failure is a bug).
 void check_margin(const GeneratorMargin& g, const std::vector<RVec>& cols, std::size_t n) {
@@ -102,7 +96,7 @@ Measured<GeneratorMargin> generator_margin(const Model& model, const WrenchData&
     const std::string name = "\"" + model.contacts[static_cast<std::size_t>(part.contact)].name + "\"";
     auto kp = nonnegative_solutions(part.A, part.tau);
     if (!kp)
-      return unavailable<GeneratorMargin>("contact " + name +
+      return Measured<GeneratorMargin>::because("contact " + name +
                                           " cannot realise its commanded torques inside its pyramid (P is empty), "
                                           "so there is no known wrench to balance");
     std::set<RVec> images;
@@ -110,7 +104,7 @@ Measured<GeneratorMargin> generator_margin(const Model& model, const WrenchData&
     bool free_ray = false;
     for (const auto& r : kp->rays) free_ray = free_ray || !is_zero(part.GC * r);
     if (images.size() != 1 || free_ray)
-      return unavailable<GeneratorMargin>(
+      return Measured<GeneratorMargin>::because(
           "contact " + name +
           " is force-controlled through a jacobian whose torques leave a range of contact wrenches; the margin needs "
           "each force-controlled wrench fixed (a commanded \"force\", or a jacobian of rank " +

@@ -55,12 +55,6 @@ Measured<GwsEpsilon> epsilon_value(GwsEpsilon e) {
   return m;
 }
 
-template <class T>
-Measured<T> unavailable(std::string reason) {
-  Measured<T> m;
-  m.unavailable = std::move(reason);
-  return m;
-}
 
 // The origin is interior to a polytope iff it has no equation and every facet offset is > 0.
 bool origin_interior(const Polyhedron& P) {
@@ -166,13 +160,13 @@ QualityResult analyze_quality(const Model& model, const WrenchData& data, const 
   const std::string needs_w = "matrix mode without matrix.W: there are no grasp wrenches (give W, whose columns are the w_j)";
   const std::string needs_contacts = "needs contacts: matrix mode has no contacts to sum over or to move the centre of mass between";
 
-  q.generator_margin = no_w ? unavailable<GeneratorMargin>(needs_w) : generator_margin(model, data);
+  q.generator_margin = no_w ? Measured<GeneratorMargin>::because(needs_w) : generator_margin(model, data);
   q.support_region =
-      model.matrix_mode ? unavailable<SupportRegion>(needs_contacts) : support_region(model, data, options.hull, polyhedron);
+      model.matrix_mode ? Measured<SupportRegion>::because(needs_contacts) : support_region(model, data, options.hull, polyhedron);
   if (no_w) {
-    q.force_closure = unavailable<ForceClosure>(needs_w);
-    q.epsilon_l1 = q.epsilon_linf = unavailable<GwsEpsilon>(needs_w);
-    q.volume_l1 = unavailable<Rational>(needs_w);
+    q.force_closure = Measured<ForceClosure>::because(needs_w);
+    q.epsilon_l1 = q.epsilon_linf = Measured<GwsEpsilon>::because(needs_w);
+    q.volume_l1 = Measured<Rational>::because(needs_w);
     return q;
   }
   q.wrenches = quality_wrenches(model, data);
@@ -182,7 +176,7 @@ QualityResult analyze_quality(const Model& model, const WrenchData& data, const 
   ForceClosure fc;
   if (q.wrenches.empty()) {
     fc.separating_direction = separating_direction(Polyhedron{}, q.wrenches, n);
-    q.epsilon_l1 = unavailable<GwsEpsilon>("GWS_L1 is empty: there is no free contact edge (only force-controlled contacts)");
+    q.epsilon_l1 = Measured<GwsEpsilon>::because("GWS_L1 is empty: there is no free contact edge (only force-controlled contacts)");
     q.volume_l1.value = Rational(0);
   } else {
     std::vector<Generator> points;
@@ -209,7 +203,7 @@ QualityResult analyze_quality(const Model& model, const WrenchData& data, const 
       q.epsilon_l1 = epsilon_value(epsilon_outside(V, q.wrenches));
       q.volume_l1.value = convex_hull_volume(distinct, data.n);
       q.force_closure.value = fc;
-      q.epsilon_linf = model.matrix_mode ? unavailable<GwsEpsilon>(needs_contacts) : epsilon_value(not_force_closure_epsilon());
+      q.epsilon_linf = model.matrix_mode ? Measured<GwsEpsilon>::because(needs_contacts) : epsilon_value(not_force_closure_epsilon());
       return q;
     }
     q.gws_l1 = build_polyhedron_from_generators(data.n, points, options.hull);
@@ -246,7 +240,7 @@ QualityResult analyze_quality(const Model& model, const WrenchData& data, const 
   // GWS_Linf = sum_i conv({0} u {w_ij}_j).  It contains 0; without force
   // closure 0 is on its boundary (y . x <= 0 on it for the separating y).
   if (model.matrix_mode) {
-    q.epsilon_linf = unavailable<GwsEpsilon>(needs_contacts);
+    q.epsilon_linf = Measured<GwsEpsilon>::because(needs_contacts);
   } else if (!fc.force_closure) {
     q.epsilon_linf = epsilon_value(not_force_closure_epsilon());
   } else {
@@ -262,7 +256,7 @@ QualityResult analyze_quality(const Model& model, const WrenchData& data, const 
     }
     MinkowskiSum sum = minkowski_sum_hull(summands, data.n, options.max_generators, options.hull);
     if (!sum.hull) {
-      q.epsilon_linf = unavailable<GwsEpsilon>(
+      q.epsilon_linf = Measured<GwsEpsilon>::because(
           "GWS_Linf is the Minkowski sum over the " + std::to_string(summands.size()) +
           " free contacts of conv({0} u their edge wrenches); adding contact " +
           model.contacts[static_cast<std::size_t>(contact_of[sum.summed])].name + " (the " + std::to_string(sum.summed + 1) +

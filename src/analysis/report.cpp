@@ -74,6 +74,23 @@ const char* epsilon_note(EpsilonBasis b) {
   return "?";
 }
 
+SignedMeasure epsilon_measure(const GwsEpsilon& e) {
+  SignedMeasure m;
+  m.sign = e.sign;
+  m.squared = e.squared;
+  m.value = e.value;
+  return m;
+}
+
+std::string generator_margin_exact(const GeneratorMargin& g) {
+  switch (g.status) {
+    case MarginStatus::finite: return to_string(g.t);
+    case MarginStatus::unbounded: return "inf";
+    case MarginStatus::infeasible: return "infeasible";
+  }
+  return "?";
+}
+
 std::string measure_decimal(const SignedMeasure& m, int significant) {
   if (m.infinite) return "inf";
   if (!m.squared) return "unavailable";
@@ -188,27 +205,10 @@ std::string pyramid_words(const Model& model, int c) {
 
 // --- the grasp and balance measures (docs/theory.md#9-grasp-and-balance-measures)
 
-SignedMeasure as_signed(const GwsEpsilon& e) {
-  SignedMeasure m;
-  m.sign = e.sign;
-  m.squared = e.squared;
-  m.value = e.value;
-  return m;
-}
-
 const char* axis_name(int i) { return i == 0 ? "x" : i == 1 ? "y" : "z"; }
 
-std::string margin_exact(const GeneratorMargin& g) {
-  switch (g.status) {
-    case MarginStatus::finite: return to_string(g.t);
-    case MarginStatus::unbounded: return "inf";
-    case MarginStatus::infeasible: return "infeasible";
-  }
-  return "?";
-}
-
 std::string margin_decimal(const GeneratorMargin& g, int digits) {
-  return g.status == MarginStatus::finite ? to_decimal(g.t, digits) : margin_exact(g);
+  return g.status == MarginStatus::finite ? to_decimal(g.t, digits) : generator_margin_exact(g);
 }
 
 json unavailable_json(const std::string& reason) { return {{"unavailable", reason}}; }
@@ -225,7 +225,7 @@ json quality_json(const QualityResult& q, int digits) {
   if (q.force_closure.available()) j["force_closure"] = q.force_closure.value->force_closure;
   else j["force_closure"] = unavailable_json(q.force_closure.unavailable);
   for (auto [key, m] : {std::pair{"epsilon_l1", &q.epsilon_l1}, std::pair{"epsilon_linf", &q.epsilon_linf}})
-    j[key] = m->available() ? measure_json(as_signed(*m->value), digits, epsilon_note(m->value->basis))
+    j[key] = m->available() ? measure_json(epsilon_measure(*m->value), digits, epsilon_note(m->value->basis))
                             : unavailable_json(m->unavailable);
   if (q.volume_l1.available()) {
     const std::string d = to_decimal(*q.volume_l1.value, digits);
@@ -236,7 +236,7 @@ json quality_json(const QualityResult& q, int digits) {
   if (q.generator_margin.available()) {
     const GeneratorMargin& g = *q.generator_margin.value;
     const std::string d = margin_decimal(g, digits);
-    j["generator_margin"] = {{"exact", margin_exact(g)},
+    j["generator_margin"] = {{"exact", generator_margin_exact(g)},
                              {"decimal", g.status == MarginStatus::infeasible ? json(nullptr) : decimal_number(d)},
                              {"decimal_text", d}};
   } else {
@@ -259,7 +259,7 @@ json quality_json(const QualityResult& q, int digits) {
 
 std::string epsilon_text(const Measured<GwsEpsilon>& m, int digits) {
   if (!m.available()) return "unavailable: " + m.unavailable;
-  return measure_text(as_signed(*m.value), digits) + ": " + epsilon_note(m.value->basis);
+  return measure_text(epsilon_measure(*m.value), digits) + ": " + epsilon_note(m.value->basis);
 }
 
 void quality_text(std::ostream& o, const Model& model, const QualityResult& q, int digits) {
@@ -281,7 +281,7 @@ void quality_text(std::ostream& o, const Model& model, const QualityResult& q, i
     o << "  volume_L1: unavailable: " << q.volume_l1.unavailable << "\n";
   if (q.generator_margin.available()) {
     const GeneratorMargin& g = *q.generator_margin.value;
-    o << "  generator margin = " << margin_exact(g);
+    o << "  generator margin = " << generator_margin_exact(g);
     if (g.status == MarginStatus::finite) o << "  (" << margin_decimal(g, digits) << ")";
     if (g.status == MarginStatus::unbounded) o << "  (the free wrenches positively span their own span and balance q)";
     if (g.status == MarginStatus::infeasible) o << "  (no multipliers of the free wrenches balance q, whatever their signs)";

@@ -317,18 +317,6 @@ void compare_measure(FixtureOutcome& o, const SignedMeasure& m, bool squared) {
              (o.pass ? "<=" : ">") + " tolerance, decided exactly)";
 }
 
-SignedMeasure as_signed(const GwsEpsilon& e) {
-  SignedMeasure m;
-  m.sign = e.sign;
-  m.squared = e.squared;
-  m.value = e.value;
-  return m;
-}
-
-std::string margin_exact_text(const GeneratorMargin& g) {
-  return g.status == MarginStatus::finite ? to_string(g.t) : g.status == MarginStatus::unbounded ? "inf" : "infeasible";
-}
-
 void compare_rational(FixtureOutcome& o, const Rational& ref) {
   const Fixture& f = o.fixture;
   o.reference = to_string(ref);
@@ -369,7 +357,7 @@ void check_quality_fixture(FixtureOutcome& o, const Analysis& a) {
       const bool l1 = f.quantity == FixtureQuantity::epsilon_l1 || f.quantity == FixtureQuantity::epsilon_l1_squared;
       const Measured<GwsEpsilon>& m = l1 ? q.epsilon_l1 : q.epsilon_linf;
       if (!m.available()) return missing(m.unavailable);
-      compare_measure(o, as_signed(*m.value),
+      compare_measure(o, epsilon_measure(*m.value),
                       f.quantity == FixtureQuantity::epsilon_l1_squared || f.quantity == FixtureQuantity::epsilon_linf_squared);
       return;
     }
@@ -380,7 +368,7 @@ void check_quality_fixture(FixtureOutcome& o, const Analysis& a) {
       if (!q.generator_margin.available()) return missing(q.generator_margin.unavailable);
       const GeneratorMargin& g = *q.generator_margin.value;
       if (g.status == MarginStatus::finite) return compare_rational(o, g.t);
-      o.reference = o.reference_decimal = margin_exact_text(g);
+      o.reference = o.reference_decimal = generator_margin_exact(g);
       o.pass = g.status == MarginStatus::unbounded ? f.value_infinite : f.value_text == "infeasible";
       o.reason = o.pass ? "both " + o.reference : "the reference is " + o.reference;
       return;
@@ -547,7 +535,7 @@ void add_quality_reference(nlohmann::json& j, nlohmann::json& q, const QualityRe
   }
   for (auto [key, m] : {std::pair{std::string("epsilon_l1"), &r.epsilon_l1}, std::pair{std::string("epsilon_linf"), &r.epsilon_linf}}) {
     if (m->available()) {
-      const SignedMeasure sm = as_signed(*m->value);
+      const SignedMeasure sm = epsilon_measure(*m->value);
       json e = measure_ref(sm);
       e["note"] = epsilon_note(m->value->basis);
       o[key] = e;
@@ -567,9 +555,9 @@ void add_quality_reference(nlohmann::json& j, nlohmann::json& q, const QualityRe
   }
   if (r.generator_margin.available()) {
     const GeneratorMargin& g = *r.generator_margin.value;
-    o["generator_margin"] = {{"exact", margin_exact_text(g)},
-                             {"decimal", g.status == MarginStatus::finite ? json(to_decimal(g.t)) : json(margin_exact_text(g))}};
-    q["generator_margin"] = margin_exact_text(g);
+    o["generator_margin"] = {{"exact", generator_margin_exact(g)},
+                             {"decimal", g.status == MarginStatus::finite ? json(to_decimal(g.t)) : json(generator_margin_exact(g))}};
+    q["generator_margin"] = generator_margin_exact(g);
   } else {
     o["generator_margin"] = unavailable(r.generator_margin.unavailable);
     q["generator_margin"] = nullptr;
