@@ -176,7 +176,7 @@ QualityResult analyze_quality(const Model& model, const WrenchData& data, const 
   ForceClosure fc;
   if (q.wrenches.empty()) {
     fc.separating_direction = separating_direction(Polyhedron{}, q.wrenches, n);
-    q.epsilon_l1 = Measured<GwsEpsilon>::because("GWS_L1 is empty: there is no free contact edge (only force-controlled contacts)");
+    q.epsilon_l1 = Measured<GwsEpsilon>::because("GWS_L1 is empty: there is no environment or position-controlled contact");
     q.volume_l1.value = Rational(0);
   } else {
     std::vector<Generator> points;

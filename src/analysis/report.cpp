@@ -283,7 +283,7 @@ void quality_text(std::ostream& o, const Model& model, const QualityResult& q, i
     const GeneratorMargin& g = *q.generator_margin.value;
     o << "  generator margin = " << generator_margin_exact(g);
     if (g.status == MarginStatus::finite) o << "  (" << margin_decimal(g, digits) << ")";
-    if (g.status == MarginStatus::unbounded) o << "  (the free wrenches positively span their own span and balance q)";
+    if (g.status == MarginStatus::unbounded) o << "  (the free wrenches balance q and have a strictly positive dependency: every multiplier can grow)";
     if (g.status == MarginStatus::infeasible) o << "  (no multipliers of the free wrenches balance q, whatever their signs)";
     o << "\n";
   } else {
