@@ -9,6 +9,10 @@
 //   wrenchcert_bench --results FILE [--budget S] [--only REGEX] [--quick]
 //                                               calibrated runs, memory, FILE
 //   wrenchcert_bench --memory-child FAMILY METHOD   (internal: one run, in a child)
+//   wrenchcert_bench --profile FAMILY METHOD [N]    one warm-up run, then N runs
+//                                               (default 10) measured under
+//                                               valgrind --tool=callgrind
+//                                               --collect-atstart=no
 //
 // Benchmark names are METHOD/FAMILY with METHOD one of parse, analyze, full,
 // hull, glpk_z1, qhull, cddlib.  Any facet-count disagreement is printed as
@@ -24,6 +28,13 @@
 
 #include <benchmark/benchmark.h>
 #include <glpk.h>
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>
+#else
+#define CALLGRIND_START_INSTRUMENTATION
+#define CALLGRIND_STOP_INSTRUMENTATION
+#define CALLGRIND_TOGGLE_COLLECT
+#endif
 
 #include <spawn.h>
 #include <sys/resource.h>
@@ -326,6 +337,31 @@ int memory_child(const std::string& family, const std::string& method) {
   return 1;
 }
 
+// Steady-state instruction counts: the warm-up run fills the process-wide
+// memo tables (circle points, GLPK's environment) outside the measurement.
+int profile_mode(const std::string& family, const std::string& method, int runs) {
+  for (const auto& f : wb::all_families())
+    if (f.name == family) {
+      Prepared& p = prepared(f);
+      for (Method m : kMethods)
+        if (method == name_of(m)) {
+          long r = run_once(p, m);
+          benchmark::DoNotOptimize(r);
+          auto t0 = std::chrono::steady_clock::now();
+          CALLGRIND_TOGGLE_COLLECT;
+          for (int i = 0; i < runs; ++i) {
+            r = run_once(p, m);
+            benchmark::DoNotOptimize(r);
+          }
+          CALLGRIND_TOGGLE_COLLECT;
+          double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          std::printf("%s/%s: %d runs, %.1f us per run (wall)\n", name_of(m), family.c_str(), runs, 1e6 * s / runs);
+          return 0;
+        }
+    }
+  return 1;
+}
+
 std::string read_file(const std::string& path) {
   std::ifstream in(path);
   std::stringstream ss;
@@ -522,6 +558,12 @@ int main(int argc, char** argv) {
       auto it = std::find(args.begin(), args.end(), "--memory-child");
       if (args.end() - it < 3) return 2;
       return memory_child(*(it + 1), *(it + 2));
+    }
+    if (has("--profile")) {
+      auto it = std::find(args.begin(), args.end(), "--profile");
+      if (args.end() - it < 3) return 2;
+      int runs = args.end() - it > 3 ? std::stoi(*(it + 3)) : 10;
+      return profile_mode(*(it + 1), *(it + 2), runs);
     }
     if (has("--check")) {
       std::vector<CheckRow> rows;
