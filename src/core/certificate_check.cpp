@@ -10,6 +10,7 @@
 
 #include "core/certificate_completeness_check.h"
 #include "core/certificate_reader.h"
+#include "core/small_int.h"
 #include "wrenchcert/case_io.h"
 #include "core/io.h"
 
@@ -148,14 +149,20 @@ using internal::show;
 
 std::string str(const Rational& q) { return to_string(q); }
 
+// The messages of the checks below are built only when a check fails (they
+// print exact values, which would cost more than the check itself).
 void require_length(const RVec& v, std::size_t n, const std::string& claim, const std::string& what) {
-  require(v.size() == n, claim, what + " has " + std::to_string(v.size()) + " entries, expected " + std::to_string(n));
+  if (v.size() != n) [[unlikely]]
+    internal::fail(claim, what + " has " + std::to_string(v.size()) + " entries, expected " + std::to_string(n));
 }
 
 void require_nonnegative(const RVec& v, const std::string& claim, const std::string& what) {
   for (std::size_t i = 0; i < v.size(); ++i)
-    require(v[i] >= 0, claim, what + "[" + std::to_string(i) + "] = " + str(v[i]) + " is negative");
+    if (sgn(v[i]) < 0) [[unlikely]]
+      internal::fail(claim, what + "[" + std::to_string(i) + "] = " + str(v[i]) + " is negative");
 }
+
+using internal::ScaledVector;
 
 RVec transpose_times(const RMat& m, const RVec& x) {  // m^T x
   RVec out(m.cols);
@@ -174,6 +181,23 @@ struct Checker {
 
   std::size_t n() const { return static_cast<std::size_t>(data.n); }
 
+  // The wrench data scaled to integers once (core/small_int.h), for the
+  // many dot products of the witness checks: the free columns, the rows of
+  // W (the free columns side by side), and W0's columns.
+  std::vector<ScaledVector> free_scaled, w_rows, w0_scaled;
+  void prepare() {
+    free_scaled.clear();
+    w_rows.clear();
+    w0_scaled.clear();
+    for (const auto& c : data.free) free_scaled.emplace_back(c.wrench);
+    for (std::size_t r = 0; r < n(); ++r) {
+      RVec row(data.free.size());
+      for (std::size_t i = 0; i < data.free.size(); ++i) row[i] = data.free[i].wrench[r];
+      w_rows.emplace_back(row);
+    }
+    for (const auto& c : data.w0) w0_scaled.emplace_back(c.wrench);
+  }
+
   // {point, k, k_parts}: k >= 0 (one per free column), k_j >= 0 with
   // A_j k_j = tau_j (0 if homogeneous), point = q_known + W k + sum GC_j k_j
   // (without q_known if homogeneous).  Returns the point.
@@ -189,17 +213,23 @@ struct Checker {
                 std::to_string(data.force_controlled.size()) + ")");
     require_nonnegative(k, path + "/k", "k");
     RVec sum = homogeneous ? RVec(n()) : data.q_known;
-    for (std::size_t i = 0; i < k.size(); ++i) sum = sum + k[i] * data.free[i].wrench;
+    if (!k.empty()) {  // (W k)_r as one exact dot product per row
+      const ScaledVector ks(k);
+      for (std::size_t r = 0; r < n(); ++r) sum[r] += internal::dot_exact(w_rows[r], ks);
+    }
     for (std::size_t j = 0; j < parts.size(); ++j) {
       const ForceControlledPart& fc = data.force_controlled[j];
       const std::string pj = path + "/k_parts/" + std::to_string(j);
       require_length(parts[j], fc.A.cols, pj, "k_parts[" + std::to_string(j) + "]");
       require_nonnegative(parts[j], pj, "k_parts[" + std::to_string(j) + "]");
       RVec target = homogeneous ? RVec(fc.A.rows) : fc.tau;
-      require(fc.A * parts[j] == target, pj, "A_j k_j = " + show(fc.A * parts[j]) + " differs from " + show(target));
+      const RVec ak = fc.A * parts[j];
+      if (ak != target) [[unlikely]]
+        internal::fail(pj, "A_j k_j = " + show(ak) + " differs from " + show(target));
       sum = sum + fc.GC * parts[j];
     }
-    require(sum == point, path, std::string("the combination gives ") + show(sum) + ", not the stated " + point_key + " " + show(point));
+    if (sum != point) [[unlikely]]
+      internal::fail(path, std::string("the combination gives ") + show(sum) + ", not the stated " + point_key + " " + show(point));
     return point;
   }
   RVec membership(const json& node, const std::string& path) { return combination(node, path, false, "point"); }
@@ -217,9 +247,10 @@ struct Checker {
     require_length(a, n(), path, "a");
     require(y.size() == data.force_controlled.size(), path,
             "y has " + std::to_string(y.size()) + " entries, expected one per force-controlled contact");
+    const ScaledVector as(a);
     for (std::size_t i = 0; i < data.free.size(); ++i)
-      require(dot(a, data.free[i].wrench) <= 0, path + "/a",
-              "a . r = " + str(dot(a, data.free[i].wrench)) + " > 0 for free column " + std::to_string(i));
+      if (internal::dot_sign(as, free_scaled[i]) > 0) [[unlikely]]
+        internal::fail(path + "/a", "a . r = " + str(dot(a, data.free[i].wrench)) + " > 0 for free column " + std::to_string(i));
     Rational bound = dot(a, data.q_known);
     for (std::size_t j = 0; j < y.size(); ++j) {
       const ForceControlledPart& fc = data.force_controlled[j];
@@ -227,11 +258,13 @@ struct Checker {
       require_length(y[j], fc.A.rows, pj, "y[" + std::to_string(j) + "]");
       RVec lhs = transpose_times(fc.GC, a), rhs = transpose_times(fc.A, y[j]);
       for (std::size_t e = 0; e < lhs.size(); ++e)
-        require(lhs[e] <= rhs[e], pj, "(GC_j^T a)[" + std::to_string(e) + "] = " + str(lhs[e]) + " exceeds (A_j^T y_j)[" +
-                                          std::to_string(e) + "] = " + str(rhs[e]));
+        if (lhs[e] > rhs[e]) [[unlikely]]
+          internal::fail(pj, "(GC_j^T a)[" + std::to_string(e) + "] = " + str(lhs[e]) + " exceeds (A_j^T y_j)[" +
+                                 std::to_string(e) + "] = " + str(rhs[e]));
       bound += dot(fc.tau, y[j]);
     }
-    require(bound <= b, path + "/b", "a . q_known + sum tau_j . y_j = " + str(bound) + " exceeds b = " + str(b));
+    if (bound > b) [[unlikely]]
+      internal::fail(path + "/b", "a . q_known + sum tau_j . y_j = " + str(bound) + " exceeds b = " + str(b));
     return {a, b};
   }
 
@@ -305,9 +338,10 @@ struct Checker {
       rd.only(node, path, {"verdict", "y"});
       RVec y = rd.vec(rd.at(node, "y", path), path + "/y");
       require_length(y, n(), path + "/y", "y");
+      const ScaledVector ys(y);
       for (std::size_t j = 0; j < m; ++j)
-        require(dot(y, data.w0[j].wrench) > 0, path + "/y",
-                "y . w = " + str(dot(y, data.w0[j].wrench)) + " <= 0 for W0 column " + std::to_string(j));
+        if (internal::dot_sign(ys, w0_scaled[j]) <= 0) [[unlikely]]
+          internal::fail(path + "/y", "y . w = " + str(dot(y, data.w0[j].wrench)) + " <= 0 for W0 column " + std::to_string(j));
       verified.push_back("internal force never generated: y . w > 0 for all " + std::to_string(m) + " W0 columns (Gordan)");
     } else {
       throw InputError(rd.source, path + "/verdict", "expected \"may\" or \"never\"");
@@ -411,11 +445,34 @@ struct Checker {
       return valid_inequality(nd, pt, extra);
     };
     internal::ProvenFacets pf_out = internal::check_completeness(rd.at(s, "completeness", p), pf, rd, data, w);
-    for (std::size_t f = 0; f < pf_out.facets.size(); ++f) {
-      const auto& [af, bf] = pf_out.facets[f];
-      Rational d2 = bf * bf / dot(af, model.inertia * af);
-      require(*z.squared <= d2, pf + "/facets/" + std::to_string(f),
-              "this facet is nearer than z: b^2/(a^T M a) = " + str(d2) + " < z^2 = " + str(*z.squared));
+    {
+      // z^2 <= b^2 / (a^T M a) for every listed facet, in integers: with
+      // M = Mi / lm and a = A / Da, z^2 (A^T Mi A) <= b^2 Da^2 lm.
+      const std::size_t N = n();
+      Integer lm = 1;
+      for (const auto& x : model.inertia.data) mpz_lcm(lm.get_mpz_t(), lm.get_mpz_t(), x.get_den().get_mpz_t());
+      std::vector<Integer> mi(N * N);
+      for (std::size_t k = 0; k < N * N; ++k) mi[k] = model.inertia.data[k].get_num() * (lm / model.inertia.data[k].get_den());
+      Integer q, t, lhs, rhs;
+      for (std::size_t f = 0; f < pf_out.facets.size(); ++f) {
+        const auto& [af, bf] = pf_out.facets[f];
+        const ScaledVector as(af);
+        const auto& A = as.numerators();
+        q = 0;
+        for (std::size_t r = 0; r < N; ++r) {
+          if (sgn(A[r]) == 0) continue;
+          t = 0;
+          for (std::size_t c = 0; c < N; ++c) mpz_addmul(t.get_mpz_t(), mi[r * N + c].get_mpz_t(), A[c].get_mpz_t());
+          mpz_addmul(q.get_mpz_t(), A[r].get_mpz_t(), t.get_mpz_t());
+        }
+        lhs = z.squared->get_num() * q * bf.get_den() * bf.get_den();
+        rhs = bf.get_num() * bf.get_num() * z.squared->get_den() * as.denominator() * as.denominator() * lm;
+        if (lhs > rhs) [[unlikely]] {
+          const Rational d2 = bf * bf / dot(af, model.inertia * af);
+          internal::fail(pf + "/facets/" + std::to_string(f),
+                         "this facet is nearer than z: b^2/(a^T M a) = " + str(d2) + " < z^2 = " + str(*z.squared));
+        }
+      }
     }
     z_exact = true;
     proven_facet_count = pf_out.facets.size();
@@ -558,8 +615,9 @@ CertificateCheck check_plain(const json& cert, const std::string& source, const 
       require(same, "/case", "the case file " + case_file->path + " does not parse to the embedded case");
     }
     require(sha256_hex(text) == hash, "/case/sha256", "the SHA-256 of the embedded case text is " + sha256_hex(text));
-    Checker ck{rd, parse_case(text, source + "#" + case_source_suffix + "/case/text", limits), {}, {}, false, std::nullopt};
+    Checker ck{rd, parse_case(text, source + "#" + case_source_suffix + "/case/text", limits), {}, {}, false, std::nullopt, {}, {}, {}};
     ck.data = wrench_data(ck.model);
+    ck.prepare();
     ck.verified.push_back("case \"" + ck.model.name + "\": SHA-256 " + hash.substr(0, 16) + "... matches the embedded text" +
                           (case_file ? " and the case file " + case_file->path : ""));
     ck.internal_force(rd.at(cert, "internal_force", ""));

@@ -12,6 +12,7 @@
 // satisfying the listed inequalities has (w, 1) in C, i.e. w in P.
 #include "core/certificate_completeness_check.h"
 
+#include "core/small_int.h"
 #include "wrenchcert/linalg.h"
 
 #include <algorithm>
@@ -71,15 +72,58 @@ std::vector<Integer> integer_scaled(const RVec& v) {
 
 using Face = std::vector<int>;  // a tight set: sorted indices of listed generators
 
+// Exact rank of a stack of integer rows of length `dim`: fraction-free
+// elimination on int64 first, GMP when a value leaves that range
+// (core/small_int.h).  `small` holds the rows as int64 where they fit.
+class RankRows {
+ public:
+  RankRows(const std::vector<std::vector<Integer>>& rows, std::size_t dim) : rows_(rows), dim_(dim) {
+    small_.resize(rows.size());
+    fits_.assign(rows.size(), true);
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      small_[i].resize(dim);
+      for (std::size_t k = 0; k < dim && fits_[i]; ++k) fits_[i] = internal::to_small(rows[i][k], small_[i][k]);
+    }
+  }
+  /// rank of the rows `prefix` (all of them) followed by the rows `ids`.
+  std::size_t rank(const std::vector<int>& prefix, const std::vector<int>& ids) const {
+    const std::size_t R = prefix.size() + ids.size();
+    std::vector<std::size_t> pivots;
+    bool fits = true;
+    for (int i : prefix) fits = fits && fits_[static_cast<std::size_t>(i)];
+    for (int i : ids) fits = fits && fits_[static_cast<std::size_t>(i)];
+    if (fits) {
+      std::vector<internal::i64> m;
+      m.reserve(R * dim_);
+      for (const auto* list : {&prefix, &ids})
+        for (int i : *list) m.insert(m.end(), small_[static_cast<std::size_t>(i)].begin(), small_[static_cast<std::size_t>(i)].end());
+      if (internal::bareiss_small(m, R, dim_, false, pivots)) return pivots.size();
+    }
+    std::vector<Integer> m;
+    m.reserve(R * dim_);
+    for (const auto* list : {&prefix, &ids})
+      for (int i : *list) m.insert(m.end(), rows_[static_cast<std::size_t>(i)].begin(), rows_[static_cast<std::size_t>(i)].end());
+    internal::bareiss_big(m, R, dim_, false, pivots);
+    return pivots.size();
+  }
+
+ private:
+  const std::vector<std::vector<Integer>>& rows_;
+  std::size_t dim_;
+  std::vector<std::vector<internal::i64>> small_;
+  std::vector<bool> fits_;
+};
+
 struct Faces {
-  const std::vector<std::vector<Integer>>& hom;  // homogenised generators, integer-scaled
-  const Basis& lineality;                        // the listed lineality basis
+  const RankRows& rows;                // the lineality rows, then the homogenised generators
+  const std::vector<int>& lineality;   // their indices in `rows`
+  std::size_t first_generator;         // index of generator 0 in `rows`
   std::size_t ell;
 
   int rank_l(const Face& s) const {
-    Basis b = lineality;
-    for (int i : s) b.add(hom[static_cast<std::size_t>(i)]);
-    return static_cast<int>(b.rank() - ell);
+    std::vector<int> ids(s.size());
+    for (std::size_t k = 0; k < s.size(); ++k) ids[k] = s[k] + static_cast<int>(first_generator);
+    return static_cast<int>(rows.rank(lineality, ids) - ell);
   }
 
   // `list`: distinct tight sets of faces of a face F of quotient dimension k
@@ -190,7 +234,21 @@ ProvenFacets check_completeness(const json& node, const std::string& path, const
     ls.push_back(std::move(l));
   }
   out.lineality = ls.size();
-  const Faces faces{hom, lb, ls.size()};
+  // Rows for the ranks: the lineality basis, then the generators.
+  std::vector<std::vector<Integer>> rank_rows;
+  std::vector<int> lin_ids;
+  for (const auto& l : ls) {
+    RVec h = l;
+    h.push_back(0);
+    lin_ids.push_back(static_cast<int>(rank_rows.size()));
+    rank_rows.push_back(integer_scaled(h));
+  }
+  rank_rows.insert(rank_rows.end(), hom.begin(), hom.end());
+  const RankRows ranks(rank_rows, N);
+  const Faces faces{ranks, lin_ids, ls.size(), ls.size()};
+  std::vector<internal::ScaledVector> g_scaled;
+  g_scaled.reserve(g.size());
+  for (const auto& v : g) g_scaled.emplace_back(v);
 
   // Full dimension: the generators and L span R^(n+1) (a stable P is full-dimensional).
   Face all(g.size());
@@ -208,28 +266,31 @@ ProvenFacets check_completeness(const json& node, const std::string& path, const
   for (std::size_t f = 0; f < fs.size(); ++f) {
     const std::string pi = pf + "/" + std::to_string(f);
     auto [a, b] = w.valid_inequality(fs[f], pi, "tight");
-    require(!is_zero(a), pi + "/a", "a = 0 (the face at infinity is not listed; it is derived)");
-    require(b > 0, pi + "/b", "b must be positive (the origin is interior)");
+    // (Messages are built only on failure: this loop runs once per facet.)
+    if (is_zero(a)) fail(pi + "/a", "a = 0 (the face at infinity is not listed; it is derived)");
+    if (sgn(b) <= 0) fail(pi + "/b", "b must be positive (the origin is interior)");
     for (std::size_t j = 0; j < ls.size(); ++j)  // implied by validity on +-l; stated for the reader
-      require(dot(a, ls[j]) == 0, pi + "/a", "a . l != 0 for lineality direction " + std::to_string(j));
+      if (dot(a, ls[j]) != 0) fail(pi + "/a", "a . l != 0 for lineality direction " + std::to_string(j));
     Face tight;
+    const internal::ScaledVector as(a);
     for (std::size_t i = 0; i < g.size(); ++i)
-      if (is_point[i] ? dot(a, g[i]) == b : dot(a, g[i]) == 0) tight.push_back(static_cast<int>(i));
+      if (is_point[i] ? internal::dot_compare(as, g_scaled[i], b) == 0 : internal::dot_sign(as, g_scaled[i]) == 0)
+        tight.push_back(static_cast<int>(i));
     const json& st = rd.array(rd.at(fs[f], "tight", pi), pi + "/tight");
     Face stated;
     for (std::size_t j = 0; j < st.size(); ++j)
       stated.push_back(static_cast<int>(rd.index(st[j], pi + "/tight/" + std::to_string(j), g.size())));
-    require(stated == tight, pi + "/tight",
-            "the generators with equality are [" + [&] {
-              std::string s;
-              for (int i : tight) s += (s.empty() ? "" : ", ") + std::to_string(i);
-              return s;
-            }() + "], not the stated list");
+    if (stated != tight) {
+      std::string list;
+      for (int i : tight) list += (list.empty() ? "" : ", ") + std::to_string(i);
+      fail(pi + "/tight", "the generators with equality are [" + list + "], not the stated list");
+    }
     const int r = faces.rank_l(tight);
-    require(r == k - 1, pi + "/tight",
-            "not a facet: its tight set has rank_L " + std::to_string(r) + ", expected D - 1 = " + std::to_string(k - 1));
+    if (r != k - 1)
+      fail(pi + "/tight", "not a facet: its tight set has rank_L " + std::to_string(r) + ", expected D - 1 = " +
+                              std::to_string(k - 1));
     auto [it, fresh] = seen.emplace(tight, f);
-    require(fresh, pi, "the same facet as /facets/" + std::to_string(it->second));
+    if (!fresh) fail(pi, "the same facet as /facets/" + std::to_string(it->second));
     list.push_back(std::move(tight));
     out.facets.emplace_back(std::move(a), b);
   }

@@ -25,6 +25,12 @@ inline void require(bool condition, const std::string& claim, const std::string&
   if (!condition) throw CertificateFailure{claim, message};
 }
 
+/// A claim that failed (for checks in loops, whose messages are built only
+/// on failure: `if (!ok) fail(...)`).
+[[noreturn]] inline void fail(std::string claim, std::string message) {
+  throw CertificateFailure{std::move(claim), std::move(message)};
+}
+
 /// "[1, -2/3]"
 std::string show(const RVec& v);
 

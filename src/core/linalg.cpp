@@ -1,5 +1,7 @@
 #include "wrenchcert/linalg.h"
 
+#include "core/small_int.h"
+
 #include <numeric>
 #include <stdexcept>
 
@@ -89,29 +91,130 @@ bool is_zero(const RVec& a) {
   return true;
 }
 
-std::vector<std::size_t> rref(RMat& a) {
-  std::vector<std::size_t> pivots;
-  std::size_t r = 0;
-  for (std::size_t c = 0; c < a.cols && r < a.rows; ++c) {
-    std::size_t p = r;
-    while (p < a.rows && a(p, c) == 0) ++p;
-    if (p == a.rows) continue;
-    if (p != r)
-      for (std::size_t j = 0; j < a.cols; ++j) std::swap(a(p, j), a(r, j));
-    Rational inv = 1 / a(r, c);
-    for (std::size_t j = c; j < a.cols; ++j) a(r, j) *= inv;
-    for (std::size_t i = 0; i < a.rows; ++i) {
-      if (i == r || a(i, c) == 0) continue;
-      Rational f = a(i, c);
-      for (std::size_t j = c; j < a.cols; ++j) a(i, j) -= f * a(r, j);
-    }
-    pivots.push_back(c);
-    ++r;
+namespace {
+
+using internal::i64;
+
+// The rows of a scaled to integers (each by the lcm of its denominators, a
+// positive factor that changes neither the row space nor the RREF), as int64
+// when every scaled entry fits (`small`), else as GMP integers (`big`).
+// `scale` (if given) receives each row's factor.
+struct IntegerRows {
+  std::vector<i64> small;
+  std::vector<Integer> big;
+  bool is_small = true;
+};
+
+// lcm of the row's denominators and the scaled entries, all in int64; false
+// when anything leaves the range.
+bool scale_row_small(const Rational* row, std::size_t cols, i64* out, i64& l) {
+  l = 1;
+  for (std::size_t j = 0; j < cols; ++j) {
+    i64 d;
+    if (!internal::to_small(row[j].get_den(), d)) return false;
+    if (d == 1) continue;
+    const i64 g = std::gcd(l, d);
+    if (__builtin_mul_overflow(l / g, d, &l) || l == INT64_MIN) return false;
   }
+  for (std::size_t j = 0; j < cols; ++j) {
+    i64 nu, d;
+    if (!internal::to_small(row[j].get_num(), nu)) return false;
+    d = l == 1 ? 1 : mpz_get_si(row[j].get_den().get_mpz_t());
+    if (__builtin_mul_overflow(nu, l / d, &out[j]) || out[j] == INT64_MIN) return false;
+  }
+  return true;
+}
+
+IntegerRows integer_rows(const RMat& a, std::vector<Integer>* scale = nullptr) {
+  IntegerRows r;
+  const std::size_t R = a.rows, C = a.cols;
+  r.small.resize(R * C);
+  std::vector<i64> ls(R, 1);
+  for (std::size_t i = 0; i < R && r.is_small; ++i) r.is_small = scale_row_small(&a.data[i * C], C, &r.small[i * C], ls[i]);
+  if (r.is_small) {
+    if (scale)
+      for (std::size_t i = 0; i < R; ++i) scale->emplace_back(static_cast<long>(ls[i]));
+    return r;
+  }
+  r.small.clear();
+  r.big.resize(R * C);
+  Integer l, f;
+  for (std::size_t i = 0; i < R; ++i) {
+    l = 1;
+    for (std::size_t j = 0; j < C; ++j) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), a(i, j).get_den().get_mpz_t());
+    for (std::size_t j = 0; j < C; ++j) {
+      mpz_divexact(f.get_mpz_t(), l.get_mpz_t(), a(i, j).get_den().get_mpz_t());
+      mpz_mul(r.big[i * C + j].get_mpz_t(), a(i, j).get_num().get_mpz_t(), f.get_mpz_t());
+    }
+    if (scale) scale->push_back(l);
+  }
+  return r;
+}
+
+// Fraction-free elimination of the scaled rows: int64 first, GMP when a
+// value leaves the int64 range (core/small_int.h).
+void eliminate(IntegerRows& m, std::size_t rows, std::size_t cols, bool reduce, std::vector<std::size_t>& pivots,
+               std::size_t* swaps) {
+  if (m.is_small) {
+    std::vector<i64> copy = m.small;
+    if (internal::bareiss_small(copy, rows, cols, reduce, pivots, swaps)) {
+      m.small = std::move(copy);
+      return;
+    }
+    m.is_small = false;
+    m.big.resize(rows * cols);
+    for (std::size_t k = 0; k < rows * cols; ++k) m.big[k] = static_cast<long>(m.small[k]);
+    m.small.clear();
+  }
+  internal::bareiss_big(m.big, rows, cols, reduce, pivots, swaps);
+}
+
+}  // namespace
+
+std::vector<std::size_t> rref(RMat& a) {
+  // Fraction-free Gauss-Jordan on the integer-scaled rows: every pivot row
+  // ends with the same pivot d, so the (unique) reduced row echelon form is
+  // the result divided by d, one canonicalisation per entry.
+  const std::size_t R = a.rows, C = a.cols;
+  std::vector<std::size_t> pivots;
+  if (R == 0 || C == 0) return pivots;
+  IntegerRows m = integer_rows(a);
+  eliminate(m, R, C, true, pivots, nullptr);
+  const std::size_t rk = pivots.size();
+  std::vector<bool> is_pivot(C, false);
+  for (auto p : pivots) is_pivot[p] = true;
+  for (std::size_t i = 0; i < rk; ++i)
+    for (std::size_t j = 0; j < C; ++j) {
+      Rational& x = a(i, j);
+      if (is_pivot[j]) {
+        x = j == pivots[i] ? 1 : 0;
+        continue;
+      }
+      if (m.is_small) {
+        i64 nu = m.small[i * C + j], d = m.small[i * C + pivots[i]];
+        if (nu == 0) { x = 0; continue; }
+        if (d < 0) { nu = -nu; d = -d; }
+        mpq_set_si(x.get_mpq_t(), nu, static_cast<unsigned long>(d));
+      } else {
+        const Integer& nu = m.big[i * C + j];
+        if (sgn(nu) == 0) { x = 0; continue; }
+        x.get_num() = nu;
+        x.get_den() = m.big[i * C + pivots[i]];
+      }
+      x.canonicalize();
+    }
+  for (std::size_t i = rk; i < R; ++i)
+    for (std::size_t j = 0; j < C; ++j) a(i, j) = 0;
   return pivots;
 }
 
-std::size_t rank(RMat a) { return rref(a).size(); }
+std::size_t rank(RMat a) {
+  if (a.rows == 0 || a.cols == 0) return 0;
+  IntegerRows m = integer_rows(a);
+  std::vector<std::size_t> pivots;
+  eliminate(m, a.rows, a.cols, false, pivots, nullptr);
+  return pivots.size();
+}
 
 std::vector<RVec> null_space(RMat a) {
   auto pivots = rref(a);
@@ -160,23 +263,21 @@ RMat inverse(const RMat& a) {
 
 Rational determinant(RMat a) {
   if (a.rows != a.cols) throw std::domain_error("determinant of a non-square matrix");
-  Rational det = 1;
-  std::size_t n = a.rows;
-  for (std::size_t c = 0; c < n; ++c) {
-    std::size_t p = c;
-    while (p < n && a(p, c) == 0) ++p;
-    if (p == n) return 0;
-    if (p != c) {
-      for (std::size_t j = 0; j < n; ++j) std::swap(a(p, j), a(c, j));
-      det = -det;
-    }
-    det *= a(c, c);
-    for (std::size_t i = c + 1; i < n; ++i) {
-      if (a(i, c) == 0) continue;
-      Rational f = a(i, c) / a(c, c);
-      for (std::size_t j = c; j < n; ++j) a(i, j) -= f * a(c, j);
-    }
-  }
+  const std::size_t n = a.rows;
+  if (n == 0) return 1;
+  // Bareiss on the integer-scaled rows: the last pivot is the determinant of
+  // the row-permuted scaled matrix.
+  std::vector<Integer> scale;
+  IntegerRows m = integer_rows(a, &scale);
+  std::vector<std::size_t> pivots;
+  std::size_t swaps = 0;
+  eliminate(m, n, n, false, pivots, &swaps);
+  if (pivots.size() < n) return 0;
+  Rational det = m.is_small ? Rational(static_cast<long>(m.small[n * n - 1])) : Rational(m.big[n * n - 1]);
+  if (swaps % 2) det = -det;
+  Integer l = 1;
+  for (const auto& s : scale) l *= s;
+  det /= l;
   return det;
 }
 
@@ -235,6 +336,23 @@ std::optional<RVec> integer_kernel_vector(const std::vector<RVec>& rows, std::si
 std::optional<std::vector<Integer>> integer_kernel(std::vector<std::vector<Integer>> m, std::size_t cols) {
   for (const auto& r : m)
     if (r.size() != cols) throw std::invalid_argument("integer_kernel: row length differs from cols");
+  {
+    // int64 first (core/small_int.h); GMP below only when a value overflows.
+    std::vector<i64> sm(m.size() * cols);
+    bool small = true;
+    for (std::size_t i = 0; i < m.size() && small; ++i)
+      for (std::size_t j = 0; j < cols && small; ++j) small = internal::to_small(m[i][j], sm[i * cols + j]);
+    std::vector<i64> x;
+    if (small) switch (internal::small_integer_kernel(std::move(sm), m.size(), cols, x)) {
+        case internal::SmallStatus::ok: {
+          std::vector<Integer> out(cols);
+          for (std::size_t j = 0; j < cols; ++j) out[j] = static_cast<long>(x[j]);
+          return out;
+        }
+        case internal::SmallStatus::not_one_dimensional: return std::nullopt;
+        case internal::SmallStatus::overflow: break;
+      }
+  }
   // Bareiss: after step k every entry below the pivots is a (k+1)-minor, so
   // the division by the previous pivot is exact.
   Integer prev = 1, t;
