@@ -100,7 +100,9 @@ add_library(wrenchcert_analysis STATIC
   src/analysis/analyze.cpp
   src/analysis/certificate.cpp
   src/analysis/certificate_completeness.cpp
-  src/analysis/report.cpp)
+  src/analysis/report.cpp
+  src/analysis/measures.cpp
+  src/analysis/verdict_route.cpp)
 wrenchcert_layer(wrenchcert_analysis)
 target_link_libraries(wrenchcert_analysis PUBLIC wrenchcert_hull)
 

@@ -49,7 +49,8 @@ add_executable(wrenchcert_tests
   properties_test.cpp
   stability_test.cpp
   sweep_test.cpp
-  text_output_test.cpp)
+  text_output_test.cpp
+  verdict_route_test.cpp)
 target_include_directories(wrenchcert_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(wrenchcert_tests PRIVATE wrenchcert::wrenchcert wrenchcert_oracle GTest::gtest GTest::gtest_main)
 target_compile_definitions(wrenchcert_tests PRIVATE WRENCHCERT_HAVE_ORACLE=1)

@@ -4,6 +4,7 @@
 
 #include "wrenchcert/input_limits.h"
 #include "wrenchcert/internal_force.h"
+#include "wrenchcert/measures.h"
 #include "wrenchcert/polyhedron.h"
 #include "wrenchcert/stability.h"
 #include "wrenchcert/version.h"  // version(), which callers have long reached through this header
@@ -25,13 +26,20 @@ struct AnalyzeOptions {
   /// Called with a short description as each stage starts (e.g. to show
   /// progress on a terminal); empty = silent.  Never affects results.
   std::function<void(const std::string& stage)> progress;
+  /// What to compute (default: everything).  A selection that needs neither
+  /// P nor z takes the verdict-first route (measures.h): no hull, and the
+  /// internal-force verdict from its LP side alone.
+  Measures measures;
 };
 
 struct Analysis {
   WrenchData data;
   std::optional<Polyhedron> polyhedron;      ///< absent in matrix mode without W
   std::optional<StabilityResult> stability;  ///< absent in matrix mode without W
-  InternalForceResult internal_force;
+  InternalForceResult internal_force;         ///< default-constructed when not selected
+  /// What was computed (AnalyzeOptions::measures): the report prints only
+  /// these, and make_certificate needs all of them.
+  Measures measures;
 };
 
 /// Build P, decide stability and internal force, exactly.

@@ -25,7 +25,8 @@ enum class InternalForceHullMethod {
   polyhedron_facets,  ///< never: P's exact facet normals span wrench space and W0's columns are rays of P
   cone_facets,        ///< never: exactly verified facets of cone(W0) (qhull proposals) spanning wrench space
   polyhedron_lineality, ///< W0's nonzero columns are exactly P's rays: P's exact lineality space decides
-  point_location      ///< exact point location of the origin in conv(W0 columns)
+  point_location,     ///< exact point location of the origin in conv(W0 columns)
+  not_run             ///< the verdict-first route (judge_internal_force_lp): method 2 did not run, hull_may means nothing
 };
 
 /// How method 1 (the LP side) decided; every route ends in an exact check.
@@ -59,5 +60,11 @@ struct InternalForceResult {
 /// prove "never" on the hull side at no extra cost.
 InternalForceResult judge_internal_force(const Model& model, const WrenchData& data,
                                          const Polyhedron* polyhedron = nullptr);
+
+/// Method 1 alone, for the verdict-first route (measures.h): the same exact
+/// LP side and the same re-verified certificate (k or y), without the hull
+/// side's second opinion (hull_method = not_run).  The verdict is exact
+/// either way; the second method only guards against a bug in the first.
+InternalForceResult judge_internal_force_lp(const Model& model, const WrenchData& data);
 
 }  // namespace wrenchcert

@@ -25,7 +25,9 @@ enum class MeasureBasis {
   lower_dimensional_with_origin, ///< unstable equilibrium: P lower-dimensional, contains 0
   nearest_point_qp,              ///< z: minus the distance to P, exact QP
   nearest_point_lp,              ///< z1: minus min over P of |K^-1 Q|_1, exact LP
-  irrational_weights             ///< z1 unavailable: |K^-1 Q|_1 has irrational weights; the sign is exact
+  irrational_weights,            ///< z1 unavailable: |K^-1 Q|_1 has irrational weights; the sign is exact
+  axis_lps,                      ///< z1 (verdict-first route): min over +-l_i of max{t : t l_i in P}, exact LPs
+  origin_on_boundary_lp          ///< unstable equilibrium (verdict-first route): 0 in P and on a valid a.Q <= 0
 };
 
 /// A signed measure value: sign * sqrt(squared), or +infinity.

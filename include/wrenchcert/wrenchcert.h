@@ -19,6 +19,7 @@
 #include "wrenchcert/input_limits.h"
 #include "wrenchcert/internal_force.h"
 #include "wrenchcert/linalg.h"
+#include "wrenchcert/measures.h"
 #include "wrenchcert/model.h"
 #include "wrenchcert/polyhedron.h"
 #include "wrenchcert/pyramid.h"

@@ -1,5 +1,6 @@
 #include "wrenchcert/analyze.h"
 
+#include "analysis/verdict_route.h"
 #include "wrenchcert/validate.h"
 
 #include <algorithm>
@@ -51,17 +52,27 @@ Analysis analyze(const Model& model, const AnalyzeOptions& options) {
   // wrench_data and the hull index its vectors without bounds checks.
   validate(model);
   Analysis a;
+  const Measures& m = options.measures;
+  a.measures = m;
   a.data = wrench_data(model);
-  if (a.data.has_stability) {
+  if (a.data.has_stability && m.needs_hull()) {
     stage("building the exact polyhedron P (" + std::to_string(a.data.free.size()) + " free columns, " +
           std::to_string(a.data.force_controlled.size()) + " force-controlled contacts)");
     check_generator_count(model, a.data, options.max_generators);
     a.polyhedron = build_polyhedron(a.data, options.hull);
-    stage("stability measure over " + std::to_string(a.polyhedron->facets.size()) + " facets");
-    a.stability = analyze_stability(model, a.data, *a.polyhedron);
+    if (m.stability()) {
+      stage("stability measure over " + std::to_string(a.polyhedron->facets.size()) + " facets");
+      a.stability = analyze_stability(model, a.data, *a.polyhedron);
+    }
+  } else if (a.data.has_stability && m.stability()) {
+    stage("verdict and z1 by exact LPs (verdict-first route, no hull)");
+    a.stability = internal::stability_by_lps(model, a.data, m.z1);
   }
-  stage("internal force (" + std::to_string(a.data.w0.size()) + " columns of W0)");
-  a.internal_force = judge_internal_force(model, a.data, a.polyhedron ? &*a.polyhedron : nullptr);
+  if (m.internal_force) {
+    stage("internal force (" + std::to_string(a.data.w0.size()) + " columns of W0)");
+    a.internal_force = m.needs_hull() ? judge_internal_force(model, a.data, a.polyhedron ? &*a.polyhedron : nullptr)
+                                      : judge_internal_force_lp(model, a.data);
+  }
   stage("done");
   return a;
 }

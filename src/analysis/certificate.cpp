@@ -270,6 +270,11 @@ json stability_section(const Model& model, const WrenchData& d, const Polyhedron
 }  // namespace
 
 json make_certificate(const Model& model, const Analysis& a, const std::string& case_text) {
+  // A certificate proves the whole analysis; a selection of measures has no
+  // proof of what it left out (docs/certificates.md).
+  if (!a.measures.is_all())
+    throw UsageError("--certificate", "a certificate needs every measure; it cannot be made with --measures " +
+                                          to_string(a.measures));
   json c;
   c["format"] = "wrenchcert-certificate";
   c["format_version"] = kCertificateFormatVersion;

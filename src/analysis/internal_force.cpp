@@ -55,7 +55,9 @@ bool rays_are_w0(const Polyhedron& P, const std::vector<WrenchColumn>& columns) 
 
 }  // namespace
 
-InternalForceResult judge_internal_force(const Model& model, const WrenchData& data, const Polyhedron* polyhedron) {
+namespace {
+
+InternalForceResult judge(const Model& model, const WrenchData& data, const Polyhedron* polyhedron, bool hull_side) {
   InternalForceResult r;
   r.columns = data.w0;
   const std::size_t n = static_cast<std::size_t>(data.n), m = r.columns.size();
@@ -147,7 +149,10 @@ InternalForceResult judge_internal_force(const Model& model, const WrenchData& d
   // Method 2, exact hull: is the origin in the convex hull of the columns?
   // "never": facets of cone(W0) whose normals span R^n (pointed cone) are a
   // hull-side proof; without one, or for "may", the hull point location decides.
-  if (!r.lp_may && polyhedron && pointed_by_polyhedron_facets(*polyhedron, r.columns, data.n)) {
+  if (!hull_side) {
+    r.hull_may = r.lp_may;  // not a second opinion: hull_method says so
+    r.hull_method = InternalForceHullMethod::not_run;
+  } else if (!r.lp_may && polyhedron && pointed_by_polyhedron_facets(*polyhedron, r.columns, data.n)) {
     r.hull_may = false;
     r.hull_method = InternalForceHullMethod::polyhedron_facets;
   } else if (!r.lp_may && origin_outside_hull_by_facets(pts, y, data.n)) {
@@ -203,6 +208,16 @@ InternalForceResult judge_internal_force(const Model& model, const WrenchData& d
       if (dot(y, c.wrench) <= 0) internal_error("judge_internal_force", "the Gordan certificate fails");
   }
   return r;
+}
+
+}  // namespace
+
+InternalForceResult judge_internal_force(const Model& model, const WrenchData& data, const Polyhedron* polyhedron) {
+  return judge(model, data, polyhedron, true);
+}
+
+InternalForceResult judge_internal_force_lp(const Model& model, const WrenchData& data) {
+  return judge(model, data, nullptr, false);
 }
 
 }  // namespace wrenchcert

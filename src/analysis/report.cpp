@@ -44,6 +44,10 @@ const char* measure_note(MeasureBasis b) {
     case MeasureBasis::nearest_point_lp: return "minus min over P of |K^-1 Q|_1, by an exact LP";
     case MeasureBasis::irrational_weights:
       return "unavailable: |K^-1 Q|_1 has irrational weights for this inertia (give object.inertia_factor); the sign is exact";
+    case MeasureBasis::axis_lps:
+      return "min over the 2n axis directions +-l_i of the largest t with t l_i in P, by exact LPs (verified primal and dual)";
+    case MeasureBasis::origin_on_boundary_lp:
+      return "the origin is on the boundary of P: in P, and on a valid inequality a.Q <= 0 with a != 0 (exact LPs)";
   }
   return "?";
 }
@@ -58,6 +62,7 @@ const char* hull_method_text(InternalForceHullMethod m) {
       return "P's exact lineality space: W0's nonzero columns are exactly P's rays, so 0 is in conv(W0) iff a column is 0 "
              "or that space is nonzero";
     case InternalForceHullMethod::point_location: return "exact point location of the origin in conv(W0 columns)";
+    case InternalForceHullMethod::not_run: return "not run (verdict-first route: the LP side's verified certificate decides)";
   }
   return "?";
 }
@@ -147,7 +152,7 @@ std::string measure_text(const SignedMeasure& m, int digits) {
 // What "stable" proves: force closure when no known wrench is applied (or P
 // is everything), gravity closure only when gravity is what is resisted.
 std::string closure_text(const Model& model, const Analysis& a) {
-  if (a.polyhedron && a.polyhedron->whole_space())
+  if ((a.polyhedron && a.polyhedron->whole_space()) || (a.stability && a.stability->z.infinite))
     return "P is all of wrench space: force closure, every wrench is resisted";
   if (is_zero(a.data.q_known)) return "the origin is interior to P and no known wrench acts: force closure";
   const bool gravity = !model.matrix_mode && model.weight != 0;
@@ -199,8 +204,21 @@ json to_json(const Model& model, const Analysis& a, const ReportOptions& options
   }
   j["model"] = {{"contacts", contacts}, {"q_known", exact_vector(a.data.q_known)},
                 {"pyramid_fit", to_string(model.pyramid_fit)}};
+  // A selection of measures (measures.h) is listed; what was not selected is
+  // left out (docs/case-format.md#selecting-measures).  The default output
+  // has neither the list nor any omission.
+  const Measures& ms = a.measures;
+  if (!ms.is_all()) {
+    json list = json::array();
+    for (auto [on, name] : {std::pair{ms.polyhedron, "polyhedron"}, std::pair{ms.verdict, "verdict"}, std::pair{ms.z, "z"},
+                            std::pair{ms.z1, "z1"}, std::pair{ms.internal_force, "internal_force"}})
+      if (on) list.push_back(name);
+    j["measures"] = list;
+  }
 
-  if (a.polyhedron) {
+  if (!ms.polyhedron) {
+    // not selected: no key
+  } else if (a.polyhedron) {
     const Polyhedron& P = *a.polyhedron;
     json pj;
     pj["empty"] = P.empty;
@@ -230,36 +248,42 @@ json to_json(const Model& model, const Analysis& a, const ReportOptions& options
     j["polyhedron"] = nullptr;
   }
 
-  if (a.stability) {
+  if (!ms.stability()) {
+    // not selected: no key
+  } else if (a.stability) {
     const StabilityResult& s = *a.stability;
     json sj;
     sj["verdict"] = to_string(s.verdict);
     if (s.verdict == Verdict::infeasible) sj["infeasible_contact"] = contact_label(model, s.infeasible_contact);
-    sj["z"] = measure_json(s.z, digits);
-    sj["z1"] = measure_json(s.z1, digits);
-    json wd = json::array();
-    for (const auto& d : weakest_direction_decimals(model, s, digits)) wd.push_back(decimal_number(d));
-    sj["weakest_direction"] = wd;
-    sj["weakest_direction_exact"] = exact_vector(s.weakest_direction);
-    sj["weakest_direction_z1"] = exact_vector(s.weakest_direction_z1);
-    if (s.nearest_facet >= 0 && a.polyhedron) {
+    if (ms.z) sj["z"] = measure_json(s.z, digits);
+    if (ms.z1) sj["z1"] = measure_json(s.z1, digits);
+    if (ms.z) {
+      json wd = json::array();
+      for (const auto& d : weakest_direction_decimals(model, s, digits)) wd.push_back(decimal_number(d));
+      sj["weakest_direction"] = wd;
+      sj["weakest_direction_exact"] = exact_vector(s.weakest_direction);
+    }
+    if (ms.z1) sj["weakest_direction_z1"] = exact_vector(s.weakest_direction_z1);
+    if (s.nearest_facet >= 0 && a.polyhedron && ms.z) {
       json nf = facet_json(model, *a.polyhedron, a.polyhedron->facets[static_cast<std::size_t>(s.nearest_facet)]);
       nf["index"] = s.nearest_facet;
       sj["nearest_facet"] = nf;
     }
-    if (s.nearest_facet_z1 >= 0 && a.polyhedron) {
+    if (s.nearest_facet_z1 >= 0 && a.polyhedron && ms.z1) {
       json nf = facet_json(model, *a.polyhedron, a.polyhedron->facets[static_cast<std::size_t>(s.nearest_facet_z1)]);
       nf["index"] = s.nearest_facet_z1;
       sj["nearest_facet_z1"] = nf;
     }
-    if (s.nearest_point) sj["nearest_point"] = exact_vector(*s.nearest_point);
-    if (s.nearest_point_z1) sj["nearest_point_z1"] = exact_vector(*s.nearest_point_z1);
-    json motion = json::array();
-    if (s.nearest_facet >= 0)
-      for (std::size_t c = 0; c < s.contact_motion.size(); ++c)
-        motion.push_back({{"contact", model.contacts[c].name}, {"motion", to_string(s.contact_motion[c])}});
-    sj["contact_motion"] = motion;
-    if (s.z1_factor) {
+    if (s.nearest_point && ms.z) sj["nearest_point"] = exact_vector(*s.nearest_point);
+    if (s.nearest_point_z1 && ms.z1) sj["nearest_point_z1"] = exact_vector(*s.nearest_point_z1);
+    if (ms.z) {
+      json motion = json::array();
+      if (s.nearest_facet >= 0)
+        for (std::size_t c = 0; c < s.contact_motion.size(); ++c)
+          motion.push_back({{"contact", model.contacts[c].name}, {"motion", to_string(s.contact_motion[c])}});
+      sj["contact_motion"] = motion;
+    }
+    if (s.z1_factor && ms.z1) {
       json k = json::array();
       for (std::size_t r = 0; r < s.z1_factor->rows; ++r) k.push_back(exact_vector(s.z1_factor->row(r)));
       sj["z1_factor"] = k;
@@ -269,6 +293,7 @@ json to_json(const Model& model, const Analysis& a, const ReportOptions& options
     j["stability"] = nullptr;
   }
 
+  if (!ms.internal_force) return j;
   const InternalForceResult& f = a.internal_force;
   json ij;
   ij["verdict"] = to_string(f.verdict);
@@ -285,7 +310,10 @@ json to_json(const Model& model, const Analysis& a, const ReportOptions& options
     cert["y"] = exact_vector(f.y);
   }
   ij["certificate"] = cert;
-  ij["methods"] = {{"lp", f.lp_may ? "may" : "never"}, {"hull", f.hull_may ? "may" : "never"}, {"hull_method", hull_method_text(f.hull_method)}};
+  if (f.hull_method == InternalForceHullMethod::not_run)  // the verdict-first route: the LP side alone
+    ij["methods"] = {{"lp", f.lp_may ? "may" : "never"}};
+  else
+    ij["methods"] = {{"lp", f.lp_may ? "may" : "never"}, {"hull", f.hull_may ? "may" : "never"}, {"hull_method", hull_method_text(f.hull_method)}};
   json cols = json::array();
   for (const auto& c : f.columns)
     cols.push_back({{"contact", contact_label(model, c.contact)}, {"edge", c.edge}, {"wrench", exact_vector(c.wrench)}});
@@ -309,9 +337,14 @@ std::string to_text(const Model& model, const Analysis& a, const ReportOptions& 
   for (const auto& c : model.contacts)
     o << "    " << printable(c.name) << " (" << to_string(c.kind) << "): " << c.edge_vectors.size() << " edge(s), "
       << (c.explicit_edges ? "explicit edge vectors" : c.edge_construction) << "\n";
-  o << "  known wrench Q_known = " << fmt_vec(a.data.q_known) << "\n\n";
+  o << "  known wrench Q_known = " << fmt_vec(a.data.q_known) << "\n";
+  const Measures& ms = a.measures;
+  if (!ms.is_all())
+    o << "  measures: " << to_string(ms)
+      << (ms.needs_hull() ? "" : " (verdict-first route: exact LPs, no hull)") << "\n";
+  o << "\n";
 
-  if (a.polyhedron) {
+  if (a.polyhedron && ms.polyhedron) {
     const Polyhedron& P = *a.polyhedron;
     o << "Polyhedron of possible wrenches P\n";
     if (P.empty) {
@@ -348,16 +381,20 @@ std::string to_text(const Model& model, const Analysis& a, const ReportOptions& 
     }
     o << "\n";
     if (s.verdict != Verdict::infeasible) {
-      o << "  z  = " << measure_text(s.z, digits) << "\n";
-      if (s.z.squared && !s.z.infinite) o << "       z^2 = " << to_string(*s.z.squared) << "\n";
-      o << "  z1 = " << measure_text(s.z1, digits) << "   (the seed's LP measure)\n";
-      if (s.z1.squared && !s.z1.infinite) o << "       z1^2 = " << to_string(*s.z1.squared) << "\n";
-      if (!s.weakest_direction.empty())
+      if (ms.z) {
+        o << "  z  = " << measure_text(s.z, digits) << "\n";
+        if (s.z.squared && !s.z.infinite) o << "       z^2 = " << to_string(*s.z.squared) << "\n";
+      }
+      if (ms.z1) {
+        o << "  z1 = " << measure_text(s.z1, digits) << "   (the seed's LP measure)\n";
+        if (s.z1.squared && !s.z1.infinite) o << "       z1^2 = " << to_string(*s.z1.squared) << "\n";
+      }
+      if (!s.weakest_direction.empty() && ms.z)
         o << "  weakest direction (unit twist, metric M): " << fmt_strs(weakest_direction_decimals(model, s, digits)) << "\n";
-      if (!s.weakest_direction_z1.empty() && !is_zero(s.weakest_direction_z1))
+      if (!s.weakest_direction_z1.empty() && !is_zero(s.weakest_direction_z1) && ms.z1)
         o << "  weakest direction for z1: " << fmt_vec(s.weakest_direction_z1) << "\n";
-      if (s.nearest_point) o << "  nearest point of P to the origin: " << fmt_vec(*s.nearest_point) << "\n";
-      if (s.nearest_facet >= 0 && a.polyhedron) {
+      if (s.nearest_point && ms.z) o << "  nearest point of P to the origin: " << fmt_vec(*s.nearest_point) << "\n";
+      if (s.nearest_facet >= 0 && a.polyhedron && ms.z) {
         const Facet& f = a.polyhedron->facets[static_cast<std::size_t>(s.nearest_facet)];
         o << "  nearest facet: " << fmt_vec(f.a) << " . w <= " << to_string(f.b) << "\n";
         o << "  under the weakest disturbance:\n";
@@ -368,6 +405,7 @@ std::string to_text(const Model& model, const Analysis& a, const ReportOptions& 
     o << "\n";
   }
 
+  if (!ms.internal_force) return o.str();
   const InternalForceResult& f = a.internal_force;
   o << "Excessive internal force\n  verdict: " << to_string(f.verdict);
   if (f.verdict == InternalForceVerdict::may) {
@@ -387,8 +425,11 @@ std::string to_text(const Model& model, const Analysis& a, const ReportOptions& 
   } else {
     o << " be generated\n  proof (Gordan): y = " << fmt_vec(f.y) << " has y . w > 0 for every column w of W0\n";
   }
-  o << "  methods: exact LP says " << (f.lp_may ? "may" : "never") << ", exact hull says " << (f.hull_may ? "may" : "never")
-    << " (they must agree)\n";
+  if (f.hull_method == InternalForceHullMethod::not_run)
+    o << "  method: exact LP says " << (f.lp_may ? "may" : "never") << " (verdict-first route: the hull side did not run)\n";
+  else
+    o << "  methods: exact LP says " << (f.lp_may ? "may" : "never") << ", exact hull says " << (f.hull_may ? "may" : "never")
+      << " (they must agree)\n";
   return o.str();
 }
 

@@ -12,7 +12,7 @@ namespace wrenchcert::cli {
 namespace {
 
 struct AnalyzeArgs {
-  std::string case_path, certificate;
+  std::string case_path, certificate, measures = "all";
   bool json = false;
   int digits = 17;
   Common* common = nullptr;
@@ -20,10 +20,14 @@ struct AnalyzeArgs {
 
 int run_analyze() {
   internal::OutputPlan plan;
+  AnalyzeOptions options;
+  options.measures = parse_measures(args.measures);
+  if (!args.certificate.empty() && !options.measures.is_all())
+    throw UsageError("--certificate", "a certificate proves every measure; it cannot be combined with --measures " +
+                                          to_string(options.measures));
   Model model = read_case(args.case_path, args.common->limits, plan);
   if (!args.certificate.empty()) plan.add_output("--certificate", args.certificate);
   plan.validate();
-  AnalyzeOptions options;
   if (isatty(STDERR_FILENO)) {
     // Stage lines on a terminal only, overwritten in place; stdout stays clean.
     options.progress = [](const std::string& s) {
@@ -50,6 +54,9 @@ WRENCHCERT_COMMAND(Command{
       sub->add_option("CASE", args.case_path, "case file (JSON, docs/case-format.md; - for standard input)")->required();
       sub->add_flag("--json", args.json, "print JSON instead of the readable report");
       sub->add_option("--certificate", args.certificate, "also write a checkable certificate (docs/certificates.md)");
+      sub->add_option("--measures", args.measures,
+                      "what to compute, a comma-separated list of polyhedron, verdict, z, z1, internal_force (default all); "
+                      "without polyhedron and z the verdict-first route runs: exact LPs, no hull (docs/case-format.md)");
       sub->add_option("--digits", args.digits, "significant digits of decimals")->check(integer_in(15, 1000))->capture_default_str();
       common.add_limit_options(sub);
       return sub;

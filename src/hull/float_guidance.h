@@ -28,4 +28,26 @@ std::optional<RVec> float_guided_nonnegative_solution(const std::vector<RVec>& r
 /// "no separator exists".
 std::optional<RVec> float_guided_separator(const std::vector<RVec>& vectors);
 
+/// An exactly verified optimum of the LP
+///   maximise c.x  subject to  rows x = b,  x_j >= 0 (x_j free where free[j]),
+/// with x the primal point, y the dual (one multiplier per row) and value
+/// = c.x = b.y.
+struct VerifiedOptimum {
+  RVec x, y;
+  Rational value;
+};
+
+/// Float-guided exact optimum: GLPK solves the LP in double only to choose a
+/// basis; the basic columns are then solved exactly for x (B x_B = b, the
+/// other variables 0) and the basis' rows for y (y . column_j = c_j on the
+/// basic columns, y_i = 0 on rows whose slack is basic), and the pair is
+/// returned only if it verifies exactly: rows x = b, x >= 0 off the free
+/// variables, y . column_j >= c_j (= c_j for free j), c.x = b.y.  By weak
+/// duality both are then optimal and `value` is the exact optimum.
+/// nullopt means "not found this way" (GLPK failed, reported infeasible or
+/// unbounded, or its basis does not verify), never a verdict about the LP.
+/// Rows must all have length c.size() = free.size().
+std::optional<VerifiedOptimum> float_guided_optimum(const std::vector<RVec>& rows, const RVec& b, const RVec& c,
+                                                    const std::vector<bool>& free);
+
 }  // namespace wrenchcert::internal

@@ -1,0 +1,258 @@
+#include "analysis/verdict_route.h"
+
+#include "hull/exact_lp.h"
+#include "hull/float_guidance.h"
+#include "wrenchcert/error.h"
+
+#include <optional>
+
+namespace wrenchcert::internal {
+
+namespace {
+
+// The multipliers of P: x = (k of the free columns, then each
+// force-controlled part's k_j), with Q = q_known + W x on the wrench rows
+// and A_j k_j = tau_j on the part rows.
+struct Multipliers {
+  std::size_t n = 0, nx = 0;
+  std::vector<RVec> wrench_rows;  // n rows of W (free columns, then GC_j)
+  std::vector<RVec> part_rows;    // the A_j rows, each over all of x
+  RVec tau;                       // their right-hand sides
+};
+
+Multipliers multipliers(const WrenchData& d) {
+  Multipliers m;
+  m.n = static_cast<std::size_t>(d.n);
+  m.nx = d.free.size();
+  for (const auto& fc : d.force_controlled) m.nx += fc.A.cols;
+  m.wrench_rows.assign(m.n, RVec(m.nx));
+  for (std::size_t j = 0; j < d.free.size(); ++j)
+    for (std::size_t r = 0; r < m.n; ++r) m.wrench_rows[r][j] = d.free[j].wrench[r];
+  std::size_t off = d.free.size();
+  for (const auto& fc : d.force_controlled) {
+    for (std::size_t e = 0; e < fc.A.cols; ++e)
+      for (std::size_t r = 0; r < m.n; ++r) m.wrench_rows[r][off + e] = fc.GC(r, e);
+    for (std::size_t r = 0; r < fc.A.rows; ++r) {
+      RVec row(m.nx);
+      for (std::size_t e = 0; e < fc.A.cols; ++e) row[off + e] = fc.A(r, e);
+      m.part_rows.push_back(std::move(row));
+      m.tau.push_back(fc.tau[r]);
+    }
+    off += fc.A.cols;
+  }
+  return m;
+}
+
+// Is `target` in P (homogeneous: in its recession cone)?  True only with a
+// verified float-guided point (W x = target - q_known, A x = tau, x >= 0);
+// false means "not shown this way".
+bool shown_member(const Multipliers& m, const WrenchData& d, const RVec& target, bool homogeneous) {
+  if (m.nx == 0) return homogeneous ? is_zero(target) : target == d.q_known;
+  std::vector<RVec> rows = m.wrench_rows;
+  RVec rhs = homogeneous ? target : target - d.q_known;
+  rows.insert(rows.end(), m.part_rows.begin(), m.part_rows.end());
+  for (const auto& t : m.tau) rhs.push_back(homogeneous ? Rational(0) : t);
+  return float_guided_nonnegative_solution(rows, rhs, m.nx).has_value();
+}
+
+// One LP in the form  maximise c.x  s.t.  rows x = b,  x >= 0 except `free`:
+// a verified float-guided optimum, else CGAL's exact solver.  nullopt: unbounded.
+std::optional<Rational> lp_maximum(const std::vector<RVec>& rows, const RVec& b, const RVec& c,
+                                   const std::vector<bool>& free) {
+  if (auto v = float_guided_optimum(rows, b, c, free)) return v->value;
+  Program p;
+  p.variables = c.size();
+  for (std::size_t i = 0; i < rows.size(); ++i) p.add_row(rows[i], Relation::equal, b[i]);
+  p.objective = Rational(-1) * c;  // solve_program minimises
+  p.lower.assign(c.size(), Rational(0));
+  p.upper.assign(c.size(), std::nullopt);
+  for (std::size_t j = 0; j < c.size(); ++j)
+    if (free[j]) p.lower[j] = std::nullopt;
+  ProgramSolution s = solve_program(p);
+  if (s.status == ProgramStatus::unbounded) return std::nullopt;
+  if (s.status != ProgramStatus::optimal) internal_error("stability_by_lps", "an LP over P is infeasible");
+  return -s.value;
+}
+
+// min over Q in P of |Kinv Q|_1.  Variables (Q free, x, s, sigma+, sigma-):
+//   Q - W x = q_known, A x = tau, s - Kinv Q - sigma+ = 0, s + Kinv Q - sigma- = 0.
+Rational one_norm_distance(const Multipliers& m, const WrenchData& d, const RMat& kinv) {
+  const std::size_t n = m.n, nx = m.nx, nv = n + nx + 3 * n;
+  std::vector<RVec> rows;
+  RVec b;
+  for (std::size_t r = 0; r < n; ++r) {
+    RVec row(nv);
+    row[r] = 1;
+    for (std::size_t j = 0; j < nx; ++j) row[n + j] = -m.wrench_rows[r][j];
+    rows.push_back(std::move(row));
+    b.push_back(d.q_known[r]);
+  }
+  for (std::size_t i = 0; i < m.part_rows.size(); ++i) {
+    RVec row(nv);
+    for (std::size_t j = 0; j < nx; ++j) row[n + j] = m.part_rows[i][j];
+    rows.push_back(std::move(row));
+    b.push_back(m.tau[i]);
+  }
+  const std::size_t s0 = n + nx, p0 = s0 + n, q0 = p0 + n;
+  for (int sg : {1, -1})
+    for (std::size_t i = 0; i < n; ++i) {
+      RVec row(nv);
+      row[s0 + i] = 1;
+      for (std::size_t c = 0; c < n; ++c) row[c] = -sg * kinv(i, c);
+      row[(sg > 0 ? p0 : q0) + i] = -1;
+      rows.push_back(std::move(row));
+      b.push_back(0);
+    }
+  RVec c(nv);
+  for (std::size_t i = 0; i < n; ++i) c[s0 + i] = -1;
+  std::vector<bool> free(nv, false);
+  for (std::size_t i = 0; i < n; ++i) free[i] = true;
+  auto v = lp_maximum(rows, b, c, free);
+  if (!v) internal_error("stability_by_lps", "the 1-norm distance LP is unbounded");
+  return -*v;
+}
+
+// max { t >= 0 : t v in P } (the origin is in P): nullopt for +infinity.
+std::optional<Rational> axis_reach(const Multipliers& m, const WrenchData& d, const RVec& v) {
+  if (shown_member(m, d, v, true)) return std::nullopt;  // v is a ray of P
+  const std::size_t nv = 1 + m.nx;
+  std::vector<RVec> rows;
+  RVec b;
+  for (std::size_t r = 0; r < m.n; ++r) {  // t v - W x = q_known
+    RVec row(nv);
+    row[0] = v[r];
+    for (std::size_t j = 0; j < m.nx; ++j) row[1 + j] = -m.wrench_rows[r][j];
+    rows.push_back(std::move(row));
+    b.push_back(d.q_known[r]);
+  }
+  for (std::size_t i = 0; i < m.part_rows.size(); ++i) {
+    RVec row(nv);
+    for (std::size_t j = 0; j < m.nx; ++j) row[1 + j] = m.part_rows[i][j];
+    rows.push_back(std::move(row));
+    b.push_back(m.tau[i]);
+  }
+  RVec c(nv);
+  c[0] = 1;
+  return lp_maximum(rows, b, c, std::vector<bool>(nv, false));
+}
+
+SignedMeasure measure_from_squared(int sign, const Rational& sq, MeasureBasis basis) {
+  SignedMeasure m;
+  m.sign = sq == 0 ? 0 : sign;
+  m.squared = sq;
+  if (auto r = exact_sqrt(sq)) m.value = m.sign < 0 ? Rational(-*r) : *r;
+  m.basis = basis;
+  return m;
+}
+
+bool is_diagonal(const RMat& a) {
+  for (std::size_t i = 0; i < a.rows; ++i)
+    for (std::size_t j = 0; j < a.cols; ++j)
+      if (i != j && a(i, j) != 0) return false;
+  return true;
+}
+
+}  // namespace
+
+StabilityResult stability_by_lps(const Model& model, const WrenchData& data, bool want_z1) {
+  StabilityResult r;
+  const std::size_t n = static_cast<std::size_t>(data.n);
+
+  // Infeasible: some force-controlled share is empty (first such contact, as the hull route names it).
+  for (const auto& fc : data.force_controlled) {
+    std::vector<RVec> rows;
+    for (std::size_t i = 0; i < fc.A.rows; ++i) rows.push_back(fc.A.row(i));
+    bool feasible = fc.A.cols == 0 ? is_zero(fc.tau)
+                                   : (!rows.empty() && float_guided_nonnegative_solution(rows, fc.tau, fc.A.cols).has_value());
+    if (!feasible) feasible = nonnegative_solutions(fc.A, fc.tau).has_value();
+    if (!feasible) {
+      r.verdict = Verdict::infeasible;
+      r.infeasible_contact = fc.contact;
+      r.z.basis = r.z1.basis = MeasureBasis::empty_polyhedron;
+      return r;
+    }
+  }
+  r.z1_factor = rational_inertia_factor(model);
+  const bool diagonal = is_diagonal(model.inertia);
+  const Multipliers m = multipliers(data);
+
+  // Is the origin in P?
+  bool origin_in = shown_member(m, data, RVec(n), false);
+  std::optional<Rational> distance;  // min |Kinv Q|_1 over P with K the factor, when computed
+  if (!origin_in) {
+    const RMat kinv = r.z1_factor ? inverse(*r.z1_factor) : RMat::identity(n);
+    const Rational v = one_norm_distance(m, data, kinv);
+    origin_in = v == 0;
+    if (r.z1_factor) distance = v;
+  }
+  if (!origin_in) {
+    r.verdict = Verdict::non_equilibrium;
+    r.z.sign = -1;
+    if (want_z1) {
+      if (r.z1_factor) {
+        r.z1 = measure_from_squared(-1, *distance * *distance, MeasureBasis::nearest_point_lp);
+      } else {
+        r.z1.sign = -1;
+        r.z1.basis = MeasureBasis::irrational_weights;
+      }
+    }
+    return r;
+  }
+
+  // The origin is in P: how far does P reach along each axis direction +-l_i?
+  // (l_i = K e_i with the rational factor, else e_i.)
+  const RMat K = r.z1_factor ? *r.z1_factor : RMat::identity(n);
+  std::optional<std::size_t> binding;  // the direction with the least reach (first on ties)
+  Rational best;                       // its t (or t^2 / M_ii for a diagonal M without factor)
+  bool zero = false;
+  for (std::size_t s = 0; s < 2 * n && !zero; ++s) {
+    const std::size_t i = s / 2;
+    RVec v = K.column(i);
+    if (s % 2) v = Rational(-1) * v;
+    const auto t = axis_reach(m, data, v);
+    if (!t) continue;
+    zero = *t == 0;
+    const Rational key = r.z1_factor || !diagonal ? *t : *t * *t / model.inertia(i, i);
+    if (!binding || key < best) {
+      binding = s;
+      best = key;
+    }
+  }
+  auto direction = [&] {
+    RVec e(n);
+    e[*binding / 2] = *binding % 2 ? 1 : -1;  // v = sigma l_i binds: the weakest direction is -sigma e_i
+    return e;
+  };
+  if (!binding) {  // every +-l_i is a ray of P: P = R^n
+    r.verdict = Verdict::stable;
+    r.z.sign = r.z1.sign = 1;
+    r.z.infinite = r.z1.infinite = true;
+    r.z.basis = r.z1.basis = MeasureBasis::whole_space;
+    return r;
+  }
+  if (zero) {
+    r.verdict = Verdict::unstable_equilibrium;
+    r.z.sign = 0;
+    if (want_z1) {
+      r.z1 = measure_from_squared(0, 0, MeasureBasis::origin_on_boundary_lp);
+      r.weakest_direction_z1 = direction();
+    }
+    return r;
+  }
+  r.verdict = Verdict::stable;
+  r.z.sign = 1;
+  if (!want_z1) return r;
+  if (r.z1_factor) {
+    r.z1 = measure_from_squared(1, best * best, MeasureBasis::axis_lps);
+  } else if (diagonal) {
+    r.z1 = measure_from_squared(1, best, MeasureBasis::axis_lps);
+  } else {
+    r.z1.sign = 1;
+    r.z1.basis = MeasureBasis::no_rational_factor;
+    return r;
+  }
+  r.weakest_direction_z1 = direction();
+  return r;
+}
+
+}  // namespace wrenchcert::internal
