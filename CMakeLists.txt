@@ -77,7 +77,8 @@ add_library(wrenchcert_core STATIC
   src/core/printable.cpp
   src/core/certificate_check.cpp
   src/core/certificate_completeness_check.cpp
-  src/core/validate.cpp)
+  src/core/validate.cpp
+  src/core/small_int.cpp)
 wrenchcert_layer(wrenchcert_core)
 target_link_libraries(wrenchcert_core PUBLIC nlohmann_json::nlohmann_json wrenchcert::internal_gmpxx)
 add_library(wrenchcert::core ALIAS wrenchcert_core)
@@ -112,7 +113,10 @@ add_library(wrenchcert_analysis STATIC
   src/analysis/report.cpp
   src/analysis/quality.cpp
   src/analysis/generator_margin.cpp
-  src/analysis/support_region.cpp)
+  src/analysis/support_region.cpp
+
+  src/analysis/measures.cpp
+  src/analysis/verdict_route.cpp)
 wrenchcert_layer(wrenchcert_analysis)
 target_link_libraries(wrenchcert_analysis PUBLIC wrenchcert_hull)
 

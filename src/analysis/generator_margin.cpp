@@ -166,7 +166,7 @@ Measured<GeneratorMargin> generator_margin(const Model& model, const WrenchData&
   c[m] = -1;
   std::vector<bool> nonneg(m + 1, true);
   nonneg[m] = false;
-  std::optional<VerifiedOptimum> opt = float_guided_optimum(rows, minus_q, c, nonneg);
+  std::optional<VerifiedOptimum> opt = float_guided_minimum(rows, minus_q, c, nonneg);
   if (!opt) {
     // Not proved optimal by GLPK's basis.  Given feasibility, the LP is
     // unbounded iff the columns have a strictly positive dependency; else the
