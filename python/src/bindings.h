@@ -31,7 +31,7 @@ struct PyAnalysis {
 
 /// analyze() with the GIL released (and make_certificate when asked).
 std::shared_ptr<PyAnalysis> analyze_case(const PyCase& c, bool certificate, const std::string& hull,
-                                         std::size_t max_generators);
+                                         const InputLimits& limits, bool quality);
 
 /// check, crosscheck, fixtures (tools.cpp).
 void bind_tools(py::module_& m);

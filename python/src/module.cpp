@@ -94,10 +94,10 @@ py::object PyAnalysis::polyhedron() {
 }
 
 std::shared_ptr<PyAnalysis> analyze_case(const PyCase& c, bool certificate, const std::string& hull,
-                                         std::size_t max_generators) {
-  AnalyzeOptions options;
+                                         const InputLimits& limits, bool quality) {
+  AnalyzeOptions options = analyze_options(limits);  // as the CLI: --max-generators, --max-facets
   options.hull.method = hull_method(hull);
-  options.max_generators = max_generators;
+  options.quality = quality;
   auto out = std::make_shared<PyAnalysis>();
   out->model = c.model;
   {
@@ -115,26 +115,28 @@ void bind_case(py::module_& m) {
   py::class_<InputLimits>(m, "Limits", R"doc(Bounds on the input (docs/robustness.md#input-limits), as the CLI's --max-* options.
 
 Defaults are the CLI's: max_file_bytes=16 MiB, max_number_digits=1000,
-max_contacts=256, max_edges=64, max_generators=1024, max_joints=16.)doc")
+max_contacts=256, max_edges=64, max_generators=1024, max_joints=16, max_facets=20000.)doc")
       .def(py::init([](std::size_t max_file_bytes, std::size_t max_number_digits, std::size_t max_contacts, int max_edges,
-                       std::size_t max_generators, std::size_t max_joints) {
-             return InputLimits{max_file_bytes, max_number_digits, max_contacts, max_edges, max_generators, max_joints};
+                       std::size_t max_generators, std::size_t max_joints, std::size_t max_facets) {
+             return InputLimits{max_file_bytes, max_number_digits, max_contacts, max_edges, max_generators, max_joints,
+                                max_facets};
            }),
            py::kw_only(), "max_file_bytes"_a = InputLimits{}.max_file_bytes,
            "max_number_digits"_a = InputLimits{}.max_number_digits, "max_contacts"_a = InputLimits{}.max_contacts,
            "max_edges"_a = InputLimits{}.max_edges, "max_generators"_a = InputLimits{}.max_generators,
-           "max_joints"_a = InputLimits{}.max_joints)
+           "max_joints"_a = InputLimits{}.max_joints, "max_facets"_a = InputLimits{}.max_facets)
       .def_readwrite("max_file_bytes", &InputLimits::max_file_bytes)
       .def_readwrite("max_number_digits", &InputLimits::max_number_digits)
       .def_readwrite("max_contacts", &InputLimits::max_contacts)
       .def_readwrite("max_edges", &InputLimits::max_edges)
       .def_readwrite("max_generators", &InputLimits::max_generators)
       .def_readwrite("max_joints", &InputLimits::max_joints)
+      .def_readwrite("max_facets", &InputLimits::max_facets)
       .def("__repr__", [](const InputLimits& l) {
         return "Limits(max_file_bytes=" + std::to_string(l.max_file_bytes) + ", max_number_digits=" +
                std::to_string(l.max_number_digits) + ", max_contacts=" + std::to_string(l.max_contacts) +
                ", max_edges=" + std::to_string(l.max_edges) + ", max_generators=" + std::to_string(l.max_generators) +
-               ", max_joints=" + std::to_string(l.max_joints) + ")";
+               ", max_joints=" + std::to_string(l.max_joints) + ", max_facets=" + std::to_string(l.max_facets) + ")";
       });
 
   py::class_<PyCase>(m, "Case", R"doc(A parsed and validated case (docs/case-format.md); immutable.
@@ -322,7 +324,7 @@ to_json() is byte for byte what `wrenchcert analyze --json` prints.)doc")
         return s + ", internal force " + to_string(a.result->internal_force.verdict) + ">";
       });
 
-  m.def("_analyze", &analyze_case, "case"_a, "certificate"_a, "hull"_a, "max_generators"_a);
+  m.def("_analyze", &analyze_case, "case"_a, "certificate"_a, "hull"_a, "limits"_a, "quality"_a);
   m.def("_signed_sqrt_decimal", [](int sign, py::handle squared, int digits) {
     if (digits < 1 || digits > 1000) throw py::value_error("digits must be an integer in [1, 1000], got " + std::to_string(digits));
     return sqrt_to_decimal(to_rational(squared), sign, digits);

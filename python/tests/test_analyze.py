@@ -109,8 +109,8 @@ def test_hull_methods_agree():
 
 
 def test_options_are_checked():
-    with pytest.raises(NotImplementedError, match="grasp-quality measures are not in this build"):
-        wrenchcert.analyze(SEED, quality=True)
+    with pytest.raises(TypeError, match="quality must be True or False"):
+        wrenchcert.analyze(SEED, quality="yes")
     with pytest.raises(TypeError, match="certificate must be True or False"):
         wrenchcert.analyze(SEED, certificate="cert.json")
     with pytest.raises(TypeError, match="limits must be"):
@@ -142,3 +142,14 @@ def test_as_python_values_repr():
     assert repr(a) == "<wrenchcert.Analysis of 'seed square, force-controlled robot': stable, internal force never>"
     assert repr(a.z) == "ExactReal('sqrt(4489/129200)')"
     assert "facets=4" in repr(a.polyhedron)
+
+
+def test_quality_matches_the_cli():
+    # The seed's generator margin by hand (docs/derivations.md): 67/320.
+    a = wrenchcert.analyze(SEED, quality=True)
+    j = json.loads(a.to_json())
+    assert j["quality"]["generator_margin"]["exact"] == "67/320"
+    cli = run_cli("analyze", SEED, "--quality", "--json")
+    assert cli.returncode == 0, cli.stderr
+    assert a.to_json().encode() == cli.stdout
+    assert json.loads(wrenchcert.analyze(SEED).to_json()).get("quality") is None

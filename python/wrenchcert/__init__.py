@@ -143,16 +143,18 @@ def analyze(case, *, quality=False, certificate=False, hull="automatic", limits=
     --certificate` writes; check it with wrenchcert.check or `wrenchcert
     check`).  ``hull``: "automatic" (qhull proposes, every facet verified
     exactly, CGAL as the fallback), "cgal" or "triangulation_dd".
-    ``limits``: a Limits or dict (max_generators bounds P's generators, the
-    others apply when the case is read).  The GIL is released while it runs.
+    ``quality=True`` also computes the grasp and balance measures (force
+    closure, epsilon of GWS_L1 and GWS_Linf, volume, generator margin,
+    support region: docs/theory.md §9); they appear in ``to_json()`` as the
+    ``quality`` object of `wrenchcert analyze --quality --json`.
+    ``limits``: a Limits or dict (max_generators and max_facets bound P's
+    generators and facets, the others apply when the case is read).  The GIL
+    is released while it runs.
     """
-    if _flag(quality, "quality"):
-        # TODO(issue 14): the grasp-quality measures; wire them here once they are on main.
-        raise NotImplementedError("analyze(quality=True): the grasp-quality measures are not in this build of "
-                                  "wrenchcert (issue 14)")
+    _flag(quality, "quality")
     _flag(certificate, "certificate")
     c = case if isinstance(case, Case) and limits is None else load_case(case, limits=limits)
-    return _wrenchcert._analyze(c, certificate, hull, _limits(limits).max_generators)
+    return _wrenchcert._analyze(c, certificate, hull, _limits(limits), quality)
 
 
 def _read_bytes(path):

@@ -17,8 +17,10 @@ class Limits:
     max_edges: int
     max_generators: int
     max_joints: int
+    max_facets: int
     def __init__(self, *, max_file_bytes: int = ..., max_number_digits: int = ..., max_contacts: int = ...,
-                 max_edges: int = ..., max_generators: int = ..., max_joints: int = ...) -> None: ...
+                 max_edges: int = ..., max_generators: int = ..., max_joints: int = ...,
+                 max_facets: int = ...) -> None: ...
 
 class Case:
     @property
