@@ -28,6 +28,7 @@ add_executable(wrenchcert_tests
   cases_test.cpp
   cli_io_test.cpp
   facet_limit_test.cpp
+  batch_measures_test.cpp
   certificate_test.cpp
   check_cli_test.cpp
   cliff_routes_test.cpp

@@ -16,6 +16,8 @@
 // `wrenchcert analyze --json` prints for the case (on one line).
 #pragma once
 
+#include "wrenchcert/measures.h"
+
 #include "wrenchcert/input_limits.h"
 #include "wrenchcert/shard.h"
 
@@ -34,6 +36,7 @@ struct BatchContext {
   std::string base_dir;    ///< "path" items are relative to it (the JSONL's directory; "." for stdin)
   InputLimits limits;      ///< parse_case's limits; also analyze's max_generators
   int digits = 17;         ///< significant digits of decimals (analyze --digits)
+  Measures measures;       ///< what each analysis computes (analyze --measures; default all)
 };
 
 /// One item made ready for analysis: its id and case hash (cheap: the line

@@ -17,6 +17,7 @@ namespace {
 struct BatchArgs {
   std::string input, out = "-", shard;
   int jobs = 0, digits = 17;
+  std::string measures = "all";
   bool resume = false, quiet = false;
   Common* common = nullptr;
 } args;
@@ -46,6 +47,7 @@ int run_batch_command() {
   context.base_dir = args.input == "-" || dir.empty() ? "." : dir;
   context.limits = args.common->limits;
   context.digits = args.digits;
+  context.measures = parse_measures(args.measures);
 
   // A progress bar only for a person watching: at most ten redraws a second.
   const bool bar = !args.quiet && isatty(STDERR_FILENO);
@@ -93,6 +95,9 @@ WRENCHCERT_COMMAND(Command{
       sub->add_option("-j,--jobs", args.jobs, "worker threads (default: hardware concurrency)")->check(integer_in(0, 1024));
       sub->add_option("--shard", args.shard, "take the lines with index mod N = K and write a shard file (wrenchcert merge)")->check(shard_validator());
       sub->add_flag("--resume", args.resume, "reuse the results of a previous (killed or finished) run with the same case hashes");
+      sub->add_option("--measures", args.measures,
+                      "what each analysis computes, as analyze --measures (default all); without polyhedron and z "
+                      "the verdict-first route runs")->capture_default_str();
       sub->add_option("--digits", args.digits, "significant digits of decimals")->check(integer_in(15, 1000))->capture_default_str();
       sub->add_flag("-q,--quiet", args.quiet, "no progress bar");
       common.add_limit_options(sub);

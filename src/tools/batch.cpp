@@ -122,6 +122,7 @@ std::string batch_result_line(const BatchItem& item, const BatchContext& context
   try {
     Model m = parse_case(item.case_text, item.source, context.limits);
     AnalyzeOptions options = analyze_options(context.limits);
+    options.measures = context.measures;
     Analysis a = analyze(m, options);
     ReportOptions ro;
     ro.digits = context.digits;
@@ -139,7 +140,7 @@ std::string batch_result_line(const BatchItem& item, const BatchContext& context
 }
 
 nlohmann::json batch_shard_options(const BatchContext& context) {
-  return {{"digits", context.digits}, {"limits", limits_json(context.limits)}};
+  return {{"digits", context.digits}, {"limits", limits_json(context.limits)}, {"measures", to_string(context.measures)}};
 }
 
 std::string batch_journal_header(const BatchContext& context, const BatchOptions& options) {

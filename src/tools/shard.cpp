@@ -33,7 +33,8 @@ std::optional<Shard> parse_shard(const std::string& text, std::string* why) {
 json limits_json(const InputLimits& l) {
   return {{"max_file_bytes", l.max_file_bytes}, {"max_number_digits", l.max_number_digits},
           {"max_contacts", l.max_contacts},     {"max_edges", l.max_edges},
-          {"max_generators", l.max_generators}, {"max_joints", l.max_joints}};
+          {"max_generators", l.max_generators}, {"max_joints", l.max_joints},
+          {"max_facets", l.max_facets}};
 }
 
 std::string to_string(const Shard& s) { return std::to_string(s.k) + "/" + std::to_string(s.n); }
