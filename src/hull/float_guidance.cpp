@@ -191,83 +191,21 @@ std::optional<VerifiedOptimum> float_guided_minimum(const std::vector<RVec>& row
 
 namespace wrenchcert::internal {
 
+// max c.x = -min (-c).x, and the minimum's dual y (A^T y <= -c) negated is
+// the maximum's (A^T y >= c): one GLPK basis, one exact verification.
 std::optional<VerifiedOptimum> float_guided_optimum(const std::vector<RVec>& rows, const RVec& b, const RVec& c,
                                                     const std::vector<bool>& free) {
-  const std::size_t m = rows.size(), nv = c.size();
-  if (m == 0 || nv == 0 || b.size() != m || free.size() != nv) return std::nullopt;
-  GlpkProblem lp = make_glpk_problem();
-  glp_set_obj_dir(lp.get(), GLP_MAX);
-  glp_add_rows(lp.get(), static_cast<int>(m));
-  glp_add_cols(lp.get(), static_cast<int>(nv));
-  std::vector<int> ia{0}, ja{0};
-  std::vector<double> ar{0.0};
-  for (std::size_t i = 0; i < m; ++i) {
-    if (rows[i].size() != nv) return std::nullopt;
-    const double rhs = to_double(b[i]);
-    if (!std::isfinite(rhs)) return std::nullopt;
-    glp_set_row_bnds(lp.get(), static_cast<int>(i) + 1, GLP_FX, rhs, rhs);
-    for (std::size_t j = 0; j < nv; ++j) {
-      if (sgn(rows[i][j]) == 0) continue;
-      const double v = to_double(rows[i][j]);
-      if (!std::isfinite(v)) return std::nullopt;
-      ia.push_back(static_cast<int>(i) + 1);
-      ja.push_back(static_cast<int>(j) + 1);
-      ar.push_back(v);
-    }
+  if (free.size() != c.size()) return std::nullopt;
+  RVec minus_c(c.size());
+  std::vector<bool> nonneg(free.size());
+  for (std::size_t j = 0; j < c.size(); ++j) {
+    minus_c[j] = -c[j];
+    nonneg[j] = !free[j];
   }
-  for (std::size_t j = 0; j < nv; ++j) {
-    glp_set_col_bnds(lp.get(), static_cast<int>(j) + 1, free[j] ? GLP_FR : GLP_LO, 0.0, 0.0);
-    const double cj = to_double(c[j]);
-    if (!std::isfinite(cj)) return std::nullopt;
-    glp_set_obj_coef(lp.get(), static_cast<int>(j) + 1, cj);
-  }
-  if (ar.size() > 1) glp_load_matrix(lp.get(), static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
-  glp_smcp parm = guidance_simplex_parameters(lp);
-  if (glp_simplex(lp.get(), &parm) != 0 || glp_get_status(lp.get()) != GLP_OPT) return std::nullopt;
-  std::vector<std::size_t> basic, dual_rows;
-  for (std::size_t j = 0; j < nv; ++j)
-    if (glp_get_col_stat(lp.get(), static_cast<int>(j) + 1) == GLP_BS) basic.push_back(j);
-  for (std::size_t i = 0; i < m; ++i)
-    if (glp_get_row_stat(lp.get(), static_cast<int>(i) + 1) != GLP_BS) dual_rows.push_back(i);
-  if (basic.size() != dual_rows.size()) return std::nullopt;
-  VerifiedOptimum out;
-  // Primal: A_B x_B = b (any solution of the consistent system).
-  out.x.assign(nv, Rational(0));
-  if (!basic.empty()) {
-    RMat ab(m, basic.size());
-    for (std::size_t i = 0; i < m; ++i)
-      for (std::size_t k = 0; k < basic.size(); ++k) ab(i, k) = rows[i][basic[k]];
-    auto xb = solve(ab, b);
-    if (!xb) return std::nullopt;
-    for (std::size_t k = 0; k < basic.size(); ++k) out.x[basic[k]] = (*xb)[k];
-  }
-  // Dual: y_i = 0 where row i's slack is basic; y . column_j = c_j on the basic columns.
-  out.y.assign(m, Rational(0));
-  if (!basic.empty()) {
-    RMat bt(basic.size(), dual_rows.size());
-    RVec cb(basic.size());
-    for (std::size_t k = 0; k < basic.size(); ++k) {
-      for (std::size_t r = 0; r < dual_rows.size(); ++r) bt(k, r) = rows[dual_rows[r]][basic[k]];
-      cb[k] = c[basic[k]];
-    }
-    auto yr = solve(bt, cb);
-    if (!yr) return std::nullopt;
-    for (std::size_t r = 0; r < dual_rows.size(); ++r) out.y[dual_rows[r]] = (*yr)[r];
-  }
-  // Verification, exactly: primal feasibility, dual feasibility, equal objectives.
-  for (std::size_t j = 0; j < nv; ++j)
-    if (!free[j] && sgn(out.x[j]) < 0) return std::nullopt;
-  for (std::size_t i = 0; i < m; ++i)
-    if (dot(rows[i], out.x) != b[i]) return std::nullopt;
-  for (std::size_t j = 0; j < nv; ++j) {
-    Rational yj = 0;
-    for (std::size_t i = 0; i < m; ++i)
-      if (sgn(rows[i][j]) != 0 && sgn(out.y[i]) != 0) yj += out.y[i] * rows[i][j];
-    const int cmp = ::cmp(yj, c[j]);
-    if (free[j] ? cmp != 0 : cmp < 0) return std::nullopt;
-  }
-  out.value = dot(c, out.x);
-  if (out.value != dot(b, out.y)) return std::nullopt;
+  auto out = float_guided_minimum(rows, b, minus_c, nonneg);
+  if (!out) return std::nullopt;
+  for (auto& y : out->y) y = -y;
+  out->value = -out->value;
   return out;
 }
 
