@@ -113,3 +113,82 @@ TEST(Lineality, TamperedProofsFail) {
   bad.y = Rational(-1) * bad.y;
   EXPECT_FALSE(lineality_proof_holds(rays, bad));
 }
+
+namespace {
+
+// Random rays in R^n with huge-denominator entries (as long-digit inputs make
+// them); `spanning` adds +-e_k so that the cone is all of R^n.
+std::vector<RVec> long_digit_rays(std::mt19937& rng, std::size_t n, std::size_t count, bool spanning) {
+  std::uniform_int_distribution<int> d(-9, 9);
+  std::vector<RVec> rays;
+  mpz_class big;
+  mpz_ui_pow_ui(big.get_mpz_t(), 10, 40);
+  for (std::size_t i = 0; i < count; ++i) {
+    RVec x(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      Rational tail(mpz_class(d(rng)), big + 7 * i + k + 1);
+      tail.canonicalize();
+      x[k] = Rational(d(rng)) + tail;
+    }
+    if (!spanning) x[n - 1] = abs(x[n - 1]) + 1;  // all in the open half-space x_n > 0
+    rays.push_back(x);
+  }
+  if (spanning)
+    for (std::size_t k = 0; k < n; ++k) {
+      RVec e(n), f(n);
+      e[k] = 1;
+      f[k] = -1;
+      rays.push_back(e);
+      rays.push_back(f);
+    }
+  return rays;
+}
+
+}  // namespace
+
+// The spanning dependency agrees with the exact lineality LP: it is found only
+// for cones equal to R^n, and (nearly) always for them.
+TEST(SpanningDependency, AgreesWithTheExactLp) {
+  std::mt19937 rng(7);
+  int found = 0;
+  for (int trial = 0; trial < 24; ++trial) {
+    const std::size_t n = 3 + static_cast<std::size_t>(trial % 4);
+    const bool spanning = trial % 2 == 0;
+    auto rays = long_digit_rays(rng, n, 8 + static_cast<std::size_t>(trial), spanning);
+    auto proof = float_guided_spanning_dependency(rays);
+    const auto S = exact_lineality_support(rays);
+    bool all = true;
+    for (bool b : S) all = all && b;
+    EXPECT_EQ(all, spanning) << "trial " << trial;  // the generator's claim, checked by the exact LP
+    if (proof) {
+      ++found;
+      EXPECT_TRUE(all) << "trial " << trial;
+      EXPECT_TRUE(spanning_dependency_holds(rays, *proof));
+      EXPECT_LE(proof->support.size(), 2 * n);
+    }
+  }
+  EXPECT_GE(found, 10);  // of the 12 spanning cones
+}
+
+TEST(SpanningDependency, TamperedProofsFail) {
+  // cone{e1, e2, -e1 - e2} = R^2: 1*e1 + 1*e2 + 1*(-e1 - e2) = 0, rank 2.
+  std::vector<RVec> rays{v({1, 0}), v({0, 1}), v({-1, -1}), v({3, 1})};
+  SpanningDependency good{{0, 1, 2}, v({1, 1, 1})};
+  EXPECT_TRUE(spanning_dependency_holds(rays, good));
+  auto bad = good;
+  bad.lambda[2] = 0;  // not strictly positive
+  EXPECT_FALSE(spanning_dependency_holds(rays, bad));
+  bad = good;
+  bad.lambda[1] = 2;  // does not sum to zero
+  EXPECT_FALSE(spanning_dependency_holds(rays, bad));
+  bad = {{0, 2}, v({1, 1})};  // too few rays (and not zero)
+  EXPECT_FALSE(spanning_dependency_holds(rays, bad));
+  // e1 + (-e1) = 0 is a positive dependency of rank 1 < 2: {e1, -e1} span a line.
+  std::vector<RVec> line{v({1, 0}), v({-1, 0}), v({0, 1})};
+  EXPECT_FALSE(spanning_dependency_holds(line, {{0, 1, 2}, v({1, 1, 0})}));
+  bad = {{1, 0, 2}, v({1, 1, 1})};  // indices must increase
+  EXPECT_FALSE(spanning_dependency_holds(rays, bad));
+  // And a cone that is not R^2 has no proof: the half-plane x2 >= 0.
+  std::vector<RVec> half{v({1, 0}), v({-1, 0}), v({0, 1}), v({1, 1})};
+  EXPECT_FALSE(float_guided_spanning_dependency(half));
+}

@@ -2,6 +2,7 @@
 
 #include "core/small_int.h"
 
+#include <cmath>
 #include <numeric>
 #include <stdexcept>
 
@@ -411,13 +412,53 @@ std::optional<std::vector<Integer>> integer_kernel(std::vector<std::vector<Integ
   return xi;
 }
 
+namespace {
+
+// floor(scale * v_k / |v|_1 + 1/2) for every k, from doubles when that is
+// provably the exact answer: every nonzero entry converts to a normal double
+// (relative error <= 2^-52 each, so t = scale v_k / |v|_1 is off by less
+// than (n + 3) * 2^-52 * scale < 1e-10 for n <= 1000 and scale < 1e6), and
+// t + 1/2 is not within 1e-9 of an integer.  The result is then the exact
+// one, bit for bit; a candidate only, but callers report it as a witness.
+// False: some entry needs the exact computation.
+bool rounded_unit_entries_from_doubles(const RVec& v, long scale, std::vector<long>& out) {
+  if (v.size() > 1000) return false;
+  std::vector<double> d(v.size());
+  double l1 = 0;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    if (v[k] == 0) continue;
+    d[k] = to_double(v[k]);
+    const double a = std::fabs(d[k]);
+    if (!std::isfinite(a) || a < 1e-290 || a > 1e290) return false;
+    l1 += a;
+  }
+  if (!(l1 > 0) || !std::isfinite(l1)) return false;
+  out.assign(v.size(), 0);
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    if (v[k] == 0) continue;
+    const double t = static_cast<double>(scale) * d[k] / l1 + 0.5;
+    const double f = std::floor(t);
+    if (t - f < 1e-9 || f + 1 - t < 1e-9) return false;
+    out[k] = static_cast<long>(f);
+  }
+  return true;
+}
+
+}  // namespace
+
 RVec rounded_unit_sum(const std::vector<RVec>& vectors, long scale) {
   RVec sum(vectors.empty() ? 0 : vectors.front().size());
   Integer f;
+  std::vector<long> fast;
   for (const auto& v : vectors) {
+    if (is_zero(v)) continue;
+    if (std::fabs(static_cast<double>(scale)) < 1e6 && rounded_unit_entries_from_doubles(v, scale, fast)) {
+      for (std::size_t k = 0; k < v.size() && k < sum.size(); ++k)
+        if (fast[k] != 0) sum[k] += fast[k];
+      continue;
+    }
     Rational l1 = 0;
     for (const auto& x : v) l1 += abs(x);
-    if (l1 == 0) continue;
     for (std::size_t k = 0; k < v.size() && k < sum.size(); ++k) {
       Rational t = Rational(scale) * v[k] / l1 + Rational(1, 2);
       mpz_fdiv_q(f.get_mpz_t(), t.get_num().get_mpz_t(), t.get_den().get_mpz_t());

@@ -15,6 +15,7 @@ extern "C" {
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <string>
 #include <memory>
@@ -110,19 +111,61 @@ std::optional<std::vector<std::vector<std::size_t>>> float_hull_candidates(
 
 namespace {
 
-// An enclosure [lo, hi] of an integer (mpz_get_d truncates toward zero).
-void enclose(const Integer& z, double& lo, double& hi) {
-  double d = z.get_d();
-  if (mpz_sizeinbase(z.get_mpz_t(), 2) <= 53) {
-    lo = hi = d;
-  } else if (sgn(z) > 0) {
-    lo = d;
-    hi = std::nextafter(d, HUGE_VAL);
+// Bits of the largest entry of an integer vector.
+std::size_t max_bits(const std::vector<Integer>& v) {
+  std::size_t b = 0;
+  for (const auto& x : v)
+    if (sgn(x) != 0) b = std::max(b, mpz_sizeinbase(x.get_mpz_t(), 2));
+  return b;
+}
+
+// The filter sees each vector scaled by 2^-shift (a positive scaling changes
+// no sign of a dot product), so that its largest entry stays below 2^500 and
+// the products of two entries, and their sums, below the double range.
+long filter_shift(const std::vector<Integer>& v) {
+  const std::size_t b = max_bits(v);
+  return b > 500 ? static_cast<long>(b - 500) : 0;
+}
+
+// An enclosure [lo, hi] of z * 2^-shift.  mpz_get_d_2exp truncates toward
+// zero (z = d 2^e with |d| in [1/2, 1)); ldexp is exact unless the result
+// leaves the normal range, and values that small are enclosed by
+// [-2^-1000, 0] or [0, 2^-1000].
+void enclose(const Integer& z, long shift, double& lo, double& hi) {
+  if (shift == 0 && mpz_sizeinbase(z.get_mpz_t(), 2) <= 53) {
+    lo = hi = z.get_d();
+    return;
+  }
+  if (sgn(z) == 0) {
+    lo = hi = 0;
+    return;
+  }
+  long e = 0;
+  const double d = mpz_get_d_2exp(&e, z.get_mpz_t());
+  const long scaled = e - shift;
+  if (scaled < -1000) {
+    lo = sgn(z) > 0 ? 0.0 : -std::ldexp(1.0, -1000);
+    hi = sgn(z) > 0 ? std::ldexp(1.0, -1000) : 0.0;
+    return;
+  }
+  const double v = std::ldexp(d, static_cast<int>(scaled));
+  if (sgn(z) > 0) {
+    lo = v;
+    hi = std::nextafter(v, HUGE_VAL);
   } else {
-    lo = std::nextafter(d, -HUGE_VAL);
-    hi = d;
+    lo = std::nextafter(v, -HUGE_VAL);
+    hi = v;
   }
 }
+
+// What the exact work of one GMP product of x- and y-limb integers is
+// counted as: GMP's Karatsuba/Toom products cost about max * sqrt(min).
+double product_work(std::size_t x, std::size_t y) {
+  const double a = static_cast<double>(std::max<std::size_t>(x, 1)), b = static_cast<double>(std::max<std::size_t>(y, 1));
+  return std::max(a, b) * std::sqrt(std::min(a, b));
+}
+
+std::size_t limbs(std::size_t bits) { return (bits + 63) / 64; }
 
 Integer integer_of(const Rational& q) {
   if (q.get_den() != 1) internal_error("integer_of", "FilteredSigns needs integer vectors");
@@ -137,13 +180,12 @@ FilteredSigns::FilteredSigns(const std::vector<RVec>& vectors) {
   hi_.resize(vectors.size() * dim_);
   exact_.reserve(vectors.size());
   for (std::size_t i = 0; i < vectors.size(); ++i) {
-    if (vectors[i].size() != dim_) internal_error("FilteredSigns::FilteredSigns", "the vectors' lengths differ");
     std::vector<Integer> row;
     row.reserve(dim_);
-    for (std::size_t k = 0; k < dim_; ++k) {
-      row.push_back(integer_of(vectors[i][k]));
-      enclose(row.back(), lo_[i * dim_ + k], hi_[i * dim_ + k]);
-    }
+    for (std::size_t k = 0; k < dim_; ++k) row.push_back(integer_of(vectors[i][k]));
+    const long shift = filter_shift(row);
+    for (std::size_t k = 0; k < dim_; ++k) enclose(row[k], shift, lo_[i * dim_ + k], hi_[i * dim_ + k]);
+    max_limbs_ = std::max(max_limbs_, limbs(max_bits(row)));
     exact_.push_back(std::move(row));
   }
 }
@@ -159,7 +201,8 @@ void FilteredSigns::signs(const RVec& a, std::vector<int>& out) const {
 void FilteredSigns::signs(const std::vector<Integer>& ai, std::vector<int>& out) const {
   if (ai.size() != dim_) internal_error("FilteredSigns::signs", "the normal has the wrong length");
   std::vector<double> alo(dim_), ahi(dim_);
-  for (std::size_t k = 0; k < dim_; ++k) enclose(ai[k], alo[k], ahi[k]);
+  const long shift = filter_shift(ai);
+  for (std::size_t k = 0; k < dim_; ++k) enclose(ai[k], shift, alo[k], ahi[k]);
   out.assign(exact_.size(), 0);
   std::vector<std::size_t> undecided;
   {
@@ -176,6 +219,7 @@ void FilteredSigns::signs(const std::vector<Integer>& ai, std::vector<int>& out)
       else undecided.push_back(i);
     }
   }
+  work_ += static_cast<double>(undecided.size() * dim_) * product_work(limbs(max_bits(ai)), max_limbs_);
   Integer s, t;
   for (std::size_t i : undecided) {
     s = 0;
@@ -365,7 +409,13 @@ std::optional<ConeFacet> ConeFacetBuilder::facet_through(const std::vector<std::
   rows.reserve(on.size() + orthogonal_.size());
   for (auto i : on) rows.push_back(gz[i]);
   rows.insert(rows.end(), orthogonal_.begin(), orthogonal_.end());
-  auto normal = integer_kernel(std::move(rows), gens_.front().size());
+  const std::size_t r = rows.size(), cols = gens_.front().size();
+  auto normal = integer_kernel(std::move(rows), cols);
+  // Bareiss: about r^2 cols products of entries up to the normal's size with
+  // the generators'; then the gcd that makes the normal primitive.
+  const std::size_t normal_limbs = normal ? limbs(max_bits(*normal)) : signs_.max_limbs() * r;
+  signs_.add_work(static_cast<double>(r * r * cols) * product_work(normal_limbs, signs_.max_limbs()) +
+                  static_cast<double>(cols) * product_work(normal_limbs, normal_limbs));
   if (!normal) return std::nullopt;
   std::vector<int> sg;
   signs_.signs(*normal, sg);
@@ -428,8 +478,10 @@ std::optional<std::vector<ConeFacet>> filtered_cone_facets(const ConeFacetBuilde
 
   std::vector<ConeFacet> facets;
   std::map<std::vector<int>, std::size_t> seen;  // tight set -> facet
+  const double work_budget = exact_work_budget(max_facets);
   auto add = [&](const std::vector<std::size_t>& on) {
     auto f = builder.facet_through(on);
+    if (builder.work() > work_budget) exact_work_exceeded(max_facets);
     if (f && seen.emplace(f->tight, facets.size()).second) {
       if (facets.size() == max_facets) facet_limit_exceeded(max_facets);
       facets.push_back(std::move(*f));

@@ -44,9 +44,17 @@ class FilteredSigns {
   std::size_t size() const { return exact_.size(); }
   /// The vectors as GMP integers.
   const std::vector<std::vector<Integer>>& integers() const { return exact_; }
+  /// Limbs (64-bit words) of the largest entry.
+  std::size_t max_limbs() const { return max_limbs_; }
+  /// The exact work done so far, in limb-product units (hull_limits.h:
+  /// exact_work_budget): a deterministic count, a function of the input.
+  double work() const { return work_; }
+  void add_work(double w) const { work_ += w; }
 
  private:
   std::size_t dim_ = 0;
+  std::size_t max_limbs_ = 0;
+  mutable double work_ = 0;
   std::vector<double> lo_, hi_;               // row-major enclosures of the entries
   std::vector<std::vector<Integer>> exact_;
 };
@@ -87,6 +95,8 @@ class ConeFacetBuilder {
   /// that hyperplane is unique and every generator lies on one side of it.
   std::optional<ConeFacet> facet_through(const std::vector<std::size_t>& on) const;
   const std::vector<RVec>& generators() const { return gens_; }
+  /// The exact work of the facets computed so far (FilteredSigns::work).
+  double work() const { return signs_.work(); }
 
  private:
   const std::vector<RVec>& gens_;

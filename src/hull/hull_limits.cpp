@@ -14,6 +14,15 @@ void facet_limit_exceeded(std::size_t max_facets) {
                        "raise --max-facets to compute them");
 }
 
+void exact_work_exceeded(std::size_t max_facets) {
+  throw ExactWorkExceeded("", "",
+                   "P's exact hull needs more work than --max-facets " + std::to_string(max_facets) +
+                       " allows: its numbers are long (many digits make every exact facet expensive; the exact hull "
+                       "stopped there); give the numbers with fewer digits, or raise --max-facets to compute it");
+}
+
+double exact_work_budget(std::size_t max_facets) { return static_cast<double>(max_facets) * 16384.0; }
+
 namespace {
 
 // max(base x max_facets, floor) x (5 / h)^3, at least 1, saturating.  The

@@ -3,6 +3,8 @@
 // its own count as it goes and stops with the same message.
 #pragma once
 
+#include "wrenchcert/error.h"
+
 #include <cstddef>
 
 namespace wrenchcert::internal {
@@ -22,5 +24,22 @@ std::size_t qhull_facet_budget(std::size_t max_facets, int h);
 /// h x h determinants), so the budget is 8 x max_facets cells (at least
 /// 2^16) at h = 5, scaled by (5 / h)^3.
 std::size_t triangulation_cell_budget(std::size_t max_facets, int h);
+
+/// The exact integer work (FilteredSigns::work units: one product of x- and
+/// y-limb integers counts max(x, y) sqrt(min(x, y))) the filtered hull may
+/// spend before it gives up: 2^14 units per facet of max_facets.  Numbers of
+/// a few limbs never come near it (a facet of small integers costs about
+/// 10^3); it binds on long-digit inputs, whose generators' entries reach
+/// tens of thousands of bits and make each exact facet cost seconds.
+double exact_work_budget(std::size_t max_facets);
+
+/// The InputError of a hull stopped by exact_work_budget (a type of its own,
+/// so that build_polyhedron can restate it with P's bound).
+struct ExactWorkExceeded : InputError {
+  using InputError::InputError;
+};
+
+/// Throws ExactWorkExceeded.
+[[noreturn]] void exact_work_exceeded(std::size_t max_facets);
 
 }  // namespace wrenchcert::internal

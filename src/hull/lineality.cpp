@@ -6,6 +6,7 @@
 
 #include "wrenchcert/error.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace wrenchcert::internal {
@@ -195,6 +196,82 @@ std::optional<LinealityProof> float_guided_full_lineality(const std::vector<RVec
   if (!lambda) return std::nullopt;
   proof.lambda = std::move(*lambda);
   if (!lineality_proof_holds(rays, proof)) return std::nullopt;
+  return proof;
+}
+
+bool spanning_dependency_holds(const std::vector<RVec>& rays, const SpanningDependency& proof) {
+  if (rays.empty() || proof.support.size() != proof.lambda.size()) return false;
+  const std::size_t n = rays.front().size();
+  if (n == 0 || proof.support.size() < n + 1) return false;
+  RVec sum(n);
+  std::vector<RVec> used;
+  for (std::size_t k = 0; k < proof.support.size(); ++k) {
+    const std::size_t i = proof.support[k];
+    if (i >= rays.size() || (k > 0 && i <= proof.support[k - 1]) || rays[i].size() != n) return false;
+    if (proof.lambda[k] <= 0) return false;
+    sum = sum + proof.lambda[k] * rays[i];
+    used.push_back(rays[i]);
+  }
+  return is_zero(sum) && rank(RMat::from_columns(used, n)) == n;
+}
+
+std::optional<SpanningDependency> float_guided_spanning_dependency(const std::vector<RVec>& rays) {
+  if (rays.empty()) return std::nullopt;
+  const std::size_t R = rays.size(), n = rays.front().size();
+  if (n == 0 || R <= n) return std::nullopt;
+  // B: n rays independent in double (Gram-Schmidt on unit-scaled copies, the
+  // largest residual first); their exact rank is checked with the proof.
+  std::vector<std::vector<double>> unit(R, std::vector<double>(n));
+  for (std::size_t i = 0; i < R; ++i) {
+    double scale = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      unit[i][k] = to_double(rays[i][k]);
+      if (!std::isfinite(unit[i][k])) return std::nullopt;
+      scale = std::max(scale, std::fabs(unit[i][k]));
+    }
+    if (scale == 0 || !std::isfinite(1 / scale)) return std::nullopt;
+    for (double& x : unit[i]) x /= scale;
+  }
+  std::vector<std::size_t> basis;
+  std::vector<std::vector<double>> residual = unit;
+  for (std::size_t step = 0; step < n; ++step) {
+    std::size_t best = R;
+    double best_norm = 1e-9;
+    for (std::size_t i = 0; i < R; ++i) {
+      double s = 0;
+      for (double x : residual[i]) s += x * x;
+      if (s > best_norm) best_norm = s, best = i;
+    }
+    if (best == R) return std::nullopt;  // not full rank in double: not this way
+    basis.push_back(best);
+    std::vector<double> e = residual[best];
+    const double len = std::sqrt(best_norm);
+    for (double& x : e) x /= len;
+    for (auto& r : residual) {
+      double d = 0;
+      for (std::size_t k = 0; k < n; ++k) d += r[k] * e[k];
+      for (std::size_t k = 0; k < n; ++k) r[k] -= d * e[k];
+    }
+  }
+  RVec minus_sum(n);
+  for (std::size_t i : basis) minus_sum = minus_sum - rays[i];
+  std::vector<RVec> rows(n, RVec(R));
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t i = 0; i < R; ++i) rows[k][i] = rays[i][k];
+  auto mu = float_guided_nonnegative_solution(rows, minus_sum, R);
+  if (!mu) return std::nullopt;
+  SpanningDependency proof;
+  std::vector<bool> in_basis(R, false);
+  for (std::size_t i : basis) in_basis[i] = true;
+  for (std::size_t i = 0; i < R; ++i) {
+    Rational l = (*mu)[i];
+    if (in_basis[i]) l += 1;
+    if (l > 0) {
+      proof.support.push_back(i);
+      proof.lambda.push_back(std::move(l));
+    }
+  }
+  if (!spanning_dependency_holds(rays, proof)) return std::nullopt;
   return proof;
 }
 

@@ -36,6 +36,25 @@ std::optional<LinealityProof> float_guided_lineality(const std::vector<RVec>& ra
 /// rows, verified exactly).  nullopt: not shown this way.
 std::optional<LinealityProof> float_guided_full_lineality(const std::vector<RVec>& rays);
 
+/// A small proof that cone(rays) = R^n: rays T (at most 2n of them) with a
+/// strictly positive combination sum_{i in T} lambda_i r_i = 0 and rank n.
+/// Then cone(T) is a linear space containing n independent vectors, so it
+/// is R^n, and so is cone(rays): every ray is in the lineality space.
+/// Unlike a lambda >= 1 on every ray, checking it never sums all rays, whose
+/// exact sum has the product of their denominators (long-digit inputs).
+struct SpanningDependency {
+  std::vector<std::size_t> support;  ///< T, indices into the rays, increasing
+  RVec lambda;                       ///< > 0, one per entry of support
+};
+
+/// GLPK proposes n independent rays B and a nonnegative combination of all
+/// rays equal to -sum_B r_i; the proof is verified exactly (n x n rank,
+/// the <= 2n-term sum).  nullopt: not shown this way.
+std::optional<SpanningDependency> float_guided_spanning_dependency(const std::vector<RVec>& rays);
+
+/// Exact check of a spanning dependency (exposed for the tests).
+bool spanning_dependency_holds(const std::vector<RVec>& rays, const SpanningDependency& proof);
+
 /// The exact route, for when no proof verifies: one exact LP (CGAL's QP
 /// solver), maximise sum t_i s.t. sum lambda_i r_i = 0, 0 <= t_i <= lambda_i,
 /// t_i <= 1.  The feasible lambdas form a cone, so t_i = 1 exactly on S at

@@ -262,8 +262,14 @@ Quotient pointed_quotient(const std::vector<RVec>& hom, const Lineality& lin, st
     proj[i] = project(hom[i]);
     if (!is_zero(proj[i])) nonzero_rows.push_back(proj[i]);
   }
-  q.chart_rows = RMat::from_columns(nonzero_rows, N).transposed();
-  q.chart = rref(q.chart_rows);
+  if (lin.basis.empty() && span_dimension == N) {
+    // Full rank, nothing projected away: the reduced echelon form is the identity.
+    q.chart_rows = RMat::identity(N);
+    for (std::size_t k = 0; k < N; ++k) q.chart.push_back(k);
+  } else {
+    q.chart_rows = RMat::from_columns(nonzero_rows, N).transposed();
+    q.chart = rref(q.chart_rows);
+  }
   const std::size_t dq = q.chart.size();
   if (dq != span_dimension - lin.basis.size()) internal_error("pointed_quotient", "the quotient dimension mismatches");
   q.coords.resize(G);
@@ -521,7 +527,17 @@ Polyhedron polyhedron_of(int dim, const VRepresentation& v, const HullOptions& o
   if (!v.rays.empty() && !c_hat) {
     std::vector<RVec> ray_w;
     for (const auto& r : v.rays) ray_w.push_back(r.w);
-    if (float_guided_full_lineality(ray_w)) {
+    if (float_guided_spanning_dependency(ray_w)) {
+      // cone(rays) = R^n: every ray is in the lineality space, whose basis
+      // (the reduced echelon form of the rays, t = 0) is e_1, ..., e_n.
+      for (std::size_t i = 0; i < v.rays.size(); ++i) lin.in_lineality[v.points.size() + i] = true;
+      for (std::size_t k = 0; k < n; ++k) {
+        RVec e(N);
+        e[k] = 1;
+        lin.basis.push_back(std::move(e));
+      }
+      lineality_route = LinealityRoute::float_verified;
+    } else if (float_guided_full_lineality(ray_w)) {
       for (std::size_t i = 0; i < v.rays.size(); ++i) lin.in_lineality[v.points.size() + i] = true;
       lineality_basis(lin, hom, N);
       lineality_route = LinealityRoute::float_verified;
@@ -531,7 +547,16 @@ Polyhedron polyhedron_of(int dim, const VRepresentation& v, const HullOptions& o
   }
   for (const auto& l : lin.basis) P.lineality.push_back(RVec(l.begin(), l.end() - 1));
 
-  AffineHull aff = affine_hull(hom, n);
+  // A lineality space of dimension n (t = 0) plus any point spans all of R^N:
+  // no equations, and no elimination over every generator to find that out.
+  // So do generators of full rank modulo a prime (a nonzero minor mod p is a
+  // nonzero minor): the common full-dimensional case skips that elimination,
+  // which long-digit generators make expensive.
+  AffineHull aff;
+  if ((lin.basis.size() == n && !v.points.empty()) || ModVectors(hom).rank() == static_cast<int>(N))
+    aff.span_dimension = N;
+  else
+    aff = affine_hull(hom, n);
   P.dimension = static_cast<int>(aff.span_dimension) - 1;
   P.equations = aff.equations;
 
@@ -552,6 +577,8 @@ Polyhedron polyhedron_of(int dim, const VRepresentation& v, const HullOptions& o
   ConeFacets cone;
   try {
     cone = cone_facets(hom, lin, aff, q, slice, cone_options);
+  } catch (const ExactWorkExceeded&) {
+    exact_work_exceeded(options.max_facets);  // said with P's bound, not the cone's
   } catch (const InputError&) {
     facet_limit_exceeded(options.max_facets);  // said with P's bound, not the cone's
   }

@@ -277,3 +277,41 @@ TEST(SmallInt, IntegerKernelAgreesWithGmp) {
       if (got) ASSERT_EQ(*got, *expected);
     }
 }
+
+// rounded_unit_sum takes a double shortcut where it can prove the result
+// exact; it must equal the rational formula floor(scale v_k / |v|_1 + 1/2)
+// everywhere, including at ties, on long numbers and outside double range.
+TEST(RoundedUnitSum, EqualsTheExactFormula) {
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> small(-40, 40);
+  auto exact = [](const std::vector<RVec>& vs, long scale) {
+    RVec sum(vs.front().size());
+    for (const auto& v : vs) {
+      Rational l1 = 0;
+      for (const auto& x : v) l1 += abs(x);
+      if (l1 == 0) continue;
+      for (std::size_t k = 0; k < v.size(); ++k) {
+        Rational t = Rational(scale) * v[k] / l1 + Rational(1, 2);
+        Integer f;
+        mpz_fdiv_q(f.get_mpz_t(), t.get_num().get_mpz_t(), t.get_den().get_mpz_t());
+        sum[k] += Rational(f);
+      }
+    }
+    return sum;
+  };
+  Integer huge;
+  mpz_ui_pow_ui(huge.get_mpz_t(), 10, 400);  // beyond double range
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<RVec> vs;
+    for (int j = 0; j < 5; ++j) {
+      RVec v(4);
+      for (auto& x : v) x = Rational(small(rng), 1 + (trial % 7));
+      if (trial % 5 == 1) v[0] *= Rational(huge);             // huge entries
+      if (trial % 5 == 2) v[1] /= Rational(huge);             // tiny entries
+      if (trial % 5 == 3) v = RVec{Rational(1), Rational(-1), Rational(1, 2), Rational(1, 2)};  // exact ties at scale 1024: 1024/3
+      if (trial % 5 == 4) v = RVec{Rational(3), Rational(1), Rational(0), Rational(0)};       // 768 + 1/2 ... 256: exact halves
+      vs.push_back(v);
+    }
+    for (long scale : {1L, 2L, 1024L}) EXPECT_EQ(rounded_unit_sum(vs, scale), exact(vs, scale)) << "trial " << trial;
+  }
+}
