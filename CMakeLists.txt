@@ -77,6 +77,7 @@ add_library(wrenchcert_core STATIC
   src/core/printable.cpp
   src/core/certificate_check.cpp
   src/core/certificate_completeness_check.cpp
+  src/core/quality_certificate_check.cpp
   src/core/validate.cpp
   src/core/small_int.cpp)
 wrenchcert_layer(wrenchcert_core)
@@ -110,6 +111,7 @@ add_library(wrenchcert_analysis STATIC
   src/analysis/analyze.cpp
   src/analysis/certificate.cpp
   src/analysis/certificate_completeness.cpp
+  src/analysis/quality_certificate.cpp
   src/analysis/report.cpp
   src/analysis/quality.cpp
   src/analysis/generator_margin.cpp

@@ -10,6 +10,8 @@
 #include "hull/exact_lp.h"
 #include "analysis/nearest_facet.h"
 #include "analysis/certificate_completeness.h"
+#include "analysis/certificate_witness.h"
+#include "analysis/quality_certificate.h"
 #include "hull/float_guidance.h"
 #include "core/io.h"
 
@@ -25,21 +27,21 @@ namespace {
 
 using json = nlohmann::json;
 
-json exact_matrix(const RMat& m) {
-  json a = json::array();
-  for (std::size_t r = 0; r < m.rows; ++r) a.push_back(exact_vector(m.row(r)));
-  return a;
-}
-
 std::size_t part_size(const WrenchData& d) {
   std::size_t s = 0;
   for (const auto& fc : d.force_controlled) s += fc.A.cols;
   return s;
 }
 
+}  // namespace
+
+namespace internal {
+
+using json = nlohmann::json;
+
 // Membership of `target` in P (homogeneous: in the recession cone, i.e.
 // q_known and tau replaced by 0).  Variables: k (free columns), then each k_j.
-json combination(const WrenchData& d, const RVec& target, bool homogeneous) {
+json membership_witness(const WrenchData& d, const RVec& target, bool homogeneous) {
   const std::size_t n = static_cast<std::size_t>(d.n), F = d.free.size(), nv = F + part_size(d);
   json out;
   out[homogeneous ? "direction" : "point"] = exact_vector(target);
@@ -93,7 +95,7 @@ json combination(const WrenchData& d, const RVec& target, bool homogeneous) {
 
 // Valid inequality a.Q <= b: per force-controlled part the LP dual
 // y_j = argmin tau_j.y s.t. A_j^T y >= GC_j^T a (y free).
-json valid_inequality(const WrenchData& d, const RVec& a, const Rational& b) {
+json inequality_witness(const WrenchData& d, const RVec& a, const Rational& b) {
   json ys = json::array();
   Rational bound = dot(a, d.q_known);
   for (const auto& fc : d.force_controlled) {
@@ -120,6 +122,37 @@ json valid_inequality(const WrenchData& d, const RVec& a, const Rational& b) {
   if (bound > b) internal_error("valid_inequality", "inequality is not valid on P");
   return json{{"a", exact_vector(a)}, {"b", to_string(b)}, {"y", ys}};
 }
+
+RVec farkas_vector(const ForceControlledPart& part) {
+  const std::size_t joints = part.A.rows;
+  Program p;  // min tau.y s.t. A^T y >= 0, -1 <= y <= 1
+  p.variables = joints;
+  p.lower.assign(joints, Rational(-1));
+  p.upper.assign(joints, Rational(1));
+  p.objective = part.tau;
+  for (std::size_t e = 0; e < part.A.cols; ++e) p.add_row(part.A.column(e), Relation::greater_equal, 0);
+  ProgramSolution sol = solve_program(p);
+  if (sol.status != ProgramStatus::optimal || sol.value >= 0) internal_error("farkas_vector", "no Farkas vector for the infeasible contact");
+  return sol.x;
+}
+
+}  // namespace internal
+
+namespace {
+
+using json = nlohmann::json;
+
+json combination(const WrenchData& d, const RVec& target, bool homogeneous) {
+  return membership_witness(d, target, homogeneous);
+}
+json valid_inequality(const WrenchData& d, const RVec& a, const Rational& b) { return inequality_witness(d, a, b); }
+
+json exact_matrix(const RMat& m) {
+  json a = json::array();
+  for (std::size_t r = 0; r < m.rows; ++r) a.push_back(exact_vector(m.row(r)));
+  return a;
+}
+
 
 json claim(const SignedMeasure& m, const char* bound) {
   json c;
@@ -218,18 +251,9 @@ json stability_section(const Model& model, const WrenchData& d, const Polyhedron
       for (const auto& fc : d.force_controlled)
         if (fc.contact == r.infeasible_contact) part = &fc;
       if (!part) internal_error("stability_section", "infeasible contact is not force-controlled");
-      const std::size_t joints = part->A.rows;
-      Program p;  // min tau.y s.t. A^T y >= 0, -1 <= y <= 1
-      p.variables = joints;
-      p.lower.assign(joints, Rational(-1));
-      p.upper.assign(joints, Rational(1));
-      p.objective = part->tau;
-      for (std::size_t e = 0; e < part->A.cols; ++e) p.add_row(part->A.column(e), Relation::greater_equal, 0);
-      ProgramSolution sol = solve_program(p);
-      if (sol.status != ProgramStatus::optimal || sol.value >= 0) internal_error("stability_section", "no Farkas vector for the infeasible contact");
       s["contact"] = r.infeasible_contact;
       s["contact_name"] = model.contacts[static_cast<std::size_t>(r.infeasible_contact)].name;
-      s["farkas_y"] = exact_vector(sol.x);
+      s["farkas_y"] = exact_vector(farkas_vector(*part));
       return s;
     }
     case Verdict::stable:
@@ -297,6 +321,7 @@ json make_certificate(const Model& model, const Analysis& a, const std::string& 
   }
   c["internal_force"] = ij;
   if (a.stability && a.polyhedron) c["stability"] = stability_section(model, a.data, *a.polyhedron, *a.stability);
+  if (a.quality) c["quality"] = quality_certificate(model, a.data, *a.quality);
 
   // Never hand out a certificate that the independent checker refuses.
   // The case was accepted already, so its re-parse here is not limited.

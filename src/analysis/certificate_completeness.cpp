@@ -91,7 +91,7 @@ std::optional<json> direct_witness(const WrenchData& d, const std::vector<PartWi
 }  // namespace
 
 std::optional<json> completeness_proof(const WrenchData& d, const Polyhedron& P, const CombinationWitness& combination,
-                                       const InequalityWitness& valid_inequality) {
+                                       const InequalityWitness& valid_inequality, bool with_equations) {
   if (P.generators.size() * P.facets.size() > kMaxCompletenessPairs) return std::nullopt;
   const std::size_t n = static_cast<std::size_t>(d.n);
   const std::vector<PartWitnesses> pw = part_witnesses(d);
@@ -127,10 +127,22 @@ std::optional<json> completeness_proof(const WrenchData& d, const Polyhedron& P,
     v["tight"] = tight;
     facets.push_back(std::move(v));
   }
-  // t >= 0 is a facet iff the rays span a hyperplane of R^(n+1), i.e. rank n
-  // (the lineality lies in their span: it is in the recession cone).
-  const bool at_infinity = !ray_rows.empty() && rank(RMat::from_columns(ray_rows, n)) == n;
-  return json{{"generators", gens}, {"lineality", lin}, {"facets", facets}, {"face_at_infinity", at_infinity}};
+  // t >= 0 is a facet iff the rays and the lineality span a hyperplane of
+  // the homogenised affine hull, i.e. rank n - (number of equations).
+  std::vector<RVec> rec = ray_rows;
+  rec.insert(rec.end(), P.lineality.begin(), P.lineality.end());
+  const std::size_t rec_rank = rec.empty() ? 0 : rank(RMat::from_columns(rec, n));
+  const bool at_infinity = rec_rank + P.equations.size() == n;
+  json out{{"generators", gens}, {"lineality", lin}, {"facets", facets}, {"face_at_infinity", at_infinity}};
+  if (with_equations) {
+    json eqs = json::array();
+    for (const auto& e : P.equations) {
+      eqs.push_back(valid_inequality(e.a, e.b));
+      eqs.push_back(valid_inequality(Rational(-1) * e.a, -e.b));
+    }
+    out["equations"] = std::move(eqs);
+  }
+  return out;
 }
 
 }  // namespace wrenchcert::internal

@@ -26,9 +26,13 @@ using InequalityWitness = std::function<nlohmann::json(const RVec&, const Ration
 inline constexpr std::size_t kMaxCompletenessPairs = 4000000;
 
 /// The "completeness" block for a stable, full-dimensional P with facets,
-/// or nullopt above kMaxCompletenessPairs.
+/// or nullopt above kMaxCompletenessPairs.  With `with_equations` (any
+/// nonempty P, e.g. P without gravity for the support region) the block also
+/// lists P's affine-hull equations a.w = b as pairs of valid inequalities
+/// a.w <= b, -a.w <= -b under "equations".
 std::optional<nlohmann::json> completeness_proof(const WrenchData& data, const Polyhedron& P,
                                                  const CombinationWitness& combination,
-                                                 const InequalityWitness& valid_inequality);
+                                                 const InequalityWitness& valid_inequality,
+                                                 bool with_equations = false);
 
 }  // namespace wrenchcert::internal

@@ -10,6 +10,7 @@
 
 #include "core/certificate_completeness_check.h"
 #include "core/certificate_reader.h"
+#include "core/quality_certificate_check.h"
 #include "core/small_int.h"
 #include "wrenchcert/case_io.h"
 #include "core/io.h"
@@ -580,9 +581,15 @@ struct CaseFile {
   const std::string& path;
 };
 
+// What a checked certificate proves, for the claims of a reference file.
+struct Proven {
+  std::optional<std::size_t> facet_count;
+  std::optional<internal::ProvenQuality> quality;
+};
+
 CertificateCheck check_plain(const json& cert, const std::string& source, const InputLimits& limits,
                              const CaseFile* case_file, const std::string& case_source_suffix,
-                             std::optional<std::size_t>* facet_count = nullptr) {
+                             Proven* proven = nullptr) {
   CertificateReader rd{source, limits};
   rd.number_limits.max_number_digits = std::max<std::size_t>(100000, limits.max_number_digits);
   if (!cert.is_object() || rd.text(rd.at(cert, "format", ""), "/format") != "wrenchcert-certificate")
@@ -591,7 +598,7 @@ CertificateCheck check_plain(const json& cert, const std::string& source, const 
     throw InputError(source, "/format_version",
                      "expected format version " + std::to_string(kCertificateFormatVersion) +
                          " (the only version this checker knows)");
-  rd.only(cert, "", {"format", "format_version", "tool_version", "case", "internal_force", "stability"});
+  rd.only(cert, "", {"format", "format_version", "tool_version", "case", "internal_force", "stability", "quality"});
   if (cert.contains("tool_version")) rd.text(cert["tool_version"], "/tool_version");  // informational
   const json& cs = rd.at(cert, "case", "");
   rd.only(cs, "/case", {"source", "text", "sha256"});
@@ -623,10 +630,26 @@ CertificateCheck check_plain(const json& cert, const std::string& source, const 
     ck.internal_force(rd.at(cert, "internal_force", ""));
     if (ck.data.has_stability) ck.stability(rd.at(cert, "stability", ""));
     else require(!cert.contains("stability"), "/stability", "the case has no stability data (matrix mode without W)");
+    std::optional<internal::ProvenQuality> quality;
+    if (cert.contains("quality")) {
+      // P' = P without gravity (the support region's base) has its own witnesses.
+      Checker base{rd, ck.model, internal::without_gravity(ck.model, ck.data), {}, false, std::nullopt, {}, {}, {}};
+      base.prepare();
+      internal::QualityCheckInput qi{ck.model, ck.data, base.data, {}};
+      qi.base.membership = [&base](const json& nd, const std::string& pt) { return base.membership(nd, pt); };
+      qi.base.ray = [&base](const json& nd, const std::string& pt) { return base.ray(nd, pt); };
+      qi.base.valid_inequality = [&base](const json& nd, const std::string& pt, const char* extra) {
+        return base.valid_inequality(nd, pt, extra);
+      };
+      quality = internal::check_quality(cert["quality"], "/quality", rd, qi, ck.verified);
+    }
     out.ok = true;
     out.verified = std::move(ck.verified);
     out.z_exact = ck.z_exact || !ck.data.has_stability;
-    if (facet_count) *facet_count = ck.proven_facet_count;
+    if (proven) {
+      proven->facet_count = ck.proven_facet_count;
+      proven->quality = std::move(quality);
+    }
   } catch (const CertificateFailure& f) {
     out = failed(f.claim, f.message);
   }
@@ -644,6 +667,103 @@ std::uint64_t fnv1a64(const std::string& bytes) {  // docs/crosscheck.md: case_h
   return h;
 }
 
+// The reference's grasp and balance measures (its object "quality" and their
+// quantities, docs/crosscheck.md) against what the certificate's quality
+// block proves; returns the sentence for the report (what was compared, what
+// is not certified).  The decimals, exact texts and notes are not compared.
+std::string reference_quality(const CertificateReader& rd, const json& o, const json& q,
+                              const std::optional<internal::ProvenQuality>& pq) {
+  const std::string po = "/quality";
+  rd.only(o, po, {"torque_scale", "force_closure", "epsilon_l1", "epsilon_linf", "volume_l1", "generator_margin",
+                  "support_region"});
+  if (!pq) return "the grasp and balance measures (quality) are not certified: the certificate has no quality block";
+  std::vector<std::string> compared, unproven{"volume_l1"};
+  auto unavailable = [&](const json& node) { return node.is_object() && node.contains("unavailable"); };
+  auto qpath = [](const std::string& k) { return "/quantities/" + internal::pointer_token(k); };
+  require(rd.number(rd.at(o, "torque_scale", po), po + "/torque_scale") == pq->torque_scale, po + "/torque_scale",
+          "the certificate proves torque scale " + to_string(pq->torque_scale));
+  {  // force closure
+    const json& f = rd.at(o, "force_closure", po);
+    if (pq->force_closure) {
+      require(f.is_boolean() && f.get<bool>() == *pq->force_closure, po + "/force_closure",
+              std::string("the certificate proves force closure ") + (*pq->force_closure ? "true" : "false"));
+      const char* want = *pq->force_closure ? "true" : "false";
+      require(q.contains("force_closure") && q["force_closure"] == want, qpath("force_closure"),
+              std::string("the certificate proves ") + want);
+      compared.push_back("force_closure");
+    } else {
+      unproven.push_back("force_closure");
+    }
+  }
+  for (auto [key, e] : {std::pair{std::string("epsilon_l1"), &pq->epsilon_l1}, std::pair{std::string("epsilon_linf"), &pq->epsilon_linf}}) {
+    const json& node = rd.at(o, key, po);
+    const std::string pk = po + "/" + key;
+    if (!*e) {
+      unproven.push_back(key);
+      continue;
+    }
+    require(!unavailable(node), pk, "the certificate proves this measure");
+    rd.only(node, pk, {"sign", "exact", "squared", "decimal", "note"});
+    require(rd.number(rd.at(node, "sign", pk), pk + "/sign") == (*e)->sign, pk + "/sign",
+            "the certificate proves sign " + std::to_string((*e)->sign));
+    require(rd.number(rd.at(node, "squared", pk), pk + "/squared") == (*e)->squared, pk + "/squared",
+            "the certificate proves epsilon^2 = " + to_string((*e)->squared));
+    const std::string qk = key + "_squared";
+    require(q.contains(qk) && rd.number(q[qk], qpath(qk)) == (*e)->squared, qpath(qk),
+            "the certificate proves " + to_string((*e)->squared));
+    compared.push_back(key);
+  }
+  {  // generator margin
+    const json& node = rd.at(o, "generator_margin", po);
+    const std::string pk = po + "/generator_margin";
+    if (pq->generator_margin) {
+      require(!unavailable(node), pk, "the certificate proves this measure");
+      rd.only(node, pk, {"exact", "decimal"});
+      const auto& g = *pq->generator_margin;
+      const std::string want = g.status == "finite" ? to_string(g.t) : g.status == "unbounded" ? "inf" : "infeasible";
+      const json& ex = rd.at(node, "exact", pk);
+      const bool same = g.status == "finite" ? rd.number(ex, pk + "/exact") == g.t : rd.text(ex, pk + "/exact") == want;
+      require(same, pk + "/exact", "the certificate proves " + want);
+      const json& qm = rd.at(q, "generator_margin", "/quantities");
+      const bool qsame = g.status == "finite" ? rd.number(qm, qpath("generator_margin")) == g.t
+                                              : rd.text(qm, qpath("generator_margin")) == want;
+      require(qsame, qpath("generator_margin"), "the certificate proves " + want);
+      compared.push_back("generator_margin");
+    } else {
+      unproven.push_back("generator_margin");
+    }
+  }
+  {  // support region
+    const json& node = rd.at(o, "support_region", po);
+    const std::string pk = po + "/support_region";
+    if (pq->support_region) {
+      require(!unavailable(node), pk, "the certificate proves this measure");
+      rd.only(node, pk, {"kind", "axes", "vertices", "rays"});
+      const auto& r = *pq->support_region;
+      require(rd.text(rd.at(node, "kind", pk), pk + "/kind") == r.kind, pk + "/kind", "the certificate proves " + r.kind);
+      json axes = json::array();
+      for (int a : r.axes) axes.push_back(a == 0 ? "x" : a == 1 ? "y" : "z");
+      require(rd.at(node, "axes", pk) == axes, pk + "/axes", "the certificate proves the axes " + axes.dump());
+      require(rd.vecs(rd.at(node, "vertices", pk), pk + "/vertices") == r.vertices, pk + "/vertices",
+              "the certificate proves other vertices");
+      require(rd.vecs(rd.at(node, "rays", pk), pk + "/rays") == r.rays, pk + "/rays", "the certificate proves other rays");
+      require(rd.number(rd.at(q, "support_region.vertex_count", "/quantities"), qpath("support_region.vertex_count")) ==
+                  Rational(static_cast<long>(r.vertices.size())),
+              qpath("support_region.vertex_count"),
+              "the certificate proves " + std::to_string(r.vertices.size()) + " vertices");
+      compared.push_back("support_region");
+    } else {
+      unproven.push_back("support_region");
+    }
+  }
+  std::string s = "grasp and balance measures matching the certificate: ";
+  for (std::size_t i = 0; i < compared.size(); ++i) s += (i ? ", " : "") + compared[i];
+  if (compared.empty()) s += "none";
+  s += "; not certified: ";
+  for (std::size_t i = 0; i < unproven.size(); ++i) s += (i ? ", " : "") + unproven[i];
+  return s;
+}
+
 // A reference file (docs/crosscheck.md): its embedded certificate is checked,
 // and the reference's own verdicts and exact values must equal what it proves.
 CertificateCheck check_reference(const json& ref, const std::string& source, const InputLimits& limits,
@@ -654,10 +774,10 @@ CertificateCheck check_reference(const json& ref, const std::string& source, con
   rd.only(ref, "", {"format", "format_version", "tool_version", "case", "case_name", "case_hash", "stability", "facets",
                     "internal_force", "quantities", "quality", "certificate"});
   const json& cert = rd.at(ref, "certificate", "");
-  std::optional<std::size_t> facet_count;
+  Proven proven;
   CertificateCheck out;
   try {  // pointers into the embedded certificate are re-rooted at /certificate
-    out = check_plain(cert, source, limits, case_file, "/certificate", &facet_count);
+    out = check_plain(cert, source, limits, case_file, "/certificate", &proven);
   } catch (const InputError& e) {
     if (e.file() != source) throw;  // inside the embedded case text: already named by file
     throw InputError(e.file(), "/certificate" + e.json_path(), e.expected());
@@ -688,9 +808,10 @@ CertificateCheck check_reference(const json& ref, const std::string& source, con
     rd.only(ri, "/internal_force", {"verdict"});
     require(rd.text(rd.at(ri, "verdict", "/internal_force"), "/internal_force/verdict") == iv, "/internal_force/verdict",
             "the certificate proves " + iv);
+    const std::optional<std::size_t>& facet_count = proven.facet_count;
     const json& q = rd.at(ref, "quantities", "");
-    // The grasp and balance measures (docs/crosscheck.md#reference-files) are
-    // accepted but not yet certified: the message below says so.
+    // The grasp and balance measures (docs/crosscheck.md#reference-files):
+    // those the certificate proves are compared below.
     rd.only(q, "/quantities", {"stability.verdict", "z", "z_squared", "z1", "z1_squared", "facets", "internal_force.verdict",
                                "force_closure", "epsilon_l1", "epsilon_l1_squared", "epsilon_linf", "epsilon_linf_squared",
                                "volume_l1", "generator_margin", "support_region.vertex_count"});
@@ -722,9 +843,11 @@ CertificateCheck check_reference(const json& ref, const std::string& source, con
       require(rd.number(rd.at(ref, "facets", ""), "/facets") == Rational(static_cast<long>(*facet_count)), "/facets",
               "the certificate proves " + std::to_string(*facet_count) + " facets");
     }
+    std::string quality_note;
+    if (ref.contains("quality")) quality_note = "; " + reference_quality(rd, ref["quality"], q, proven.quality);
     out.verified.push_back("reference file: case hash, case name and verdicts match the certificate" +
                            std::string(facet_count ? ", and the facet count" : "") + "; decimals not checked" +
-                           (ref.contains("quality") ? "; the grasp and balance measures (quality) are not certified" : ""));
+                           quality_note);
   } catch (const CertificateFailure& f) {
     out = failed(f.claim, f.message);
     out.reference = true;

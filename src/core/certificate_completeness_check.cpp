@@ -1,15 +1,18 @@
-// Completeness of a stable certificate's facet list (docs/certificates.md#completeness).
+// Completeness of a certificate's facet list (docs/certificates.md#completeness).
 //
 // Homogenise: C = cone{(p, 1) : listed points} + cone{(r, 0) : listed rays}
-// + span{(l, 0) : listed lineality}, a cone in R^(n+1) inside the cone of P.
+// + span{(l, 0) : listed lineality}, a cone in R^(n+1) inside the cone of S
+// (P, P without gravity, or a point set such as GWS_L1).
 // A listed facet a.w <= b is the valid inequality (-a, b).x >= 0 of C; its
 // tight set T_f (the listed generators with equality) spans the face
 // C n {(-a, b).x = 0}.  Ranks are taken modulo the listed lineality L:
 // rank_L(S) = rank(S u L) - dim L.  The list (plus the face at infinity,
 // t >= 0, when it is a facet) is proven to be every facet of C by ridge
-// closure, recursively one dimension lower (`complete` below); then C, being
-// full-dimensional, is the intersection of those half-spaces, so every w
-// satisfying the listed inequalities has (w, 1) in C, i.e. w in P.
+// closure, recursively one dimension lower (`complete` below); then C is the
+// intersection of those half-spaces with its linear span, which the listed
+// equations (-a, b).x = 0 cut out exactly (the rank condition), so every w
+// satisfying the listed equations and inequalities has (w, 1) in C, i.e. w
+// in S.
 #include "core/certificate_completeness_check.h"
 
 #include "core/small_int.h"
@@ -181,18 +184,128 @@ struct Faces {
 
 }  // namespace
 
-ProvenFacets check_completeness(const json& node, const std::string& path, const CertificateReader& rd,
-                                const WrenchData& data, const WitnessCheckers& w) {
-  rd.only(node, path, {"generators", "lineality", "facets", "face_at_infinity"});
-  const std::size_t n = static_cast<std::size_t>(data.n), N = n + 1;
+ProvenFacets check_facet_list(const json& fs, const json* face_at_infinity, const std::string& path,
+                              const CertificateReader& rd, const FacetListInput& in) {
+  const std::size_t n = in.n, N = n + 1;
+  const std::vector<RVec>& g = in.generators;
+  const std::vector<bool>& is_point = in.is_point;
   ProvenFacets out;
+  out.generators = g.size();
+  out.lineality = in.lineality.size();
+  out.equations = in.equations;
+
+  // Rows for the ranks: the lineality basis, then the homogenised generators.
+  std::vector<std::vector<Integer>> rank_rows;
+  std::vector<int> lin_ids;
+  for (const auto& l : in.lineality) {
+    RVec h = l;
+    h.push_back(0);
+    lin_ids.push_back(static_cast<int>(rank_rows.size()));
+    rank_rows.push_back(integer_scaled(h));
+  }
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    RVec h = g[i];
+    h.push_back(is_point[i] ? Rational(1) : Rational(0));
+    rank_rows.push_back(integer_scaled(h));
+  }
+  const RankRows ranks(rank_rows, N);
+  const std::size_t ell = in.lineality.size();
+  const Faces faces{ranks, lin_ids, ell, ell};
+  std::vector<internal::ScaledVector> g_scaled;
+  g_scaled.reserve(g.size());
+  for (const auto& v : g) g_scaled.emplace_back(v);
+
+  // The equations' homogenised normals (-a, b) are independent, and with the
+  // generators and L spanning n + 1 - |equations| dimensions, the span of C
+  // is exactly the intersection of the equations' hyperplanes.
+  Basis eb(N);
+  for (std::size_t e = 0; e < in.equations.size(); ++e) {
+    RVec h = Rational(-1) * in.equations[e].first;
+    h.push_back(in.equations[e].second);
+    require(eb.add(integer_scaled(h)), path + "/equations/" + std::to_string(2 * e),
+            "the equations are linearly dependent");
+  }
+  Face all(g.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  if (N < ell + in.equations.size()) fail(path + "/equations", "more equations and lineality directions than dimensions");
+  const int k = static_cast<int>(N - ell - in.equations.size());
+  const std::string pg = path + "/generators";
+  require(faces.rank_l(all) == k, pg,
+          "the generators and the lineality do not span " +
+              std::string(in.equations.empty() ? "R^(n+1)" : "the hyperplanes of the equations") + ": rank_L = " +
+              std::to_string(faces.rank_l(all)) + ", expected " + std::to_string(k));
+
+  // Facets: valid on S, tight sets as stated, each of quotient rank k - 1.
+  const std::string pf = path + "/facets";
+  rd.array(fs, pf);
+  std::vector<Face> list;
+  std::map<Face, std::size_t> seen;
+  for (std::size_t f = 0; f < fs.size(); ++f) {
+    const std::string pi = pf + "/" + std::to_string(f);
+    auto [a, b] = in.valid(fs[f], pi);
+    // (Messages are built only on failure: this loop runs once per facet.)
+    if (is_zero(a)) fail(pi + "/a", "a = 0 (the face at infinity is not listed; it is derived)");
+    if (in.positive_b && sgn(b) <= 0) fail(pi + "/b", "b must be positive (the origin is interior)");
+    for (std::size_t j = 0; j < ell; ++j)  // implied by validity on +-l; stated for the reader
+      if (dot(a, in.lineality[j]) != 0) fail(pi + "/a", "a . l != 0 for lineality direction " + std::to_string(j));
+    Face tight;
+    const internal::ScaledVector as(a);
+    for (std::size_t i = 0; i < g.size(); ++i)
+      if (is_point[i] ? internal::dot_compare(as, g_scaled[i], b) == 0 : internal::dot_sign(as, g_scaled[i]) == 0)
+        tight.push_back(static_cast<int>(i));
+    const json& st = rd.array(rd.at(fs[f], "tight", pi), pi + "/tight");
+    Face stated;
+    for (std::size_t j = 0; j < st.size(); ++j)
+      stated.push_back(static_cast<int>(rd.index(st[j], pi + "/tight/" + std::to_string(j), g.size())));
+    if (stated != tight) {
+      std::string shown;
+      for (int i : tight) shown += (shown.empty() ? "" : ", ") + std::to_string(i);
+      fail(pi + "/tight", "the generators with equality are [" + shown + "], not the stated list");
+    }
+    const int r = faces.rank_l(tight);
+    if (r != k - 1)
+      fail(pi + "/tight", "not a facet: its tight set has rank_L " + std::to_string(r) + ", expected D - 1 = " +
+                              std::to_string(k - 1));
+    auto [it, fresh] = seen.emplace(tight, f);
+    if (!fresh) fail(pi, "the same facet as /facets/" + std::to_string(it->second));
+    list.push_back(std::move(tight));
+    out.facets.emplace_back(std::move(a), b);
+  }
+
+  // The face at infinity, t >= 0 (tight set: the rays), when it is a facet.
+  Face rays;
+  for (std::size_t i = 0; i < g.size(); ++i)
+    if (!is_point[i]) rays.push_back(static_cast<int>(i));
+  out.face_at_infinity = faces.rank_l(rays) == k - 1;
+  const std::string pa = path + "/face_at_infinity";
+  if (face_at_infinity) {
+    require(rd.boolean(*face_at_infinity, pa) == out.face_at_infinity, pa,
+            std::string("the rays ") + (out.face_at_infinity ? "do" : "do not") + " span a facet at infinity");
+  } else {
+    require(!out.face_at_infinity, pf, "the face at infinity is a facet, but this set has no rays to span it");
+  }
+  if (out.face_at_infinity) {
+    require(!seen.count(rays), pa, "a listed facet has the tight set of the face at infinity");
+    list.push_back(rays);
+  }
+
+  require(faces.complete(list, k, g.size()), pf,
+          "the facet list is not closed under ridges: some ridge of a listed facet lies on no other listed "
+          "facet, so the list is not all of the facets");
+  return out;
+}
+
+ProvenFacets check_completeness(const json& node, const std::string& path, const CertificateReader& rd,
+                                const WrenchData& data, const WitnessCheckers& w, bool with_equations) {
+  if (with_equations) rd.only(node, path, {"generators", "lineality", "equations", "facets", "face_at_infinity"});
+  else rd.only(node, path, {"generators", "lineality", "facets", "face_at_infinity"});
+  const std::size_t n = static_cast<std::size_t>(data.n), N = n + 1;
+  FacetListInput in;
+  in.n = n;
 
   // Generators: each proven a point of P, a free column, or a ray of P.
   const std::string pg = path + "/generators";
   const json& gens = rd.array(rd.at(node, "generators", path), pg);
-  std::vector<RVec> g;            // the wrench of each generator
-  std::vector<bool> is_point;
-  std::vector<std::vector<Integer>> hom;
   for (std::size_t i = 0; i < gens.size(); ++i) {
     const std::string pi = pg + "/" + std::to_string(i);
     const json& e = gens[i];
@@ -210,20 +323,15 @@ ProvenFacets check_completeness(const json& node, const std::string& path, const
     } else {
       throw InputError(rd.source, pi, "expected a point, a ray or {\"free_column\": index}");
     }
-    RVec h = v;
-    h.push_back(point ? Rational(1) : Rational(0));
-    hom.push_back(integer_scaled(h));
-    g.push_back(std::move(v));
-    is_point.push_back(point);
+    in.generators.push_back(std::move(v));
+    in.is_point.push_back(point);
   }
-  out.generators = g.size();
 
   // Lineality: pairs +l, -l of proven rays, linearly independent.
   const std::string pl = path + "/lineality";
   const json& lin = rd.array(rd.at(node, "lineality", path), pl);
   if (lin.size() % 2) throw InputError(rd.source, pl, "expected pairs of rays +l, -l");
   Basis lb(N);
-  std::vector<RVec> ls;
   for (std::size_t i = 0; i < lin.size(); i += 2) {
     const std::string pi = pl + "/" + std::to_string(i), pj = pl + "/" + std::to_string(i + 1);
     RVec l = w.ray(lin[i], pi), m = w.ray(lin[i + 1], pj);
@@ -231,87 +339,27 @@ ProvenFacets check_completeness(const json& node, const std::string& path, const
     RVec h = l;
     h.push_back(0);
     require(lb.add(integer_scaled(h)), pi, "the lineality directions are linearly dependent");
-    ls.push_back(std::move(l));
+    in.lineality.push_back(std::move(l));
   }
-  out.lineality = ls.size();
-  // Rows for the ranks: the lineality basis, then the generators.
-  std::vector<std::vector<Integer>> rank_rows;
-  std::vector<int> lin_ids;
-  for (const auto& l : ls) {
-    RVec h = l;
-    h.push_back(0);
-    lin_ids.push_back(static_cast<int>(rank_rows.size()));
-    rank_rows.push_back(integer_scaled(h));
-  }
-  rank_rows.insert(rank_rows.end(), hom.begin(), hom.end());
-  const RankRows ranks(rank_rows, N);
-  const Faces faces{ranks, lin_ids, ls.size(), ls.size()};
-  std::vector<internal::ScaledVector> g_scaled;
-  g_scaled.reserve(g.size());
-  for (const auto& v : g) g_scaled.emplace_back(v);
 
-  // Full dimension: the generators and L span R^(n+1) (a stable P is full-dimensional).
-  Face all(g.size());
-  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
-  const int k = static_cast<int>(N - ls.size());
-  require(faces.rank_l(all) == k, pg,
-          "the generators and the lineality do not span R^(n+1): rank_L = " + std::to_string(faces.rank_l(all)) +
-              ", expected " + std::to_string(k));
-
-  // Facets: valid on P, tight sets as stated, each of quotient rank k - 1.
-  const std::string pf = path + "/facets";
-  const json& fs = rd.array(rd.at(node, "facets", path), pf);
-  std::vector<Face> list;
-  std::map<Face, std::size_t> seen;
-  for (std::size_t f = 0; f < fs.size(); ++f) {
-    const std::string pi = pf + "/" + std::to_string(f);
-    auto [a, b] = w.valid_inequality(fs[f], pi, "tight");
-    // (Messages are built only on failure: this loop runs once per facet.)
-    if (is_zero(a)) fail(pi + "/a", "a = 0 (the face at infinity is not listed; it is derived)");
-    if (sgn(b) <= 0) fail(pi + "/b", "b must be positive (the origin is interior)");
-    for (std::size_t j = 0; j < ls.size(); ++j)  // implied by validity on +-l; stated for the reader
-      if (dot(a, ls[j]) != 0) fail(pi + "/a", "a . l != 0 for lineality direction " + std::to_string(j));
-    Face tight;
-    const internal::ScaledVector as(a);
-    for (std::size_t i = 0; i < g.size(); ++i)
-      if (is_point[i] ? internal::dot_compare(as, g_scaled[i], b) == 0 : internal::dot_sign(as, g_scaled[i]) == 0)
-        tight.push_back(static_cast<int>(i));
-    const json& st = rd.array(rd.at(fs[f], "tight", pi), pi + "/tight");
-    Face stated;
-    for (std::size_t j = 0; j < st.size(); ++j)
-      stated.push_back(static_cast<int>(rd.index(st[j], pi + "/tight/" + std::to_string(j), g.size())));
-    if (stated != tight) {
-      std::string list;
-      for (int i : tight) list += (list.empty() ? "" : ", ") + std::to_string(i);
-      fail(pi + "/tight", "the generators with equality are [" + list + "], not the stated list");
+  // Equations: pairs a.w <= b, -a.w <= -b of valid inequalities.
+  if (with_equations) {
+    const std::string pe = path + "/equations";
+    const json& eqs = rd.array(rd.at(node, "equations", path), pe);
+    if (eqs.size() % 2) throw InputError(rd.source, pe, "expected pairs of valid inequalities a.w <= b, -a.w <= -b");
+    for (std::size_t i = 0; i < eqs.size(); i += 2) {
+      const std::string pi = pe + "/" + std::to_string(i), pj = pe + "/" + std::to_string(i + 1);
+      auto [a, b] = w.valid_inequality(eqs[i], pi, nullptr);
+      auto [a2, b2] = w.valid_inequality(eqs[i + 1], pj, nullptr);
+      require(a2 == Rational(-1) * a && b2 == -b, pj, "not the negative of the inequality before it");
+      require(!is_zero(a), pi + "/a", "a = 0");
+      in.equations.emplace_back(std::move(a), b);
     }
-    const int r = faces.rank_l(tight);
-    if (r != k - 1)
-      fail(pi + "/tight", "not a facet: its tight set has rank_L " + std::to_string(r) + ", expected D - 1 = " +
-                              std::to_string(k - 1));
-    auto [it, fresh] = seen.emplace(tight, f);
-    if (!fresh) fail(pi, "the same facet as /facets/" + std::to_string(it->second));
-    list.push_back(std::move(tight));
-    out.facets.emplace_back(std::move(a), b);
   }
 
-  // The face at infinity, t >= 0 (tight set: the rays), when it is a facet.
-  Face rays;
-  for (std::size_t i = 0; i < g.size(); ++i)
-    if (!is_point[i]) rays.push_back(static_cast<int>(i));
-  out.face_at_infinity = faces.rank_l(rays) == k - 1;
-  require(rd.boolean(rd.at(node, "face_at_infinity", path), path + "/face_at_infinity") == out.face_at_infinity,
-          path + "/face_at_infinity",
-          std::string("the rays ") + (out.face_at_infinity ? "do" : "do not") + " span a facet at infinity");
-  if (out.face_at_infinity) {
-    require(!seen.count(rays), path + "/face_at_infinity", "a listed facet has the tight set of the face at infinity");
-    list.push_back(rays);
-  }
-
-  require(faces.complete(list, k, g.size()), pf,
-          "the facet list is not closed under ridges: some ridge of a listed facet lies on no other listed "
-          "facet, so the list is not all of P's facets");
-  return out;
+  in.positive_b = !with_equations;
+  in.valid = [&](const json& f, const std::string& pi) { return w.valid_inequality(f, pi, "tight"); };
+  return check_facet_list(rd.at(node, "facets", path), &rd.at(node, "face_at_infinity", path), path, rd, in);
 }
 
 }  // namespace wrenchcert::internal
