@@ -50,6 +50,7 @@ add_executable(wrenchcert_tests
   polyhedron_test.cpp
   properties_test.cpp
   quality_test.cpp
+  quality_certificate_test.cpp
   stability_test.cpp
   sweep_test.cpp
   text_output_test.cpp

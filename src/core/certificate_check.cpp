@@ -721,13 +721,16 @@ std::string reference_quality(const CertificateReader& rd, const json& o, const 
       rd.only(node, pk, {"exact", "decimal"});
       const auto& g = *pq->generator_margin;
       const std::string want = g.status == "finite" ? to_string(g.t) : g.status == "unbounded" ? "inf" : "infeasible";
-      const json& ex = rd.at(node, "exact", pk);
-      const bool same = g.status == "finite" ? rd.number(ex, pk + "/exact") == g.t : rd.text(ex, pk + "/exact") == want;
-      require(same, pk + "/exact", "the certificate proves " + want);
-      const json& qm = rd.at(q, "generator_margin", "/quantities");
-      const bool qsame = g.status == "finite" ? rd.number(qm, qpath("generator_margin")) == g.t
-                                              : rd.text(qm, qpath("generator_margin")) == want;
-      require(qsame, qpath("generator_margin"), "the certificate proves " + want);
+      // "inf", "infeasible" or the exact t.
+      auto same = [&](const json& node, const std::string& at) {
+        const std::string text = rd.text(node, at);
+        if (g.status != "finite") return text == want;
+        const auto t = parse_rational(text);
+        return t && *t == g.t;
+      };
+      require(same(rd.at(node, "exact", pk), pk + "/exact"), pk + "/exact", "the certificate proves " + want);
+      require(same(rd.at(q, "generator_margin", "/quantities"), qpath("generator_margin")), qpath("generator_margin"),
+              "the certificate proves " + want);
       compared.push_back("generator_margin");
     } else {
       unproven.push_back("generator_margin");
