@@ -548,3 +548,43 @@ TEST(QualityCertificateCli, AnalyzeCheckAndReference) {
   EXPECT_EQ(r.out.find("are not certified"), std::string::npos) << r.out;
   fs::remove_all(dir);
 }
+
+// The other region shapes of the shipped cases: a segment, a strip, the
+// whole plane, and an empty P (a command that cannot be realised).
+TEST(QualityCertificateTamper, RegionDegenerateShapes) {
+  json seg = certificate_of("spatial_planar_task_lower_dimensional.json");  // the segment [-1, 1] x {0}
+  ASSERT_EQ(seg["quality"]["support_region"]["vertices"].size(), 2u);
+  json longer = seg;
+  longer["quality"]["support_region"]["vertices"][1] = json::array({"2", "0"});
+  expect_fails_at(longer, "/quality/support_region/vertices/1");
+  json shorter = seg;
+  shorter["quality"]["support_region"]["vertices"][1] = json::array({"1/2", "0"});
+  expect_fails_at(shorter, "/quality/support_region/vertices/1");
+  json point = seg;
+  point["quality"]["support_region"]["vertices"].erase(1);
+  expect_fails_at(point, "/quality/support_region/vertices/0");
+
+  json strip = certificate_of("spatial_pinch_jacobian_lifter_balanced.json");  // |y| <= 1/8
+  json narrower = strip;
+  narrower["quality"]["support_region"]["vertices"][1] = json::array({"0", "1/16"});
+  expect_fails_at(narrower, "/quality/support_region/vertices");
+  json half_plane = strip;
+  half_plane["quality"]["support_region"]["vertices"].erase(1);
+  half_plane["quality"]["support_region"]["rays"].push_back(json::array({"0", "1"}));
+  expect_fails_at(half_plane, "/quality/support_region/vertices");
+  json pointed = strip;  // the same points as a pointed region with one ray
+  pointed["quality"]["support_region"]["rays"].erase(1);
+  expect_fails_under(pointed, "/quality/support_region/");
+
+  json plane = certificate_of("spatial_clamped_tripod_frictionless.json");  // everywhere
+  json square = plane;
+  square["quality"]["support_region"]["kind"] = "polygon";
+  square["quality"]["support_region"]["vertices"] =
+      json::array({json::array({"-1", "-1"}), json::array({"1", "-1"}), json::array({"1", "1"}), json::array({"-1", "1"})});
+  expect_fails_under(square, "/quality/support_region/vertices/");
+
+  json infeasible = certificate_of("planar_pusher_commanded_to_pull_infeasible.json");
+  ASSERT_TRUE(infeasible["quality"]["support_region"].contains("base_infeasible"));
+  infeasible["quality"]["support_region"]["base_infeasible"]["farkas_y"] = json::array({"1"});
+  expect_fails_at(infeasible, "/quality/support_region/base_infeasible/farkas_y");
+}
