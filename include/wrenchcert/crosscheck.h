@@ -1,6 +1,7 @@
 // Cross-checking the planner's floating-point LPs (the seed's two LPs in
-// double precision with GLPK) against the
-// exact analysis (analyze.h), case by case (docs/crosscheck.md).
+// double precision with GLPK) and, when asked, the peers' float grasp and
+// balance measures (GraspIt!'s qhull epsilon and volume, hpp's robustness
+// LP) against the exact analysis (analyze.h), case by case (docs/crosscheck.md).
 //
 // The exact side decides; the float side is judged.  Errors are computed
 // from the exact value rounded to double, for printing only; whether the
@@ -54,13 +55,98 @@ struct FloatInternalMargins {
   int span_dimension = 0;  ///< numerical rank of the unit columns (threshold 1e-9)
 };
 
+/// How the float GWS_L1 is hulled (docs/crosscheck.md#grasp-and-balance-measures).
+enum class GwsQhull {
+  /// GraspIt!'s options "qhull Pp n Qx QJ C-0.0001": the input joggled by a
+  /// seeded random amount (about 1e-11 of the data's width), premerged.
+  graspit,
+  /// "qhull Qt": merged and triangulated, not joggled (double rounding alone).
+  triangulated,
+};
+const char* to_string(GwsQhull q);
+
 struct CrosscheckOptions {
   /// Tolerance of the comparison (default 1e-9): a float z1 agrees when its
   /// absolute or relative error is at most this; a value (exact or float)
   /// within it of 0, or an internal-force margin within it of 0, is
-  /// "borderline".
+  /// "borderline".  The grasp and balance measures are judged with it too.
   double tolerance = 1e-9;
   FloatLpOptions lp;
+  /// Also judge the float counterparts of the grasp and balance measures
+  /// (the CLI's crosscheck --quality).  Precondition: the analysis was
+  /// computed with AnalyzeOptions::quality.
+  bool quality = false;
+  GwsQhull qhull = GwsQhull::graspit;  ///< the CLI's --qhull
+};
+
+/// GWS_L1 = conv{w_ij} hulled by qhull in double, as GraspIt! does
+/// (src/gws.cpp, src/quality/qualEpsilon.cpp, qualVolume.cpp).
+enum class FloatHullStatus {
+  hull,         ///< qhull returned facets
+  qhull_error,  ///< qhull failed (too few points, a flat input, a topology error): GraspIt! then has no hyperplanes
+  failed,       ///< not run: the wrenches are not representable in double
+};
+const char* to_string(FloatHullStatus s);
+
+struct FloatGwsResult {
+  FloatHullStatus status = FloatHullStatus::failed;
+  std::string qhull_command;   ///< the options passed to qhull
+  int qhull_exit = 0;          ///< qh_new_qhull's exit code
+  std::string note;            ///< qhull's first error line, or why it did not run
+  int points = 0, facets = 0;
+  double joggle = 0;           ///< QJ's joggle (0 without)
+  /// hull: min over the facets of -offset, the signed distance of the origin
+  /// from the nearest facet plane (> 0 inside; < 0: minus how far the origin
+  /// lies beyond the plane it violates most, a lower bound on its distance
+  /// to the set).  This is the float epsilon_l1 judged.
+  double epsilon = 0;
+  /// GraspIt!'s force closure (GWS::computeHyperplaneMetrics): a hull with no
+  /// facet offset > 0.  False after a qhull error.
+  bool force_closure = false;
+  /// What GraspIt!'s QualEpsilon::evaluate returns: epsilon when
+  /// force_closure, else -1 (also after a qhull error).
+  double graspit_epsilon = -1;
+  /// qhull's totvol (GraspIt!'s hullVolume; 0 after a qhull error, as GraspIt! keeps it).
+  double volume = 0;
+};
+
+/// One exact measure against its float counterpart.  Sign classes: -1, 0,
+/// +1, 2 (+inf), -3 (infeasible); an unknown float class never agrees.
+struct MeasureCrosscheck {
+  bool available = false;       ///< the exact side has a value (else `unavailable` says why; nothing is judged)
+  std::string unavailable;
+  std::string exact_text;       ///< "p/q", "sqrt(p/q)", "-sqrt(p/q)", "inf" or "infeasible"
+  int exact_class = 0;
+  std::optional<double> exact_double;  ///< printing and errors only; absent when a double cannot hold it
+  std::string float_status;     ///< "hull", "qhull_error", "optimal", "infeasible", "unbounded", "failed"
+  std::optional<double> float_value;
+  std::optional<double> abs_error, rel_error;
+  bool sign_judged = true;      ///< false for the volume (it has no sign question)
+  bool sign_agree = true;       ///< exact class == float class, strictly
+  bool agree = true;            ///< within tolerance (rules per measure: docs/crosscheck.md)
+  bool borderline = false;
+};
+
+/// The grasp and balance measures (quality.h) against GraspIt!'s float
+/// epsilon_l1, force closure and volume and hpp's float generator margin.
+struct QualityCrosscheck {
+  GwsQhull qhull = GwsQhull::graspit;
+  FloatGwsResult gws;                ///< qhull's GWS_L1 (status failed and not run when no measure needs it)
+  MeasureCrosscheck epsilon_l1, volume_l1, generator_margin;
+  bool has_force_closure = false;    ///< the exact side decided force closure
+  bool exact_force_closure = false;
+  bool force_closure_agree = true;   ///< GraspIt!'s force closure == the exact one
+  FloatLpResult float_margin;        ///< GLPK on hpp's robustness LP (status failed when the margin is unavailable)
+
+  bool agree() const { return epsilon_l1.agree && volume_l1.agree && generator_margin.agree && force_closure_agree; }
+  bool borderline() const {
+    return epsilon_l1.borderline || volume_l1.borderline || generator_margin.borderline || !force_closure_agree;
+  }
+  /// A wrong sign of epsilon_l1 or of the margin, or a wrong force-closure verdict.
+  bool wrong_sign_or_verdict() const {
+    return !epsilon_l1.sign_agree || !generator_margin.sign_agree || !force_closure_agree;
+  }
+  bool outside_tolerance() const { return !epsilon_l1.agree || !volume_l1.agree || !generator_margin.agree; }
 };
 
 struct CrosscheckResult {
@@ -89,16 +175,24 @@ struct CrosscheckResult {
   bool internal_agree = true;
   bool internal_borderline = false;
 
-  std::vector<std::string> reasons;  ///< why borderline / disagreeing, for people
+  std::vector<std::string> reasons;  ///< why borderline / disagreeing, for people (the quality measures' too)
 
-  bool agree() const { return z1_agree && internal_agree; }
-  bool borderline() const { return z1_borderline || internal_borderline; }
+  /// The grasp and balance measures' comparison (CrosscheckOptions::quality).
+  std::optional<QualityCrosscheck> quality;
+
+  bool agree() const { return z1_agree && internal_agree && (!quality || quality->agree()); }
+  bool borderline() const { return z1_borderline || internal_borderline || (quality && quality->borderline()); }
   /// The float answer is qualitatively wrong: z1's sign class (a GLPK
-  /// failure included: it gave no sign) or the internal-force verdict.
+  /// failure included: it gave no sign), the internal-force verdict, or
+  /// (with quality) a sign or force-closure verdict of QualityCrosscheck.
   /// Counted even when the value is within tolerance.
-  bool wrong_sign_or_verdict() const { return (has_stability && !sign_agree) || !internal_agree; }
+  bool wrong_sign_or_verdict() const {
+    return (has_stability && !sign_agree) || !internal_agree || (quality && quality->wrong_sign_or_verdict());
+  }
   /// z1's float value (or status) is not within tolerance of the exact z1.
-  bool outside_tolerance() const { return has_stability && !z1_agree; }
+  bool z1_outside_tolerance() const { return has_stability && !z1_agree; }
+  /// Some float value is not within tolerance: z1, or (with quality) a grasp and balance measure.
+  bool outside_tolerance() const { return z1_outside_tolerance() || (quality && quality->outside_tolerance()); }
 };
 
 /// Compare.  Preconditions: `analysis` = analyze(model).
@@ -106,7 +200,8 @@ CrosscheckResult crosscheck(const Model& model, const Analysis& analysis, const 
 
 /// One JSON object per case: case, quantity ("z1"), exact, exact_rational,
 /// exact_squared, exact_sign, exact_verdict, float, float_status, abs_error,
-/// rel_error, sign_agree, agree, borderline, internal_force {...}, reasons.
+/// rel_error, sign_agree, agree, borderline, internal_force {...}, reasons,
+/// and with quality a "quality" object (docs/crosscheck.md).
 nlohmann::json to_json(const CrosscheckResult& r);
 std::string to_text(const CrosscheckResult& r);
 

@@ -1,5 +1,7 @@
-// `wrenchcert crosscheck CASE... [--json] [--tolerance T]`: the exact analysis
-// against the planner's floating-point LPs (docs/crosscheck.md).
+// `wrenchcert crosscheck CASE... [--json] [--tolerance T] [--quality [--qhull MODE]]`:
+// the exact analysis against the planner's floating-point LPs and, with
+// --quality, against the peers' float grasp and balance measures
+// (docs/crosscheck.md).
 #include "cli/cli.h"
 #include "core/printable.h"
 #include "wrenchcert/analyze.h"
@@ -14,6 +16,9 @@ namespace {
 struct CrosscheckArgs {
   std::vector<std::string> cases;
   bool json = false;
+  bool quality = false;
+  std::string qhull = "graspit";
+  CLI::Option* qhull_option = nullptr;
   double tolerance = 1e-9;
   Common* common = nullptr;
 } args;
@@ -21,6 +26,12 @@ struct CrosscheckArgs {
 int run_crosscheck() {
   CrosscheckOptions opt;
   opt.tolerance = args.tolerance;
+  opt.quality = args.quality;
+  opt.qhull = args.qhull == "graspit" ? GwsQhull::graspit : GwsQhull::triangulated;
+  if (args.qhull_option->count() > 0 && !args.quality)
+    throw UsageError("--qhull", "applies to the grasp measures' hull: give --quality too");
+  AnalyzeOptions analysis = analyze_options(args.common->limits);
+  analysis.quality = args.quality;
   internal::refuse_stdin_twice(args.cases);
   internal::OutputPlan plan;  // no output files: standard output only
   // A bad case is reported (stderr, and in the report) and the others are
@@ -32,7 +43,7 @@ int run_crosscheck() {
   for (const auto& p : args.cases) {
     try {
       Model m = read_case(p, args.common->limits, plan);
-      results.push_back(crosscheck(m, analyze(m, analyze_options(args.common->limits)), opt));
+      results.push_back(crosscheck(m, analyze(m, analysis), opt));
     } catch (const InputError& e) {
       std::cerr << "wrenchcert: error: " << internal::printable(e.what()) << "\n";
       const std::string name = p == "-" ? std::string(internal::kStdinName) : p;
@@ -54,16 +65,18 @@ int run_crosscheck() {
     // What users care about, counted separately: a wrong sign or verdict
     // (even within tolerance), a value outside tolerance, and the flags.
     // "mismatch(es)" (not agree: the exit code 5) stays for scripts.
-    std::size_t borderline = 0, mismatched = 0, wrong = 0, outside = 0;
+    std::size_t borderline = 0, mismatched = 0, wrong = 0, outside = 0, quality_outside = 0;
     for (const auto& r : results) {
       borderline += r.borderline();
       mismatched += !r.agree();
       wrong += r.wrong_sign_or_verdict();
-      outside += r.outside_tolerance();
+      outside += r.z1_outside_tolerance();
+      quality_outside += r.quality && r.quality->outside_tolerance();
     }
     out += std::to_string(results.size() + bad.size()) + " case(s), " + std::to_string(mismatched) + " mismatch(es), " +
            std::to_string(borderline) + " borderline, " + std::to_string(wrong) + " wrong float sign or verdict, " +
            std::to_string(outside) + " z1 outside tolerance";
+    if (args.quality) out += ", " + std::to_string(quality_outside) + " with a grasp measure outside tolerance";
     if (!bad.empty()) out += ", " + std::to_string(bad.size()) + " bad input";
     out += " (tolerance " + tol_text + ")\n";
   }
@@ -79,6 +92,14 @@ WRENCHCERT_COMMAND(Command{
       CLI::App* sub = app.add_subcommand("crosscheck", "compare the exact analysis with the floating-point (GLPK) LPs");
       sub->add_option("CASE", args.cases, "case files (JSON, docs/case-format.md; - for standard input)")->required();
       sub->add_flag("--json", args.json, "print a JSON list instead of text");
+      sub->add_flag("--quality", args.quality,
+                    "also judge the peers' float grasp and balance measures (GraspIt!'s qhull epsilon_L1, force closure "
+                    "and volume, hpp's generator margin with GLPK) against the exact ones");
+      args.qhull_option = sub->add_option("--qhull", args.qhull,
+                                          "qhull options of the float GWS_L1: graspit (GraspIt!'s \"Pp n Qx QJ C-0.0001\", "
+                                          "joggled) or triangulated (\"Qt\", not joggled)")
+                              ->check(CLI::IsMember({"graspit", "triangulated"}))
+                              ->capture_default_str();
       sub->add_option("--tolerance", args.tolerance, "agreement / borderline tolerance")
           ->check(finite_non_negative())->capture_default_str();
       common.add_limit_options(sub);

@@ -306,4 +306,27 @@ FloatInternalMargins float_internal_margins(const FloatWrenchData& d, const Floa
   return m;
 }
 
+FloatLpResult float_generator_margin(const std::vector<WrenchColumn>& columns, const RVec& q,
+                                     const FloatLpOptions& options) {
+  bool finite = true;
+  const std::vector<double> qd = to_doubles(q, finite);
+  std::vector<std::vector<double>> cols;
+  for (const auto& c : columns) cols.push_back(to_doubles(c.wrench, finite));
+  if (!finite) return not_finite();
+  LpBuilder lp;
+  const int t = lp.add_col(true, 1.0);
+  std::vector<int> k;
+  for (std::size_t j = 0; j < cols.size(); ++j) k.push_back(lp.add_col(true, 0.0));
+  for (std::size_t r = 0; r < qd.size(); ++r) {  // W0 k = -q
+    const int row = lp.add_row_fixed(-qd[r]);
+    for (std::size_t j = 0; j < cols.size(); ++j) lp.set(row, k[j], cols[j][r]);
+  }
+  for (std::size_t j = 0; j < cols.size(); ++j) {  // k_j - t >= 0
+    const int row = lp.add_row_lower(0.0);
+    lp.set(row, k[j], 1.0);
+    lp.set(row, t, -1.0);
+  }
+  return lp.solve(options);
+}
+
 }  // namespace wrenchcert::internal

@@ -62,4 +62,16 @@ FloatLpResult float_internal_force(const FloatWrenchData& data, const FloatLpOpt
 /// crosscheck.h), in double.
 FloatInternalMargins float_internal_margins(const FloatWrenchData& data, const FloatLpOptions& options = {});
 
+/// The generator margin as hpp-centroidal-dynamics computes it (its
+/// robustness LP, EQUILIBRIUM_ALGORITHM_LP in src/centroidal_dynamics.cpp),
+/// in double with GLPK: maximise t over t and k_1..k_m (all free) subject to
+/// sum_j k_j w0_j = -q and k_j - t >= 0, with w0_j = `columns` and q the
+/// exact side's q (GeneratorMargin::q), both rounded to double.  Optimal:
+/// the margin; unbounded: "inf"; infeasible: -q is not in the columns' span.
+/// hpp also boxes its variables (b in [-1e5, 1e10]), which turns "unbounded"
+/// into 1e10 and cuts margins below -1e5; that box is not reproduced.
+/// Data a double cannot hold give status failed ("not representable").
+FloatLpResult float_generator_margin(const std::vector<WrenchColumn>& columns, const RVec& q,
+                                     const FloatLpOptions& options = {});
+
 }  // namespace wrenchcert::internal
