@@ -34,6 +34,7 @@ add_executable(wrenchcert_tests
   cliff_routes_test.cpp
   certificate_completeness_test.cpp
   crosscheck_test.cpp
+  crosscheck_quality_test.cpp
   degeneracy_test.cpp
   determinism_test.cpp
   differential_test.cpp
