@@ -270,7 +270,7 @@ TEST(CrosscheckQualityCli, FlagsJsonAndExitCodes) {
   EXPECT_EQ(cli("crosscheck --quality --json cases/quality/matrix_rounding_flips_epsilon_sign.json", &out), 5);
   auto j = nlohmann::json::parse(out);
   ASSERT_EQ(j.size(), 1u);
-  EXPECT_EQ(j[0]["quality"]["epsilon_l1"]["exact_rational"], "-sqrt(1/10633823966279326987842142500670144513)");
+  EXPECT_EQ(j[0]["quality"]["epsilon_l1"]["exact_text"], "-sqrt(1/10633823966279326987842142500670144513)");
   EXPECT_EQ(j[0]["quality"]["force_closure"]["agree"], false);
   EXPECT_EQ(j[0]["wrong_sign_or_verdict"], true);
   // Without --quality nothing about the measures is printed.
@@ -280,6 +280,37 @@ TEST(CrosscheckQualityCli, FlagsJsonAndExitCodes) {
   // --qhull needs --quality, and a known mode.
   EXPECT_EQ(cli("crosscheck --qhull triangulated cases/quality/planar_cantilever.json"), 64);
   EXPECT_EQ(cli("crosscheck --quality --qhull QX cases/quality/planar_cantilever.json"), 64);
+}
+
+// docs/crosscheck.md's examples that exit 5 (the docs-examples test runs only
+// commands that succeed): the block after the marker, and the summary line
+// of the shipped cases.
+TEST(CrosscheckQualityCli, DocsExamplesAreCurrent) {
+  const std::string doc = testing_support::read_file(std::string(WRENCHCERT_SOURCE_DIR) + "/docs/crosscheck.md");
+  const std::string marker = "<!-- crosscheck example, exit 5: wrenchcert ";
+  const auto at = doc.find(marker);
+  ASSERT_NE(at, std::string::npos);
+  const auto args_end = doc.find(" -->", at);
+  const std::string args = doc.substr(at + marker.size(), args_end - at - marker.size());
+  const auto open = doc.find("```\n", args_end);
+  const auto first = doc.find('\n', open + 4);  // the "$ ..." line
+  const auto close = doc.find("```\n", first);
+  const std::string block = doc.substr(first + 1, close - first - 1);
+  std::string out;
+  EXPECT_EQ(cli(args, &out), 5);
+  EXPECT_EQ(out, block) << "docs/crosscheck.md: the example of `wrenchcert " << args << "` is stale";
+
+  const std::string summary_cmd = "$ wrenchcert crosscheck --quality cases/quality/*.json cases/peers/*.json | tail -1\n";
+  const auto s = doc.find(summary_cmd);
+  ASSERT_NE(s, std::string::npos);
+  const auto line_start = s + summary_cmd.size();
+  const std::string line = doc.substr(line_start, doc.find('\n', line_start) - line_start + 1);
+  const auto dir = fs::temp_directory_path() / ("wrenchcert_qcross_sum_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  auto r = testing_support::run_shell(WRENCHCERT_SOURCE_DIR, dir,
+                                      "\"$W\" crosscheck --quality cases/quality/*.json cases/peers/*.json | tail -1");
+  fs::remove_all(dir);
+  EXPECT_EQ(r.out, line) << "docs/crosscheck.md: the summary of the shipped cases is stale";
 }
 
 }  // namespace

@@ -380,7 +380,7 @@ nlohmann::json measure_json(const MeasureCrosscheck& m) {
   if (!m.available) return {{"unavailable", m.unavailable}};
   nlohmann::json j;
   j["exact"] = num_or_null(m.exact_double);
-  j["exact_rational"] = m.exact_text;
+  j["exact_text"] = m.exact_text;
   j["exact_class"] = m.exact_class;
   j["float"] = num_or_null(m.float_value);
   j["float_status"] = m.float_status;
