@@ -145,7 +145,8 @@ target_link_libraries(wrenchcert_tools PUBLIC wrenchcert_analysis PRIVATE $<BUIL
 add_library(wrenchcert_draw STATIC
   src/draw/canvas.cpp
   src/draw/sweep_maps.cpp
-  src/draw/polyhedron_picture.cpp)
+  src/draw/polyhedron_picture.cpp
+  src/draw/support_region_picture.cpp)
 wrenchcert_layer(wrenchcert_draw)
 target_link_libraries(wrenchcert_draw PUBLIC wrenchcert_tools PRIVATE wrenchcert::internal_cairo)
 

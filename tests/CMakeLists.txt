@@ -40,6 +40,7 @@ add_executable(wrenchcert_tests
   differential_test.cpp
   docs_examples_test.cpp
   draw_test.cpp
+  support_region_picture_test.cpp
   extreme_values_test.cpp
   export_test.cpp
   filtered_hull_test.cpp

@@ -18,6 +18,9 @@ namespace wrenchcert {
 struct DrawOptions {
   int width = 960;   ///< pixels (PNG) or points (SVG)
   int height = 720;
+  /// Hull options for what a picture computes itself (the support region
+  /// when the analysis has no quality measures).
+  HullOptions hull;
 };
 
 enum class PictureFormat { svg, png };
@@ -40,5 +43,20 @@ std::string draw_z_map(const SweepResult& r, PictureFormat format, const DrawOpt
 /// Throws InputError for spatial or matrix-mode cases.
 std::string draw_polyhedron(const Model& model, const Analysis& analysis, PictureFormat format,
                             const DrawOptions& options = {});
+
+/// The static-equilibrium support region of the centre of mass
+/// (docs/theory.md#support-region) in the region's axes (SupportRegion::axes):
+/// the region shaded (the frame cut by the region's constraints, exactly;
+/// an unbounded region's edges on the frame dashed; a planar task's
+/// interval as a band over its axis; "empty" written when no centre of mass
+/// balances), every contact projected (marked by kind), the centre of mass
+/// marked inside, on the boundary or outside -- decided exactly from the
+/// region's constraints, not from the picture's doubles --, a legend with
+/// the exact vertices and rays, labelled axes.  The region is the
+/// analysis's (AnalyzeOptions::quality) or, without it, computed from
+/// analysis.polyhedron.  Throws InputError in matrix mode or when the region
+/// is unavailable (gravity not along a coordinate axis), with the reason.
+std::string draw_support_region(const Model& model, const Analysis& analysis, PictureFormat format,
+                                const DrawOptions& options = {});
 
 }  // namespace wrenchcert
