@@ -97,7 +97,8 @@ add_library(wrenchcert_hull STATIC
   src/hull/box_truncation.cpp
   src/hull/lineality.cpp
   src/hull/hull_volume.cpp
-  src/hull/minkowski_sum.cpp)
+  src/hull/minkowski_sum.cpp
+  src/hull/float_gws.cpp)
 wrenchcert_layer(wrenchcert_hull)
 # Eigen is header-only: BUILD_INTERFACE keeps it out of the installed link interface.
 target_link_libraries(wrenchcert_hull PUBLIC wrenchcert_core
@@ -146,7 +147,8 @@ target_link_libraries(wrenchcert_tools PUBLIC wrenchcert_analysis PRIVATE $<BUIL
 add_library(wrenchcert_draw STATIC
   src/draw/canvas.cpp
   src/draw/sweep_maps.cpp
-  src/draw/polyhedron_picture.cpp)
+  src/draw/polyhedron_picture.cpp
+  src/draw/support_region_picture.cpp)
 wrenchcert_layer(wrenchcert_draw)
 target_link_libraries(wrenchcert_draw PUBLIC wrenchcert_tools PRIVATE wrenchcert::internal_cairo)
 

@@ -34,11 +34,13 @@ add_executable(wrenchcert_tests
   cliff_routes_test.cpp
   certificate_completeness_test.cpp
   crosscheck_test.cpp
+  crosscheck_quality_test.cpp
   degeneracy_test.cpp
   determinism_test.cpp
   differential_test.cpp
   docs_examples_test.cpp
   draw_test.cpp
+  support_region_picture_test.cpp
   extreme_values_test.cpp
   export_test.cpp
   filtered_hull_test.cpp
