@@ -116,7 +116,8 @@ add_library(wrenchcert_analysis STATIC
   src/analysis/support_region.cpp
 
   src/analysis/measures.cpp
-  src/analysis/verdict_route.cpp)
+  src/analysis/verdict_route.cpp
+  src/analysis/bracket.cpp)
 wrenchcert_layer(wrenchcert_analysis)
 target_link_libraries(wrenchcert_analysis PUBLIC wrenchcert_hull)
 

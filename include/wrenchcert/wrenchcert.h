@@ -7,6 +7,7 @@
 
 #include "wrenchcert/analyze.h"
 #include "wrenchcert/box_truncation.h"
+#include "wrenchcert/bracket.h"
 #include "wrenchcert/case_io.h"
 #include "wrenchcert/certificate.h"
 #include "wrenchcert/certificate_check.h"

@@ -1,5 +1,7 @@
 #include "wrenchcert/report.h"
 
+#include "wrenchcert/bracket.h"
+
 #include "core/printable.h"
 
 #include <sstream>
@@ -570,6 +572,274 @@ std::string to_text(const Model& model, const Analysis& a, const ReportOptions& 
     quality_text(o, model, *a.quality, digits);
   }
   return o.str();
+}
+
+// --- the true Coulomb cone, bracketed (bracket.h; docs/case-format.md#bracket)
+
+namespace {
+
+bool known_end(const SignedMeasure& m) { return m.infinite || m.squared.has_value(); }
+
+// "the inscribed pyramid", "the circumscribed pyramid", "both pyramids".
+std::string side_words(BracketSide s) {
+  switch (s) {
+    case BracketSide::inscribed: return "the inscribed pyramid";
+    case BracketSide::circumscribed: return "the circumscribed pyramid";
+    case BracketSide::both: return "both pyramids";
+  }
+  return "?";
+}
+
+// Why a proved stability verdict carries over to the true cone.
+std::string stability_reason(Verdict v, BracketSide by) {
+  switch (v) {
+    case Verdict::stable: return "the origin is interior to P_inscribed, which lies in P_true";
+    case Verdict::infeasible: return "P_circumscribed, which contains P_true, is empty";
+    case Verdict::non_equilibrium:
+      return by == BracketSide::circumscribed
+                 ? "the origin is outside P_circumscribed, which contains P_true"
+                 : "the origin is outside P_circumscribed, which contains P_true, and P_inscribed, which lies in it, is not empty";
+    case Verdict::unstable_equilibrium:
+      return "the origin is in P_inscribed, which lies in P_true, and not interior to P_circumscribed, which contains it";
+  }
+  return "?";
+}
+
+// The exact form of an interval end: "-1", "-sqrt(1/3)", "+inf".
+std::string exact_end(const SignedMeasure& m) {
+  if (m.infinite) return "+inf";
+  if (!m.squared) return "unavailable";
+  if (m.value) return to_string(*m.value);
+  return std::string(m.sign < 0 ? "-" : "") + "sqrt(" + to_string(*m.squared) + ")";
+}
+
+std::string decimal_end(const SignedMeasure& m, int digits) {
+  if (m.infinite) return "+inf";
+  if (!m.squared) return "?";
+  return measure_decimal(m, digits);
+}
+
+void interval_text(std::ostream& o, const char* name, const MeasureInterval& m, int digits) {
+  o << "  " << name << " in ";
+  if (!m.available()) {
+    o << "[" << (known_end(m.lower) ? decimal_end(m.lower, digits) : "?") << ", "
+      << (known_end(m.upper) ? decimal_end(m.upper, digits) : "?") << "]: " << m.unavailable << "\n";
+    return;
+  }
+  o << "[" << decimal_end(m.lower, digits) << ", " << decimal_end(m.upper, digits) << "]";
+  if (m.width_exact) o << ", width " << to_string(*m.width_exact) << " (exact)";
+  else o << ", width " << interval_width_decimal(m, digits);
+  o << "\n       exactly [" << exact_end(m.lower) << ", " << exact_end(m.upper) << "]\n";
+}
+
+json interval_json(const MeasureInterval& m, int digits, const char* lower_note = nullptr, const char* upper_note = nullptr) {
+  json j;
+  j["inscribed"] = known_end(m.lower) ? measure_json(m.lower, digits, lower_note) : json(nullptr);
+  j["circumscribed"] = known_end(m.upper) ? measure_json(m.upper, digits, upper_note) : json(nullptr);
+  if (!m.available()) {
+    j["width"] = nullptr;
+    j["unavailable"] = m.unavailable;
+    return j;
+  }
+  json w;
+  w["infinite"] = m.width_infinite;
+  w["exact"] = m.width_exact ? json(to_string(*m.width_exact)) : json(nullptr);
+  const std::string d = interval_width_decimal(m, digits);
+  w["decimal"] = decimal_number(d);
+  w["decimal_text"] = d;
+  j["width"] = w;
+  return j;
+}
+
+template <class V, class Name>
+json verdict_json(const VerdictBracket<V>& v, Name name) {
+  return {{"verdict", v.proved ? json(name(v.inscribed)) : json("undecided")},
+          {"proved", v.proved},
+          {"proved_by", v.proved ? json(to_string(v.proved_by)) : json(nullptr)},
+          {"inscribed", name(v.inscribed)},
+          {"circumscribed", name(v.circumscribed)}};
+}
+
+json region_json(const Measured<SupportRegion>& m) {
+  if (!m.available()) return unavailable_json(m.unavailable);
+  const SupportRegion& r = *m.value;
+  json axes = json::array(), vertices = json::array(), rays = json::array();
+  for (int a : r.axes) axes.push_back(axis_name(a));
+  for (const auto& v : r.vertices) vertices.push_back(exact_vector(v));
+  for (const auto& v : r.rays) rays.push_back(exact_vector(v));
+  return {{"kind", to_string(r.kind)}, {"axes", axes}, {"vertices", vertices}, {"rays", rays}};
+}
+
+std::string region_text(const Measured<SupportRegion>& m) {
+  if (!m.available()) return "unavailable: " + m.unavailable;
+  const SupportRegion& r = *m.value;
+  std::string s = to_string(r.kind);
+  if (!r.vertices.empty()) {
+    s += std::string(", ") + (r.kind == RegionKind::polygon ? "vertices counter-clockwise" : "points") + ":";
+    for (const auto& v : r.vertices) s += " " + fmt_vec(v);
+  }
+  if (!r.rays.empty()) {
+    s += ", rays:";
+    for (const auto& v : r.rays) s += " " + fmt_vec(v);
+  }
+  return s;
+}
+
+json margin_json(const Measured<GeneratorMargin>& m, int digits) {
+  if (!m.available()) return unavailable_json(m.unavailable);
+  const GeneratorMargin& g = *m.value;
+  const std::string d = margin_decimal(g, digits);
+  return {{"exact", generator_margin_exact(g)},
+          {"decimal", g.status == MarginStatus::infeasible ? json(nullptr) : decimal_number(d)},
+          {"decimal_text", d}};
+}
+
+std::string margin_text(const Measured<GeneratorMargin>& m, int digits) {
+  if (!m.available()) return "unavailable: " + m.unavailable;
+  const GeneratorMargin& g = *m.value;
+  std::string s = generator_margin_exact(g);
+  if (g.status == MarginStatus::finite && g.t.get_den() != 1) s += " (" + margin_decimal(g, digits) + ")";
+  return s;
+}
+
+json volume_json(const Measured<Rational>& v, int digits) {
+  if (!v.available()) return unavailable_json(v.unavailable);
+  const std::string d = to_decimal(*v.value, digits);
+  return {{"exact", to_string(*v.value)}, {"decimal", decimal_number(d)}, {"decimal_text", d}};
+}
+
+}  // namespace
+
+std::string bracket_text(const Model& model, const BracketResult& b, int digits) {
+  using internal::printable;
+  std::ostringstream o;
+  o << "True Coulomb cone (bracket)\n";
+  std::vector<std::string> in, out;
+  for (const auto& c : b.contacts) {
+    const Contact& k = model.contacts[static_cast<std::size_t>(c.contact)];
+    if (c.bracketed) in.push_back(printable(k.name) + " (" + std::to_string(b.inscribed_model.contacts[static_cast<std::size_t>(c.contact)].edges) + " edges)");
+    else out.push_back(printable(k.name) + ": " + c.reason);
+  }
+  if (in.empty()) {
+    o << "  no contact has a circular cone to bracket: both models are the case itself\n";
+  } else {
+    o << "  inscribed and circumscribed pyramids, "
+      << (b.edges > 0 ? std::to_string(b.edges) + " edges each (--bracket-edges)" : std::string("each contact's own edge count"))
+      << ", for: ";
+    for (std::size_t i = 0; i < in.size(); ++i) o << (i ? ", " : "") << in[i];
+    o << "\n";
+  }
+  for (const auto& s : out) o << "  the same in both models: " << s << "\n";
+  if (!b.exact_cones)
+    o << "  some normal has an irrational length: its pyramids use a rational tangent scale rounded inward (inscribed)\n"
+         "  or outward (circumscribed) within a relative 2^-64, so the bracket holds and is at most that much wider\n";
+  o << "  P_inscribed ⊆ P_true ⊆ P_circumscribed: each measure lies in [inscribed, circumscribed]\n";
+
+  if (b.inscribed.stability && b.circumscribed.stability) {
+    const auto& v = b.stability;
+    if (v.proved && v.inscribed == Verdict::stable)
+      o << "  stable for the true cone: yes, proved by the inscribed pyramid (" << stability_reason(v.inscribed, v.proved_by) << ")\n";
+    else if (v.proved)
+      o << "  stability for the true cone: " << to_string(v.inscribed) << ", proved by " << side_words(v.proved_by) << " ("
+        << stability_reason(v.inscribed, v.proved_by) << ")\n";
+    else
+      o << "  stability for the true cone: undecided: the true cone lies between (inscribed: " << to_string(v.inscribed)
+        << ", circumscribed: " << to_string(v.circumscribed) << ")\n";
+    interval_text(o, "z ", b.z, digits);
+    interval_text(o, "z1", b.z1, digits);
+  }
+  const auto& f = b.internal_force;
+  if (f.proved)
+    o << "  excessive internal force for the true cone: " << to_string(f.inscribed) << " be generated, proved by "
+      << side_words(f.proved_by)
+      << (f.inscribed == InternalForceVerdict::may ? " (its self-equilibrating forces lie in the true cones)"
+                                                    : " (none exists even in the larger circumscribed cones)")
+      << "\n";
+  else
+    o << "  excessive internal force for the true cone: undecided: the true cone lies between (inscribed: never, circumscribed: may)\n";
+
+  if (b.quality) {
+    const QualityBracket& q = *b.quality;
+    if (!q.force_closure)
+      o << "  force closure: unavailable: " << q.force_closure_unavailable << "\n";
+    else if (q.force_closure->proved)
+      o << "  force closure for the true cone: " << (q.force_closure->inscribed ? "yes" : "no") << ", proved by "
+        << side_words(q.force_closure->proved_by) << "\n";
+    else
+      o << "  force closure for the true cone: undecided: the true cone lies between (inscribed: no, circumscribed: yes)\n";
+    interval_text(o, "epsilon_L1  ", q.epsilon_l1, digits);
+    interval_text(o, "epsilon_Linf", q.epsilon_linf, digits);
+    if (q.volume_width)
+      o << "  volume_L1 in [" << to_string(*q.volume_inscribed.value) << ", " << to_string(*q.volume_circumscribed.value)
+        << "], width " << to_string(*q.volume_width) << " (" << to_decimal(*q.volume_width, digits) << ")\n";
+    else
+      o << "  volume_L1: unavailable: "
+        << (q.volume_inscribed.available() ? "circumscribed: " + q.volume_circumscribed.unavailable
+                                           : "inscribed: " + q.volume_inscribed.unavailable)
+        << "\n";
+    o << "  generator margin (not a bracket: it depends on the generators, not on the cone): inscribed "
+      << margin_text(q.margin_inscribed, digits) << ", circumscribed " << margin_text(q.margin_circumscribed, digits) << "\n";
+    o << "  support region: inner (inscribed) " << region_text(q.region_inner) << "\n";
+    o << "                  outer (circumscribed) " << region_text(q.region_outer) << "\n";
+  }
+  return o.str();
+}
+
+json bracket_json(const Model& model, const BracketResult& b, int digits) {
+  json j;
+  j["edges"] = b.edges > 0 ? json(b.edges) : json(nullptr);
+  json contacts = json::array();
+  for (const auto& c : b.contacts) {
+    json cj;
+    cj["contact"] = model.contacts[static_cast<std::size_t>(c.contact)].name;
+    cj["bracketed"] = c.bracketed;
+    if (c.bracketed) {
+      for (auto [key, pe] : {std::pair{"inscribed", &c.inscribed}, std::pair{"circumscribed", &c.circumscribed}}) {
+        json edges = json::array();
+        for (const auto& e : pe->edges) edges.push_back(exact_vector(e));
+        cj[key] = {{"edge_vectors", edges}, {"pyramid", pe->construction}, {"exact_cone", pe->exact_cone}};
+      }
+    } else {
+      cj["reason"] = c.reason;
+    }
+    contacts.push_back(cj);
+  }
+  j["contacts"] = contacts;
+  j["exact_cones"] = b.exact_cones;
+  if (b.inscribed.stability && b.circumscribed.stability) {
+    j["stability"] = verdict_json(b.stability, [](Verdict v) { return to_string(v); });
+    j["z"] = interval_json(b.z, digits);
+    j["z1"] = interval_json(b.z1, digits);
+  } else {
+    j["stability"] = nullptr;
+  }
+  j["internal_force"] = verdict_json(b.internal_force, [](InternalForceVerdict v) { return to_string(v); });
+  if (b.quality) {
+    const QualityBracket& q = *b.quality;
+    json qj;
+    qj["force_closure"] = q.force_closure ? verdict_json(*q.force_closure, [](bool x) { return x; })
+                                          : unavailable_json(q.force_closure_unavailable);
+    qj["epsilon_l1"] = interval_json(q.epsilon_l1, digits,
+                                     b.inscribed.quality->epsilon_l1.available() ? epsilon_note(b.inscribed.quality->epsilon_l1.value->basis) : nullptr,
+                                     b.circumscribed.quality->epsilon_l1.available() ? epsilon_note(b.circumscribed.quality->epsilon_l1.value->basis) : nullptr);
+    qj["epsilon_linf"] = interval_json(q.epsilon_linf, digits,
+                                       b.inscribed.quality->epsilon_linf.available() ? epsilon_note(b.inscribed.quality->epsilon_linf.value->basis) : nullptr,
+                                       b.circumscribed.quality->epsilon_linf.available() ? epsilon_note(b.circumscribed.quality->epsilon_linf.value->basis) : nullptr);
+    json vw = nullptr;
+    if (q.volume_width) {
+      const std::string d = to_decimal(*q.volume_width, digits);
+      vw = {{"exact", to_string(*q.volume_width)}, {"decimal", decimal_number(d)}, {"decimal_text", d}};
+    }
+    qj["volume_l1"] = {{"inscribed", volume_json(q.volume_inscribed, digits)},
+                       {"circumscribed", volume_json(q.volume_circumscribed, digits)},
+                       {"width", vw}};
+    qj["generator_margin"] = {{"bracket", false},
+                              {"inscribed", margin_json(q.margin_inscribed, digits)},
+                              {"circumscribed", margin_json(q.margin_circumscribed, digits)}};
+    qj["support_region"] = {{"inner", region_json(q.region_inner)}, {"outer", region_json(q.region_outer)}};
+    j["quality"] = qj;
+  }
+  return j;
 }
 
 }  // namespace wrenchcert

@@ -1,12 +1,15 @@
-// `wrenchcert analyze CASE [--json] [--certificate FILE] [--quality]`
+// `wrenchcert analyze CASE [--json] [--certificate FILE] [--quality] [--bracket [--bracket-edges N]]`
 #include "cli/cli.h"
 #include "wrenchcert/analyze.h"
+#include "wrenchcert/bracket.h"
 #include "wrenchcert/certificate.h"
 #include "wrenchcert/report.h"
 
 #include <unistd.h>
 
 #include <iostream>
+#include <limits>
+#include <optional>
 
 namespace wrenchcert::cli {
 namespace {
@@ -15,6 +18,8 @@ struct AnalyzeArgs {
   std::string case_path, certificate, measures = "all";
   bool json = false;
   bool quality = false;
+  bool bracket = false;
+  int bracket_edges = 0;  ///< 0: each contact's own edge count
   int digits = 17;
   Common* common = nullptr;
 } args;
@@ -26,7 +31,18 @@ int run_analyze() {
   if (!args.certificate.empty() && !options.measures.is_all())
     throw UsageError("--certificate", "a certificate proves every measure; it cannot be combined with --measures " +
                                           to_string(options.measures));
+  if (args.bracket && !options.measures.is_all())
+    throw UsageError("--bracket", "the bracket compares complete analyses; it cannot be combined with --measures " +
+                                      to_string(options.measures));
+  if (args.bracket_edges > args.common->limits.max_edges)
+    throw UsageError("--bracket-edges", std::to_string(args.bracket_edges) + " edges exceed the limit of " +
+                                            std::to_string(args.common->limits.max_edges) + " edges per pyramid (--max-edges)");
   Model model = read_case(args.case_path, args.common->limits, plan);
+  if (args.bracket && bracket_edge_total(model, args.bracket_edges) > args.common->limits.max_generators)
+    throw UsageError("--bracket-edges", "with " + std::to_string(args.bracket_edges) + " edges per bracketed pyramid the case has " +
+                                            std::to_string(bracket_edge_total(model, args.bracket_edges)) +
+                                            " pyramid edges in total, more than the limit of " +
+                                            std::to_string(args.common->limits.max_generators) + " (--max-generators)");
   if (!args.certificate.empty()) plan.add_output("--certificate", args.certificate);
   plan.validate();
   if (isatty(STDERR_FILENO)) {
@@ -37,10 +53,28 @@ int run_analyze() {
   }
   options.quality = args.quality;
   Analysis a = analyze(model, options);
+  // The bracket reuses this analysis for a side whose pyramids are the case's own.
+  std::optional<BracketResult> bracketed;
+  if (args.bracket) {
+    BracketOptions bo;
+    bo.edges = args.bracket_edges;
+    bo.analyze = options;
+    bracketed = bracket(model, bo, &a);
+  }
   ReportOptions ro;
   ro.digits = args.digits;
   // Build all output first: on any error nothing partial is printed.
-  std::string out = args.json ? to_json(model, a, ro).dump(2) + "\n" : to_text(model, a, ro);
+  std::string out;
+  if (args.json) {
+    nlohmann::json j = to_json(model, a, ro);
+    if (bracketed) j["bracket"] = bracket_json(model, *bracketed, ro.digits);
+    out = j.dump(2) + "\n";
+  } else {
+    out = to_text(model, a, ro);
+    if (bracketed) out += "\n" + bracket_text(model, *bracketed, ro.digits);
+  }
+  // --certificate certifies the case as given (its own pyramids), with or
+  // without --bracket: the bracket is not part of the certificate.
   if (!args.certificate.empty())
     internal::write_file_atomic(args.certificate, make_certificate(model, a).dump(2) + "\n");
   internal::write_stdout(out);
@@ -58,6 +92,14 @@ WRENCHCERT_COMMAND(Command{
       sub->add_flag("--quality", args.quality,
                     "also compute the grasp and balance measures: force closure, epsilon of GWS_L1 and GWS_Linf, "
                     "volume of GWS_L1, generator margin, support region (docs/theory.md)");
+      CLI::Option* bracket =
+          sub->add_flag("--bracket", args.bracket,
+                        "also analyse the inscribed and the circumscribed pyramid of every spatial friction cone and "
+                        "report each measure of the true Coulomb cone as an exact interval (docs/theory.md)");
+      sub->add_option("--bracket-edges", args.bracket_edges,
+                      "edges of both bracketing pyramids (default: each contact's own); at least 3, at most --max-edges")
+          ->check(integer_in(3, std::numeric_limits<int>::max()))
+          ->needs(bracket);
       sub->add_option("--measures", args.measures,
                       "what to compute, a comma-separated list of polyhedron, verdict, z, z1, internal_force (default all); "
                       "without polyhedron and z the verdict-first route runs: exact LPs, no hull (docs/case-format.md)");

@@ -46,7 +46,7 @@ set(RANK_top 6)
 # generated at configure time (it is not in the source tree).
 set(PUBLIC_core rational linalg model pyramid case_io error exact_json input_limits io validate version certificate_check)
 set(PUBLIC_hull polyhedron box_truncation)
-set(PUBLIC_analysis stability internal_force analyze report certificate quality measures)
+set(PUBLIC_analysis stability internal_force analyze report certificate quality measures bracket)
 set(PUBLIC_tools crosscheck fixtures sweep export shard batch certify merge sweep_shard)
 set(PUBLIC_draw draw)
 set(PUBLIC_top wrenchcert)
