@@ -55,7 +55,8 @@ add_executable(wrenchcert_tests
   text_output_test.cpp
   scale_out_test.cpp
 
-  verdict_route_test.cpp)
+  verdict_route_test.cpp
+  bracket_test.cpp)
 target_include_directories(wrenchcert_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(wrenchcert_tests PRIVATE wrenchcert::wrenchcert wrenchcert_oracle GTest::gtest GTest::gtest_main)
 target_compile_definitions(wrenchcert_tests PRIVATE WRENCHCERT_HAVE_ORACLE=1)
