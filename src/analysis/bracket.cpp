@@ -60,6 +60,10 @@ MeasureInterval make_interval(const SignedMeasure& lo, const SignedMeasure& hi, 
   MeasureInterval m;
   m.lower = lo;
   m.upper = hi;
+  if (!known(hi) && !known(lo) && hi.basis == lo.basis && hi.basis != MeasureBasis::empty_polyhedron) {
+    m.unavailable = "unavailable for both pyramids: " + std::string(measure_note(hi.basis));
+    return m;
+  }
   if (!known(hi)) {
     m.unavailable = hi.basis == MeasureBasis::empty_polyhedron
                         ? std::string("the circumscribed ") + empty_side_words +
@@ -93,6 +97,10 @@ MeasureInterval epsilon_interval(const Measured<GwsEpsilon>& lo, const Measured<
   MeasureInterval m;
   m.lower = as_measure(lo);
   m.upper = as_measure(hi);
+  if (!hi.available() && !lo.available() && hi.unavailable == lo.unavailable) {
+    m.unavailable = "unavailable for both pyramids: " + hi.unavailable;
+    return m;
+  }
   if (!hi.available()) m.unavailable = "the circumscribed end is unavailable: " + hi.unavailable;
   if (!lo.available()) {
     const std::string why = "the inscribed end is unavailable: " + lo.unavailable;
@@ -132,8 +140,7 @@ QualityBracket quality_bracket(const QualityResult& in, const QualityResult& out
     f.proved_by = f.inscribed ? BracketSide::inscribed : BracketSide::circumscribed;
     q.force_closure = f;
   } else {
-    q.force_closure_unavailable = !in.force_closure.available() ? "inscribed: " + in.force_closure.unavailable
-                                                                : "circumscribed: " + out.force_closure.unavailable;
+    q.force_closure_unavailable = !in.force_closure.available() ? in.force_closure.unavailable : out.force_closure.unavailable;
   }
   q.epsilon_l1 = epsilon_interval(in.epsilon_l1, out.epsilon_l1, "epsilon_L1");
   q.epsilon_linf = epsilon_interval(in.epsilon_linf, out.epsilon_linf, "epsilon_Linf");

@@ -721,7 +721,7 @@ std::string bracket_text(const Model& model, const BracketResult& b, int digits)
     else out.push_back(printable(k.name) + ": " + c.reason);
   }
   if (in.empty()) {
-    o << "  no contact has a circular cone to bracket: both models are the case itself\n";
+    o << "  no contact has a circular cone to bracket: both models are the case itself, every interval has width 0\n";
   } else {
     o << "  inscribed and circumscribed pyramids, "
       << (b.edges > 0 ? std::to_string(b.edges) + " edges each (--bracket-edges)" : std::string("each contact's own edge count"))
@@ -733,15 +733,21 @@ std::string bracket_text(const Model& model, const BracketResult& b, int digits)
   if (!b.exact_cones)
     o << "  some normal has an irrational length: its pyramids use a rational tangent scale rounded inward (inscribed)\n"
          "  or outward (circumscribed) within a relative 2^-64, so the bracket holds and is at most that much wider\n";
-  o << "  P_inscribed ⊆ P_true ⊆ P_circumscribed: each measure lies in [inscribed, circumscribed]\n";
+  if (!in.empty()) o << "  P_inscribed ⊆ P_true ⊆ P_circumscribed: each measure lies in [inscribed, circumscribed]\n";
 
+  // With no cone to bracket both models are the case: its verdicts are
+  // proved as they stand, and no side needs naming.
+  const bool none = in.empty();
+  const auto proof = [&](BracketSide side, const std::string& why) {
+    return none ? std::string(", the case's own (no cone to bracket)") : ", proved by " + side_words(side) + " (" + why + ")";
+  };
   if (b.inscribed.stability && b.circumscribed.stability) {
     const auto& v = b.stability;
     if (v.proved && v.inscribed == Verdict::stable)
-      o << "  stable for the true cone: yes, proved by the inscribed pyramid (" << stability_reason(v.inscribed, v.proved_by) << ")\n";
+      o << "  stable for the true cone: yes" << proof(v.proved_by, stability_reason(v.inscribed, v.proved_by)) << "\n";
     else if (v.proved)
-      o << "  stability for the true cone: " << to_string(v.inscribed) << ", proved by " << side_words(v.proved_by) << " ("
-        << stability_reason(v.inscribed, v.proved_by) << ")\n";
+      o << "  stability for the true cone: " << to_string(v.inscribed) << proof(v.proved_by, stability_reason(v.inscribed, v.proved_by))
+        << "\n";
     else
       o << "  stability for the true cone: undecided: the true cone lies between (inscribed: " << to_string(v.inscribed)
         << ", circumscribed: " << to_string(v.circumscribed) << ")\n";
@@ -750,10 +756,9 @@ std::string bracket_text(const Model& model, const BracketResult& b, int digits)
   }
   const auto& f = b.internal_force;
   if (f.proved)
-    o << "  excessive internal force for the true cone: " << to_string(f.inscribed) << " be generated, proved by "
-      << side_words(f.proved_by)
-      << (f.inscribed == InternalForceVerdict::may ? " (its self-equilibrating forces lie in the true cones)"
-                                                    : " (none exists even in the larger circumscribed cones)")
+    o << "  excessive internal force for the true cone: " << to_string(f.inscribed) << " be generated"
+      << proof(f.proved_by, f.inscribed == InternalForceVerdict::may ? "its self-equilibrating forces lie in the true cones"
+                                                                    : "none exists even in the larger circumscribed cones")
       << "\n";
   else
     o << "  excessive internal force for the true cone: undecided: the true cone lies between (inscribed: never, circumscribed: may)\n";
@@ -763,8 +768,10 @@ std::string bracket_text(const Model& model, const BracketResult& b, int digits)
     if (!q.force_closure)
       o << "  force closure: unavailable: " << q.force_closure_unavailable << "\n";
     else if (q.force_closure->proved)
-      o << "  force closure for the true cone: " << (q.force_closure->inscribed ? "yes" : "no") << ", proved by "
-        << side_words(q.force_closure->proved_by) << "\n";
+      o << "  force closure for the true cone: " << (q.force_closure->inscribed ? "yes" : "no")
+        << proof(q.force_closure->proved_by, q.force_closure->inscribed ? "its wrenches positively span wrench space and lie in the true cones"
+                                                                        : "its wrenches do not positively span wrench space, and the true cones lie in its pyramids")
+        << "\n";
     else
       o << "  force closure for the true cone: undecided: the true cone lies between (inscribed: no, circumscribed: yes)\n";
     interval_text(o, "epsilon_L1  ", q.epsilon_l1, digits);
@@ -774,13 +781,19 @@ std::string bracket_text(const Model& model, const BracketResult& b, int digits)
         << "], width " << to_string(*q.volume_width) << " (" << to_decimal(*q.volume_width, digits) << ")\n";
     else
       o << "  volume_L1: unavailable: "
-        << (q.volume_inscribed.available() ? "circumscribed: " + q.volume_circumscribed.unavailable
-                                           : "inscribed: " + q.volume_inscribed.unavailable)
-        << "\n";
-    o << "  generator margin (not a bracket: it depends on the generators, not on the cone): inscribed "
-      << margin_text(q.margin_inscribed, digits) << ", circumscribed " << margin_text(q.margin_circumscribed, digits) << "\n";
-    o << "  support region: inner (inscribed) " << region_text(q.region_inner) << "\n";
-    o << "                  outer (circumscribed) " << region_text(q.region_outer) << "\n";
+        << (q.volume_inscribed.available() ? q.volume_circumscribed.unavailable : q.volume_inscribed.unavailable) << "\n";
+    if (!q.margin_inscribed.available() && !q.margin_circumscribed.available() &&
+        q.margin_inscribed.unavailable == q.margin_circumscribed.unavailable)
+      o << "  generator margin: unavailable: " << q.margin_inscribed.unavailable << "\n";
+    else
+      o << "  generator margin (not a bracket: it depends on the generators, not on the cone): inscribed "
+        << margin_text(q.margin_inscribed, digits) << ", circumscribed " << margin_text(q.margin_circumscribed, digits) << "\n";
+    if (!q.region_inner.available() && !q.region_outer.available() && q.region_inner.unavailable == q.region_outer.unavailable) {
+      o << "  support region: unavailable: " << q.region_inner.unavailable << "\n";
+    } else {
+      o << "  support region: inner (inscribed) " << region_text(q.region_inner) << "\n";
+      o << "                  outer (circumscribed) " << region_text(q.region_outer) << "\n";
+    }
   }
   return o.str();
 }
