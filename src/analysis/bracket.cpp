@@ -7,6 +7,7 @@
 
 #include "wrenchcert/error.h"
 #include "wrenchcert/report.h"
+#include "wrenchcert/validate.h"
 
 #include <stdexcept>
 
@@ -64,12 +65,12 @@ MeasureInterval make_interval(const SignedMeasure& lo, const SignedMeasure& hi, 
     m.unavailable = "unavailable for both pyramids: " + std::string(measure_note(hi.basis));
     return m;
   }
-  if (!known(hi)) {
-    m.unavailable = hi.basis == MeasureBasis::empty_polyhedron
-                        ? std::string("the circumscribed ") + empty_side_words +
-                              " is empty, so the true cone's is too: no " + name
-                        : "the circumscribed end is unavailable: " + std::string(measure_note(hi.basis));
+  if (!known(hi) && hi.basis == MeasureBasis::empty_polyhedron) {
+    // Then the inscribed one is empty too: nothing more to say.
+    m.unavailable = std::string("the circumscribed ") + empty_side_words + " is empty, so the true cone's is too: no " + name;
+    return m;
   }
+  if (!known(hi)) m.unavailable = "the circumscribed end is unavailable: " + std::string(measure_note(hi.basis));
   if (!known(lo)) {
     const std::string why = lo.basis == MeasureBasis::empty_polyhedron
                                 ? std::string("the inscribed ") + empty_side_words +
@@ -241,6 +242,7 @@ BracketResult bracket(const Model& model, const BracketOptions& options, const A
     throw std::invalid_argument("bracket: edges must be 0 (each contact's own) or at least 3");
   if (!options.analyze.measures.is_all())
     throw std::invalid_argument("bracket: the analysis must compute every measure");
+  validate(model);  // InputError for a model built in code, before any pyramid is rebuilt
   BracketResult r;
   r.edges = options.edges;
   r.inscribed_model = bracket_model(model, PyramidFit::inscribed, options.edges);
