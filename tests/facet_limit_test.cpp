@@ -23,14 +23,25 @@ using namespace wrenchcert;
 namespace {
 
 // A matrix-mode case whose W (and W0) columns are (1, t, ..., t^(rows-1)), t = 1..cols.
-std::string moment_curve_case(int rows, int cols) {
+// With `long_digits`, every entry is moved by 1 / (10^300 + 7t + i): long
+// numbers (no common factor cancels them), and still the cone over a
+// simplicial polytope with the combinatorics of C(cols, rows - 1) (a small
+// enough perturbation of a simplicial polytope keeps its face lattice).
+std::string moment_curve_case(int rows, int cols, bool long_digits = false) {
+  Integer big;
+  mpz_ui_pow_ui(big.get_mpz_t(), 10, 300);
   std::string w = "[";
   for (int i = 0; i < rows; ++i) {
     w += i ? ", [" : "[";
     for (int t = 1; t <= cols; ++t) {
       Integer v = 1;
       for (int k = 0; k < i; ++k) v *= t;
-      w += (t > 1 ? ", \"" : "\"") + v.get_str() + "\"";
+      std::string entry = v.get_str();
+      if (long_digits) {
+        const Integer den = big + 7 * t + i;
+        entry = Integer(v * den + 1).get_str() + "/" + den.get_str();
+      }
+      w += (t > 1 ? ", \"" : "\"") + entry + "\"";
     }
     w += "]";
   }
@@ -102,40 +113,13 @@ TEST(FacetLimit, CommandsPassTheOption) {
   fs::remove_all(dir);
 }
 
-namespace {
-
-// The moment-curve case with every entry moved by 1 / (10^300 + 7t + i):
-// long numbers (no common factor cancels them), and still the cone over a
-// simplicial polytope with the combinatorics of C(n, 5) (a small enough
-// perturbation of a simplicial polytope keeps its face lattice).
-std::string perturbed_moment_curve_case(int rows, int cols) {
-  Integer big;
-  mpz_ui_pow_ui(big.get_mpz_t(), 10, 300);
-  std::string w = "[";
-  for (int i = 0; i < rows; ++i) {
-    w += i ? ", [" : "[";
-    for (int t = 1; t <= cols; ++t) {
-      Integer v = 1;
-      for (int k = 0; k < i; ++k) v *= t;
-      const Integer den = big + 7 * t + i;
-      const Integer num = v * den + 1;
-      w += (t > 1 ? ", \"" : "\"") + num.get_str() + "/" + den.get_str() + "\"";
-    }
-    w += "]";
-  }
-  w += "]";
-  return "{\"name\": \"moment curve, long\", \"matrix\": {\"W0\": " + w + ", \"W\": " + w + "}}";
-}
-
-}  // namespace
-
 // The exact-work budget (hull_limits.h: exact_work_budget) binds on long
 // numbers only: at a --max-facets that the small-integer cone fits, a
 // 300-digit perturbation of it stops with the long-numbers message; with the
 // default bound both have the facet count of C(10, 5), (10 - 3)(10 - 4) = 42.
 TEST(ExactWorkBudget, LongNumbersStopWhereSmallOnesFit) {
   const Model small = parse_case(moment_curve_case(6, 10), "cyclic.json");
-  const Model longer = parse_case(perturbed_moment_curve_case(6, 10), "cyclic.json");
+  const Model longer = parse_case(moment_curve_case(6, 10, true), "cyclic.json");
   AnalyzeOptions tight;
   tight.hull.max_facets = cyclic_facets_5d(10);
   EXPECT_EQ(analyze(small, tight).polyhedron->facets.size(), cyclic_facets_5d(10));
