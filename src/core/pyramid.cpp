@@ -48,13 +48,15 @@ RVec cross(const RVec& a, const RVec& b) {
 }
 
 void dedupe(std::vector<RVec>& edges) {
-  std::vector<RVec> out;
+  std::vector<RVec> out, kept;  // kept: the primitive forms of out, each computed once
   for (auto& e : edges) {
     RVec p = primitive_integer(e);
     bool seen = false;
-    for (const auto& o : out)
-      if (primitive_integer(o) == p) seen = true;
-    if (!seen) out.push_back(std::move(e));
+    for (const auto& o : kept) seen = seen || o == p;
+    if (!seen) {
+      out.push_back(std::move(e));
+      kept.push_back(std::move(p));
+    }
   }
   edges = std::move(out);
 }
