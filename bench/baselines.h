@@ -55,8 +55,22 @@ HullCount cdd_facets(const VRep& v);
 /// redundant (slow: one LP per row; used by --check only).
 HullCount cdd_facets_canonical(const VRep& v);
 
+/// lrslib 7.1 (GMP arithmetic, lrs_getfirstbasis / lrs_getnextbasis in hull
+/// mode) on the rows [1 p] and [0 r]: the exact reverse-search anchor.
+/// Counted: distinct primitive facet rows with a nonzero w-part (lrs may
+/// list a facet of an unbounded polyhedron once per basis that finds it).
+HullCount lrs_facets(const VRep& v);
+
+/// Normaliz 3.9 (libnormaliz::Cone<mpz_class> from input types `vertices`
+/// and `cone`, ConeProperty::SupportHyperplanes, one thread): the exact
+/// anchor of a different algorithm (Fourier-Motzkin with pyramid
+/// decomposition).  Counted: support hyperplanes with a nonzero w-part.
+HullCount normaliz_facets(const VRep& v);
+
 /// Library version strings for the report.
 std::string qhull_version();
 std::string cdd_version();
+std::string lrs_version();
+std::string normaliz_version();
 
 }  // namespace wrenchcert_bench

@@ -4,10 +4,13 @@
 //   wrenchcert_bench [google-benchmark flags]   every benchmark, GB defaults
 //   wrenchcert_bench --smoke [GB flags]         facet check + one iteration
 //                                               of each benchmark (<= 40 generators)
-//   wrenchcert_bench --check [--canonical]      facet counts of the three hull
+//   wrenchcert_bench --check [--canonical]      facet counts of the five hull
 //                                               methods, z1 vs GLPK, one run each
 //   wrenchcert_bench --results FILE [--budget S] [--only REGEX] [--quick]
-//                                               calibrated runs, memory, FILE
+//                    [--anchor-timeout S] [--throughput N]
+//                                               calibrated runs, memory, the
+//                                               throughput family (N cases per
+//                                               contact count, default 5000), FILE
 //   wrenchcert_bench --memory-child FAMILY METHOD   (internal: one run, in a child)
 //   wrenchcert_bench --profile FAMILY METHOD [N]    one warm-up run, then N runs
 //                                               (default 10) measured under
@@ -15,11 +18,15 @@
 //                                               --collect-atstart=no
 //
 // Benchmark names are METHOD/FAMILY with METHOD one of parse, analyze, full,
-// hull, glpk_z1, qhull, cddlib, and quality (analyze with the grasp and
-// balance measures; not in the RESULTS.md tables).  Any facet-count disagreement is printed as
-// "FACET COUNT MISMATCH" and makes the exit status 3.
+// hull, glpk_z1, qhull, cddlib, lrs, normaliz, and quality (analyze with the
+// grasp and balance measures; not in the RESULTS.md tables).  Any facet-count
+// disagreement among wrenchcert, qhull, cddlib, lrs and Normaliz is printed
+// as "FACET COUNT MISMATCH" and makes the exit status 3; --results then stops
+// before any timing (RESULTS.md is not rewritten).  The same holds for a
+// throughput case whose verdict-first and hull routes disagree.
 #include "baselines.h"
 #include "families.h"
+#include "throughput.h"
 
 #include "wrenchcert/analyze.h"
 #include "wrenchcert/case_io.h"
@@ -37,9 +44,12 @@
 #define CALLGRIND_TOGGLE_COLLECT
 #endif
 
+#include <poll.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -64,9 +74,13 @@ namespace wc = wrenchcert;
 
 namespace {
 
-enum class Method { parse, analyze, full, hull, glpk_z1, qhull, cddlib, quality };
-const std::vector<Method> kMethods{Method::parse, Method::analyze, Method::full, Method::hull,
-                                   Method::glpk_z1, Method::qhull, Method::cddlib};
+enum class Method { parse, analyze, full, hull, glpk_z1, qhull, cddlib, lrs, normaliz, quality };
+const std::vector<Method> kMethods{Method::parse, Method::analyze, Method::full,  Method::hull,    Method::glpk_z1,
+                                   Method::qhull, Method::cddlib,  Method::lrs,   Method::normaliz};
+// The exact facet enumerations (anchors): run first in a child process with
+// a time limit, since one of them can take minutes on the larger families.
+const std::vector<Method> kAnchors{Method::cddlib, Method::lrs, Method::normaliz};
+bool is_anchor(Method m) { return std::find(kAnchors.begin(), kAnchors.end(), m) != kAnchors.end(); }
 const char* name_of(Method m) {
   switch (m) {
     case Method::parse: return "parse";
@@ -76,6 +90,8 @@ const char* name_of(Method m) {
     case Method::glpk_z1: return "glpk_z1";
     case Method::qhull: return "qhull";
     case Method::cddlib: return "cddlib";
+    case Method::lrs: return "lrs";
+    case Method::normaliz: return "normaliz";
     case Method::quality: return "quality";
   }
   return "?";
@@ -146,6 +162,8 @@ long run_once(const Prepared& p, Method m) {
     }
     case Method::qhull: return wb::qhull_facets(p.dvrep).facets;
     case Method::cddlib: return wb::cdd_facets(p.vrep).facets;
+    case Method::lrs: return wb::lrs_facets(p.vrep).facets;
+    case Method::normaliz: return wb::normaliz_facets(p.vrep).facets;
     case Method::quality: {
       wc::AnalyzeOptions options;
       options.quality = true;
@@ -163,17 +181,116 @@ double seconds_of(const Prepared& p, Method m) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// --- exact anchors in a child process ------------------------------------
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+wb::HullCount anchor_count(const Prepared& p, Method m, bool canonical) {
+  switch (m) {
+    case Method::cddlib: return canonical ? wb::cdd_facets_canonical(p.vrep) : wb::cdd_facets(p.vrep);
+    case Method::lrs: return wb::lrs_facets(p.vrep);
+    case Method::normaliz: return wb::normaliz_facets(p.vrep);
+    default: return {};
+  }
+}
+
+struct AnchorRun {
+  bool ran = false;        ///< finished within the time limit
+  wb::HullCount count;
+  double cpu_seconds = 0;  ///< CPU time of the child's run
+  std::string note;
+};
+
+// One run of an anchor in a forked child (it only computes and writes its
+// count and CPU time to a pipe); killed after `timeout` seconds.
+AnchorRun run_anchor(const Prepared& p, Method m, bool canonical, double timeout) {
+  AnchorRun out;
+  int fd[2];
+  if (pipe(fd) != 0) {
+    out.note = "pipe failed";
+    return out;
+  }
+  std::fflush(nullptr);
+  pid_t pid = fork();
+  if (pid < 0) {
+    close(fd[0]);
+    close(fd[1]);
+    out.note = "fork failed";
+    return out;
+  }
+  if (pid == 0) {
+    close(fd[0]);
+    const double c0 = thread_cpu_seconds();
+    wb::HullCount c = anchor_count(p, m, canonical);
+    const double t = thread_cpu_seconds() - c0;
+    char buf[1024];
+    int len = std::snprintf(buf, sizeof buf, "%d %d %d %.9f %s", c.ok ? 1 : 0, c.facets, c.raw_facets, t,
+                            c.note.substr(0, 900).c_str());
+    ssize_t w = write(fd[1], buf, static_cast<std::size_t>(std::max(len, 0)));
+    (void)w;
+    _exit(0);
+  }
+  close(fd[1]);
+  std::string text;
+  const auto t0 = std::chrono::steady_clock::now();
+  bool timed_out = false;
+  for (;;) {
+    double left = timeout - std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (left <= 0) {
+      timed_out = true;
+      break;
+    }
+    pollfd pfd{fd[0], POLLIN, 0};
+    int r = poll(&pfd, 1, static_cast<int>(std::min(left, 1.0) * 1000) + 1);
+    if (r <= 0) continue;
+    char buf[1024];
+    ssize_t n = read(fd[0], buf, sizeof buf);
+    if (n <= 0) break;
+    text.append(buf, static_cast<std::size_t>(n));
+  }
+  close(fd[0]);
+  if (timed_out) kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (timed_out) {
+    out.note = std::string(name_of(m)) + ": not finished within " + std::to_string(static_cast<int>(timeout)) + " s";
+    return out;
+  }
+  int ok = 0;
+  int consumed = 0;
+  if (std::sscanf(text.c_str(), "%d %d %d %lf %n", &ok, &out.count.facets, &out.count.raw_facets, &out.cpu_seconds,
+                  &consumed) < 4) {
+    out.note = std::string(name_of(m)) + ": child failed (status " + std::to_string(status) + ")";
+    return out;
+  }
+  out.ran = true;
+  out.count.ok = ok == 1;
+  out.count.note = text.substr(static_cast<std::size_t>(consumed));
+  return out;
+}
+
 // --- facet counts and z1 ---------------------------------------------------
 struct CheckRow {
   std::string family;
   int generators = 0, points = 0, rays = 0;
-  int exact = -1, qhull = -1, cdd = -1;
+  int exact = -1, qhull = -1;
+  std::map<Method, int> anchor;  ///< facet count per anchor that ran (-1: failed)
   std::string verdict, z1_exact, z1_glpk, note;
   bool mismatch = false;
   std::map<Method, double> first_seconds;  // one untimed run, for calibration
 };
 
-CheckRow check_family(const wb::FamilySpec& f, bool canonical, bool time_all, double cdd_skip_generators) {
+// Anchors are skipped on a family when, in the same group, they already
+// failed to finish on a family with at most as many generators.
+struct AnchorLimits {
+  double timeout = 40;
+  std::map<std::pair<std::string, Method>, int> skip_from;  ///< (group, anchor) -> generators
+};
+
+CheckRow check_family(const wb::FamilySpec& f, bool canonical, bool time_all, AnchorLimits& limits) {
   Prepared& p = prepared(f);
   CheckRow row;
   row.family = f.name;
@@ -206,12 +323,10 @@ CheckRow check_family(const wb::FamilySpec& f, bool canonical, bool time_all, do
   }
 
   // P = R^n (force closure): the cone is not pointed, so the sliced-cone
-  // qhull baseline does not apply, and cddlib's enumeration of a whole space
-  // is only run on the small ones.
+  // qhull baseline does not apply.
   const bool whole = a.polyhedron->whole_space();
   if (whole) {
     row.note += "P = R^n (force closure): qhull baseline not applicable; ";
-    if (row.generators > 128) cdd_skip_generators = 0;
   } else {
     t0 = std::chrono::steady_clock::now();
     wb::HullCount q = wb::qhull_facets(p.dvrep);
@@ -220,37 +335,58 @@ CheckRow check_family(const wb::FamilySpec& f, bool canonical, bool time_all, do
     else row.note += "qhull: " + q.note + "; ";
   }
 
-  if (row.generators <= cdd_skip_generators) {
-    t0 = std::chrono::steady_clock::now();
-    wb::HullCount c = canonical ? wb::cdd_facets_canonical(p.vrep) : wb::cdd_facets(p.vrep);
-    row.first_seconds[Method::cddlib] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (c.ok) row.cdd = c.facets;
-    else row.note += "cddlib: " + c.note + "; ";
-    if (!c.note.empty() && c.ok) row.note += "cddlib: " + c.note + "; ";
+  bool anchor_failed = false;
+  for (Method m : kAnchors) {
+    auto key = std::make_pair(f.group, m);
+    if (auto it = limits.skip_from.find(key); it != limits.skip_from.end() && row.generators >= it->second) {
+      row.note += std::string(name_of(m)) + " skipped (did not finish within " +
+                  std::to_string(static_cast<int>(limits.timeout)) + " s on a smaller family); ";
+      continue;
+    }
+    AnchorRun r = run_anchor(p, m, canonical, limits.timeout);
+    if (!r.ran) {
+      row.note += r.note + "; ";
+      limits.skip_from[key] = row.generators;
+      continue;
+    }
+    row.first_seconds[m] = r.cpu_seconds;
+    if (r.count.ok) row.anchor[m] = r.count.facets;
+    else {
+      row.anchor[m] = -1;
+      anchor_failed = true;
+    }
+    if (!r.count.note.empty()) row.note += std::string(name_of(m)) + ": " + r.count.note + "; ";
   }
   if (time_all)
     for (Method m : {Method::parse, Method::full, Method::hull}) row.first_seconds[m] = seconds_of(p, m);
 
   // qhull rounds the input to double: on many-digit inputs its merged facet
-  // count is reported, not counted as a mismatch (cddlib is the exact anchor).
+  // count is reported, not counted as a mismatch (the exact anchors decide).
   const bool float_can_merge = f.digits > 17;
   if (float_can_merge && !whole && row.qhull != row.exact)
     row.note += "qhull (double input) finds " + std::to_string(row.qhull) + " facets; ";
-  row.mismatch = (!whole && !float_can_merge && row.qhull != row.exact) || (row.cdd >= 0 && row.cdd != row.exact) ||
-                 (row.cdd < 0 && row.generators <= cdd_skip_generators);
-  if (row.mismatch)
-    std::fprintf(stderr,
-                 "\n!!!!!!!!!! FACET COUNT MISMATCH on %s: wrenchcert %d, qhull %d, cddlib %d !!!!!!!!!!\n\n",
-                 f.name.c_str(), row.exact, row.qhull, row.cdd);
+  row.mismatch = (!whole && !float_can_merge && row.qhull != row.exact) || anchor_failed;
+  for (const auto& [m, c] : row.anchor) row.mismatch = row.mismatch || c != row.exact;
+  if (row.mismatch) {
+    std::string counts = "wrenchcert " + std::to_string(row.exact) + ", qhull " + std::to_string(row.qhull);
+    for (const auto& [m, c] : row.anchor) counts += std::string(", ") + name_of(m) + " " + std::to_string(c);
+    std::fprintf(stderr, "\n!!!!!!!!!! FACET COUNT MISMATCH on %s: %s !!!!!!!!!!\n\n", f.name.c_str(), counts.c_str());
+  }
   return row;
 }
 
+std::string anchor_text(const CheckRow& r, Method m) {
+  auto it = r.anchor.find(m);
+  return it == r.anchor.end() ? "—" : std::to_string(it->second);
+}
+
 void print_check(const std::vector<CheckRow>& rows) {
-  std::printf("%-22s %6s %7s %7s %7s  %-22s %-12s %-12s %s\n", "family", "gens", "exact", "qhull", "cddlib",
-              "verdict", "z1 exact", "z1 GLPK", "note");
+  std::printf("%-28s %6s %7s %7s %7s %7s %8s  %-22s %-12s %-12s %s\n", "family", "gens", "exact", "qhull", "cddlib",
+              "lrs", "normaliz", "verdict", "z1 exact", "z1 GLPK", "note");
   for (const auto& r : rows)
-    std::printf("%-22s %6d %7d %7d %7d  %-22s %-12s %-12s %s%s\n", r.family.c_str(), r.generators, r.exact, r.qhull,
-                r.cdd, r.verdict.c_str(), r.z1_exact.c_str(), r.z1_glpk.c_str(),
+    std::printf("%-28s %6d %7d %7d %7s %7s %8s  %-22s %-12s %-12s %s%s\n", r.family.c_str(), r.generators, r.exact,
+                r.qhull, anchor_text(r, Method::cddlib).c_str(), anchor_text(r, Method::lrs).c_str(),
+                anchor_text(r, Method::normaliz).c_str(), r.verdict.c_str(), r.z1_exact.c_str(), r.z1_glpk.c_str(),
                 r.mismatch ? "MISMATCH " : "", r.note.c_str());
   std::fflush(stdout);
 }
@@ -397,40 +533,85 @@ std::string machine_description() {
 
 const char* kEndMarker = "<!-- END OF GENERATED PART: text below this line is kept by bench/run -->";
 
-int results_mode(const std::string& path, double budget, const std::string& only, bool quick) {
-  std::regex only_re(only.empty() ? ".*" : only);
+struct ResultsOptions {
+  std::string path, only;
+  double budget = 2;
+  bool quick = false;
+  double anchor_timeout = 40;
+  int throughput_cases = 5000;
+};
+
+std::string fmt_rate(double r) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.0f", r);
+  return buf;
+}
+
+int results_mode(const ResultsOptions& opt) {
+  std::regex only_re(opt.only.empty() ? ".*" : opt.only);
   std::vector<wb::FamilySpec> families;
   for (const auto& f : wb::all_families())
     if (std::regex_search(f.name, only_re)) families.push_back(f);
 
-  // Peak memory first, in fresh children (nothing else running in them).
+  // The facet check first: a disagreement stops the benchmark before any
+  // timing (a fast wrong answer is not a result).
+  std::fprintf(stderr, "facet check of all methods and calibration...\n");
+  std::vector<CheckRow> rows;
+  bool mismatch = false;
+  AnchorLimits limits;
+  limits.timeout = opt.anchor_timeout;
+  for (const auto& f : families) {
+    rows.push_back(check_family(f, false, true, limits));
+    mismatch = mismatch || rows.back().mismatch;
+  }
+  print_check(rows);
+  if (mismatch) {
+    std::fprintf(stderr,
+                 "wrenchcert_bench: FACET COUNT MISMATCH (see the table above): benchmark aborted, %s not written\n",
+                 opt.path.c_str());
+    return 3;
+  }
+
+  // The throughput family: its routes must agree on every case.
+  std::vector<wb::ThroughputResult> throughput;
+  if (opt.throughput_cases > 0)
+    for (int contacts : {2, 3}) {
+      std::fprintf(stderr, "throughput family: %d cases with %d contacts...\n", opt.throughput_cases, contacts);
+      throughput.push_back(wb::run_throughput(contacts, opt.throughput_cases));
+      if (!throughput.back().disagreement.empty()) {
+        std::fprintf(stderr, "wrenchcert_bench: ROUTE DISAGREEMENT: %s: benchmark aborted, %s not written\n",
+                     throughput.back().disagreement.c_str(), opt.path.c_str());
+        return 3;
+      }
+    }
+
+  // Peak memory, in fresh children (nothing else running in them).
   std::map<std::string, long> rss_kb;
   long baseline_kb = child_maxrss_kb("none", "none");
   std::fprintf(stderr, "peak memory of one full exact analysis per family (child processes)...\n");
   for (const auto& f : families) rss_kb[f.name] = child_maxrss_kb(f.name, "full");
-
-  std::fprintf(stderr, "facet check and calibration...\n");
-  std::vector<CheckRow> rows;
-  bool mismatch = false;
-  for (const auto& f : families) {
-    rows.push_back(check_family(f, false, true, 1e9));
-    mismatch = mismatch || rows.back().mismatch;
-  }
-  print_check(rows);
   for (const auto& f : families)
-    if (f.name == "spatial_12x8") rss_kb["cddlib/" + f.name] = child_maxrss_kb(f.name, "cddlib");
+    if (f.name == "spatial_12x8")
+      for (Method m : kAnchors) rss_kb[std::string(name_of(m)) + "/" + f.name] = child_maxrss_kb(f.name, name_of(m));
 
   // Repetitions from the first run's time: about `budget` seconds of
-  // measurement per benchmark, at least 5 repetitions (3 for runs over 10 s).
+  // measurement per benchmark.  An anchor whose first run (in its child)
+  // took over 10 s is not run again: that run is its one measurement.
   for (std::size_t i = 0; i < families.size(); ++i)
     for (Method m : kMethods) {
-      double t = rows[i].first_seconds.count(m) ? rows[i].first_seconds.at(m) : 0;
+      if (!rows[i].first_seconds.count(m)) continue;  // not applicable, or skipped
+      double t = rows[i].first_seconds.at(m);
+      const std::string key = std::string(name_of(m)) + "/" + families[i].name;
+      if (is_anchor(m) && t > 10) {
+        timings()[key].cpu_us.push_back(1e6 * t);
+        continue;
+      }
       auto* b = register_one(families[i], m);
       if (t < 0.005) {
-        b->MinTime(std::max(0.02, budget / 15))->Repetitions(9);
+        b->MinTime(std::max(0.02, opt.budget / 15))->Repetitions(9);
       } else {
-        int reps = static_cast<int>(std::lround(budget / t));
-        reps = std::clamp(reps, t > 10 ? (quick ? 1 : 3) : (quick ? 3 : 5), 15);
+        int reps = static_cast<int>(std::lround(opt.budget / t));
+        reps = std::clamp(reps, t > 10 ? (opt.quick ? 1 : 3) : (opt.quick ? 3 : 5), 15);
         b->Iterations(1)->Repetitions(reps);
       }
     }
@@ -445,24 +626,40 @@ int results_mode(const std::string& path, double budget, const std::string& only
     auto it = timings().find(std::string(name_of(m)) + "/" + fam);
     return it == timings().end() ? 0 : static_cast<int>(it->second.cpu_us.size());
   };
+  auto cell = [&](Method m, const std::string& fam) {
+    std::string t = fmt_time(med(m, fam));
+    int reps = reps_of(m, fam);
+    if (reps > 0 && reps < 5) t += " (" + std::to_string(reps) + (reps == 1 ? " run)" : " reps)");
+    return t;
+  };
 
   std::ostringstream md;
   md << std::fixed << std::setprecision(1);
   md << "# wrenchcert benchmarks\n\n"
      << "Generated by `bench/run` (bench/bench_main.cpp); do not edit above the end marker.\n\n"
-     << "* Machine: " << machine_description() << ". Shared with other jobs: treat ratios as more reliable than "
-     << "absolute times.\n"
+     << "* Machine: " << machine_description() << ". **Shared and loaded** (other jobs compile and test on the "
+     << "same cores during the run): treat ratios as more reliable than absolute times.\n"
      << "* Libraries: GLPK " << glp_version() << ", qhull " << wb::qhull_version() << ", cddlib "
-     << wb::cdd_version() << ". Build: Release (-O3 -DNDEBUG).\n"
-     << "* Times are **medians of per-iteration CPU time** over the repetitions (Google Benchmark; fast cases "
-     << "run many iterations per repetition, slow ones one). Repetitions per benchmark: " << (quick ? "3–15 (9 for the fast ones), 1 for runs over 10 s (--quick)" : "5–15 (9 for the fast ones), 3 for runs over 10 s") << "; the `reps` note in a cell says when fewer.\n"
+     << wb::cdd_version() << ", " << wb::lrs_version() << ", " << wb::normaliz_version()
+     << " (one thread). Build: Release (-O3 -DNDEBUG).\n"
+     << "* Times are **medians of per-iteration CPU time** of the measuring thread over the repetitions (Google "
+     << "Benchmark; fast cases run many iterations per repetition, slow ones one). Repetitions per benchmark: "
+     << (opt.quick ? "3–15 (9 for the fast ones), 1 for runs over 10 s (--quick)"
+                   : "5–15 (9 for the fast ones), 3 for runs over 10 s")
+     << "; a cell says when there were fewer. An exact anchor whose first run took over 10 s has that run as its "
+     << "one measurement (`1 run`); one that did not finish within " << static_cast<int>(opt.anchor_timeout)
+     << " s is killed, and not run on the larger families of its table (`—`, see the notes).\n"
      << "* Columns: `parse` = parse_case of the generated JSON; `analyze` = wrenchcert::analyze (wrench data, "
      << "exact hull, stability, internal force); **`full`** = analyze + make_certificate (the full exact "
-     << "analysis); `hull` = build_polyhedron alone; `GLPK z1` = float_z1 (src/tools/seed_float_lp.h) on pre-converted data; "
-     << "`qhull`, `cddlib` = facet enumeration of P from its V-representation (see below).\n"
-     << "* Ratios: full/qhull, full/GLPK, cddlib/full. Peak RSS: ru_maxrss of a fresh child process that "
-     << "prepares the family and runs one full analysis (a child that does nothing peaks at "
-     << baseline_kb / 1024.0 << " MiB).\n\n";
+     << "analysis with its certificate and the certificate's self-check); `hull` = build_polyhedron alone; "
+     << "`GLPK z1` = float_z1 (src/tools/seed_float_lp.h) on pre-converted data; `qhull` (double), and the exact "
+     << "anchors `cddlib` (GMP), `lrs` (GMP), `normaliz` (mpz) = facet enumeration of P from its V-representation "
+     << "(see below).\n"
+     << "* Facets: wrenchcert / qhull / cddlib / lrs / Normaliz; every family was checked to agree before the "
+     << "timings (the benchmark stops on a disagreement).\n"
+     << "* Ratios: full/qhull, full/GLPK (above 1: wrenchcert is slower), lrs/full, normaliz/full, cddlib/full "
+     << "(above 1: wrenchcert is faster). Peak RSS: ru_maxrss of a fresh child process that prepares the family "
+     << "and runs one full analysis (a child that does nothing peaks at " << baseline_kb / 1024.0 << " MiB).\n\n";
 
   std::string group;
   for (std::size_t i = 0; i < families.size(); ++i) {
@@ -471,64 +668,110 @@ int results_mode(const std::string& path, double budget, const std::string& only
     if (f.group != group) {
       group = f.group;
       md << "\n## " << group << "\n\n"
-         << "| family | points+rays | facets exact / qhull / cddlib | verdict | parse | analyze | **full** | hull | "
-            "GLPK z1 | qhull | cddlib | full/qhull | full/GLPK | cddlib/full | peak RSS |\n"
-         << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+         << "| family | points+rays | facets | verdict | parse | analyze | **full** | hull | GLPK z1 | qhull | cddlib "
+            "| lrs | normaliz | full/qhull | full/GLPK | lrs/full | normaliz/full | cddlib/full | peak RSS |\n"
+         << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     }
-    double full = med(Method::full, f.name), q = med(Method::qhull, f.name), g = med(Method::glpk_z1, f.name),
-           c = med(Method::cddlib, f.name);
+    const double full = med(Method::full, f.name);
     char rss[32];
     std::snprintf(rss, sizeof rss, "%.1f MiB", rss_kb[f.name] / 1024.0);
-    md << "| " << f.name << " | " << r.points << "+" << r.rays << " | " << r.exact << " / " << r.qhull << " / "
-       << r.cdd << (r.mismatch ? " **MISMATCH**" : "") << " | " << r.verdict << " | "
-       << fmt_time(med(Method::parse, f.name)) << " | " << fmt_time(med(Method::analyze, f.name)) << " | **"
-       << fmt_time(full) << "**" << (reps_of(Method::full, f.name) < 5 ? " (" + std::to_string(reps_of(Method::full, f.name)) + " reps)" : "") << " | " << fmt_time(med(Method::hull, f.name)) << " | " << fmt_time(g) << " | "
-       << fmt_time(q) << " | " << fmt_time(c) << (reps_of(Method::cddlib, f.name) < 5 ? " (" + std::to_string(reps_of(Method::cddlib, f.name)) + " reps)" : "")
-       << " | " << fmt_ratio(full / q) << " | " << fmt_ratio(full / g) << " | " << fmt_ratio(c / full) << " | "
-       << rss << " |\n";
+    md << "| " << f.name << " | " << r.points << "+" << r.rays << " | " << r.exact << " / "
+       << (r.qhull >= 0 ? std::to_string(r.qhull) : "—") << " / " << anchor_text(r, Method::cddlib) << " / "
+       << anchor_text(r, Method::lrs) << " / " << anchor_text(r, Method::normaliz) << " | " << r.verdict << " | "
+       << cell(Method::parse, f.name) << " | " << cell(Method::analyze, f.name) << " | **"
+       << fmt_time(full) << "**" << (reps_of(Method::full, f.name) < 5 ? " (" + std::to_string(reps_of(Method::full, f.name)) + " reps)" : "")
+       << " | " << cell(Method::hull, f.name) << " | " << cell(Method::glpk_z1, f.name) << " | "
+       << cell(Method::qhull, f.name) << " | " << cell(Method::cddlib, f.name) << " | " << cell(Method::lrs, f.name)
+       << " | " << cell(Method::normaliz, f.name) << " | " << fmt_ratio(full / med(Method::qhull, f.name)) << " | "
+       << fmt_ratio(full / med(Method::glpk_z1, f.name)) << " | " << fmt_ratio(med(Method::lrs, f.name) / full)
+       << " | " << fmt_ratio(med(Method::normaliz, f.name) / full) << " | "
+       << fmt_ratio(med(Method::cddlib, f.name) / full) << " | " << rss << " |\n";
   }
 
-  // z1 cross-check.
-  md << "\n## z1: exact vs GLPK\n\n| family | z1 exact (7 digits, from the exact value) | z1 GLPK | note |\n|---|---|---|---|\n";
+  // Throughput.
+  if (!throughput.empty()) {
+    md << "\n## throughput (many small grasps, one process, one thread)\n\n"
+       << "Spatial grasps with 2 or 3 contacts (bench/families.cpp `throughput_cases`: 4-edge pyramids, random "
+          "rational contact points on a unit ball, fixed seeds 1002 and 1003), each parsed from its JSON text and "
+          "analysed through the library API, one after the other. Rate = cases / CPU seconds of the thread, i.e. "
+          "cases per second per core. `verdict-first` = analyze with measures `verdict,z1,internal_force` "
+          "(include/wrenchcert/measures.h: exact LPs, no hull); `analyze` = every measure; `full` = analyze + "
+          "make_certificate. Both routes gave the same stability verdict, z1 (exact) and internal-force verdict on "
+          "every case.\n\n"
+       << "| contacts | cases | verdicts (hull route) | internal force | verdict-first /s | analyze /s | **full /s** "
+          "| verdict-first per case | full per case |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& t : throughput) {
+      std::string v, k;
+      for (const auto& [name, n] : t.verdicts) v += (v.empty() ? "" : ", ") + name + " " + std::to_string(n);
+      for (const auto& [name, n] : t.internal_force) k += (k.empty() ? "" : ", ") + name + " " + std::to_string(n);
+      md << "| " << t.contacts << " | " << t.cases << " | " << v << " | " << k << " | "
+         << fmt_rate(t.verdict_first.per_second()) << " | " << fmt_rate(t.analyze.per_second()) << " | **"
+         << fmt_rate(t.full.per_second()) << "** | " << fmt_time(1e6 * t.verdict_first.cpu_seconds / t.cases)
+         << " | " << fmt_time(1e6 * t.full.cpu_seconds / t.cases) << " |\n";
+    }
+  }
+
+  // z1 cross-check and notes.
+  md << "\n## z1: exact vs GLPK, and notes\n\n| family | z1 exact (7 digits, from the exact value) | z1 GLPK | note |\n|---|---|---|---|\n";
   for (const auto& r : rows) md << "| " << r.family << " | " << r.z1_exact << " | " << r.z1_glpk << " | " << r.note << " |\n";
 
-  // Targets.
+  // Targets (issue 13).
   auto find = [&](const std::string& name) -> int {
     for (std::size_t i = 0; i < families.size(); ++i)
       if (families[i].name == name) return static_cast<int>(i);
     return -1;
   };
+  auto met = [](bool b) { return b ? "met" : "NOT met"; };
   md << "\n## Targets\n\n";
+  for (auto [name, what, limit_us] : std::vector<std::tuple<std::string, std::string, double>>{
+           {"planar_4", "Planar 4-contact", 40}, {"spatial_4x4", "Spatial 4×4", 500}, {"spatial_8x4", "Spatial 8×4", 1000}})
+    if (find(name) >= 0) {
+      double t = med(Method::full, name);
+      md << "* " << what << " full analysis with certificate ≤ " << fmt_time(limit_us) << ": **" << met(t <= limit_us)
+         << "** (" << fmt_time(t) << ").\n";
+    }
   {
     std::string worst;
     double worst_ratio = 0;
-    bool all = true;
+    bool all = true, any = false;
     for (const auto& f : families)
-      if (f.dimension == 3 && f.generators() <= 128 && f.shape == wb::Shape::cradle_or_bowl) {
+      if (f.dimension == 3 && f.edges == 8 && f.contacts >= 6 && f.shape == wb::Shape::cradle_or_bowl) {
         double r = med(Method::full, f.name) / med(Method::qhull, f.name);
+        if (std::isnan(r)) continue;
+        any = true;
         if (r > worst_ratio) { worst_ratio = r; worst = f.name; }
-        all = all && r <= 2;
+        all = all && r <= 1.5;
       }
-    md << "* Full exact analysis within 2× of qhull for every spatial family up to 16×8: **"
-       << (all ? "met" : "NOT met") << "** (worst full/qhull " << fmt_ratio(worst_ratio) << " at " << worst << ").\n";
+    if (any)
+      md << "* full/qhull ≤ 1.5 on every spatial family from 6×8 up (the bowls; qhull does not apply to force "
+            "closure): **" << met(all) << "** (worst " << fmt_ratio(worst_ratio) << " at " << worst << ").\n";
   }
-  if (int i = find("spatial_12x8"); i >= 0) {
-    double r = med(Method::cddlib, "spatial_12x8") / med(Method::full, "spatial_12x8");
-    md << "* At least 20× faster than cddlib-GMP at 12×8: **" << (r >= 20 ? "met" : "NOT met") << "** (cddlib/full "
-       << fmt_ratio(r) << ").\n";
-  }
-  if (int i = find("planar_4"); i >= 0) {
-    double t = med(Method::full, "planar_4");
-    md << "* Planar 4-contact full analysis under 100 µs: **" << (t < 100 ? "met" : "NOT met") << "** ("
-       << fmt_time(t) << ").\n";
+  for (auto [name, factor] : std::vector<std::pair<std::string, double>>{{"spatial_12x8", 3}, {"closure_128x8", 10}})
+    if (find(name) >= 0) {
+      double l = med(Method::lrs, name) / med(Method::full, name);
+      double n = med(Method::normaliz, name) / med(Method::full, name);
+      const bool ok = !std::isnan(l) && !std::isnan(n) && l >= factor && n >= factor;
+      md << "* ≥ " << factor << "× faster than lrs and Normaliz at " << name << ": **" << met(ok) << "** (lrs/full "
+         << fmt_ratio(l) << ", normaliz/full " << fmt_ratio(n) << ").\n";
+    }
+  for (const auto& t : throughput) {
+    if (t.contacts != 2) continue;
+    md << "* Throughput ≥ 5000 two-contact grasps/s/core on the verdict-first route: **"
+       << met(t.verdict_first.per_second() >= 5000) << "** (" << fmt_rate(t.verdict_first.per_second()) << ").\n"
+       << "* Throughput ≥ 1000 two-contact grasps/s/core with the full analysis: **"
+       << met(t.full.per_second() >= 1000) << "** (" << fmt_rate(t.full.per_second()) << ").\n";
   }
   {
     long worst = 0;
+    std::string where;
     for (const auto& f : families)
-      if (f.contacts == 32 && f.edges == 8) worst = std::max(worst, rss_kb[f.name]);
+      if (f.contacts == 32 && f.edges == 8 && f.shape == wb::Shape::cradle_or_bowl && rss_kb[f.name] > worst) {
+        worst = rss_kb[f.name];
+        where = f.name;
+      }
     if (worst > 0)
-      md << "* Peak memory under 256 MB at 32×8 (all 32×8 variants): **" << (worst < 256 * 1000 ? "met" : "NOT met")
-         << "** (worst " << worst / 1024.0 << " MiB).\n";
+      md << "* Peak memory (largest of the 32×8 bowls): " << worst / 1024.0 << " MiB at " << where
+         << " (compare with the previous run below the end marker).\n";
   }
   // The cliff targets: common-but-hard inputs (force closure, many contacts, huge digits).
   for (auto [name, limit_us] : std::vector<std::pair<std::string, double>>{
@@ -536,20 +779,22 @@ int results_mode(const std::string& path, double budget, const std::string& only
            {"planar_random_1024", 100e3}, {"planar_random_40_digits1000", 2e6}})
     if (find(name) >= 0) {
       double t = med(Method::full, name);
-      md << "* " << name << " full analysis within " << fmt_time(limit_us) << ": **" << (t <= limit_us ? "met" : "NOT met")
+      md << "* " << name << " full analysis within " << fmt_time(limit_us) << " (issue 12): **" << met(t <= limit_us)
          << "** (" << fmt_time(t) << ").\n";
     }
-  if (rss_kb.count("cddlib/spatial_12x8"))
-    md << "* For comparison, cddlib's peak RSS at 12×8: " << rss_kb["cddlib/spatial_12x8"] / 1024.0 << " MiB.\n";
-  if (mismatch) md << "\n**FACET COUNT MISMATCH in at least one family: see the tables.**\n";
+  for (Method m : kAnchors)
+    if (rss_kb.count(std::string(name_of(m)) + "/spatial_12x8"))
+      md << "* For comparison, " << name_of(m) << "'s peak RSS at spatial_12x8: "
+         << rss_kb[std::string(name_of(m)) + "/spatial_12x8"] / 1024.0 << " MiB (wrenchcert full: "
+         << rss_kb["spatial_12x8"] / 1024.0 << " MiB).\n";
 
-  std::string old = read_file(path), tail;
+  std::string old = read_file(opt.path), tail;
   if (auto pos = old.find(kEndMarker); pos != std::string::npos) tail = old.substr(pos + std::strlen(kEndMarker));
-  std::ofstream out(path);
+  std::ofstream out(opt.path);
   out << md.str() << "\n" << kEndMarker << tail;
   if (tail.empty()) out << "\n";
-  std::fprintf(stderr, "wrote %s\n", path.c_str());
-  return mismatch ? 3 : 0;
+  std::fprintf(stderr, "wrote %s\n", opt.path.c_str());
+  return 0;
 }
 
 }  // namespace
@@ -573,33 +818,61 @@ int main(int argc, char** argv) {
       int runs = args.end() - it > 3 ? std::stoi(*(it + 3)) : 10;
       return profile_mode(*(it + 1), *(it + 2), runs);
     }
+    AnchorLimits limits;
+    if (!value("--anchor-timeout").empty()) limits.timeout = std::stod(value("--anchor-timeout"));
     if (has("--check")) {
       std::vector<CheckRow> rows;
       bool mismatch = false;
       std::regex only_re(value("--only").empty() ? ".*" : value("--only"));
       for (const auto& f : wb::all_families())
         if (std::regex_search(f.name, only_re)) {
-          rows.push_back(check_family(f, has("--canonical"), false, 1e9));
+          rows.push_back(check_family(f, has("--canonical"), false, limits));
           mismatch = mismatch || rows.back().mismatch;
-          std::fprintf(stderr, "%s: analyze %.3g s, qhull %.3g s, cddlib %.3g s, glpk %.3g s\n", f.name.c_str(),
-                       rows.back().first_seconds[Method::analyze], rows.back().first_seconds[Method::qhull],
-                       rows.back().first_seconds[Method::cddlib], rows.back().first_seconds[Method::glpk_z1]);
+          auto& t = rows.back().first_seconds;
+          std::fprintf(stderr, "%s: analyze %.3g s, qhull %.3g s, cddlib %.3g s, lrs %.3g s, normaliz %.3g s, glpk %.3g s\n",
+                       f.name.c_str(), t[Method::analyze], t[Method::qhull], t[Method::cddlib], t[Method::lrs],
+                       t[Method::normaliz], t[Method::glpk_z1]);
         }
       print_check(rows);
       return mismatch ? 3 : 0;
     }
     if (has("--results")) {
-      double budget = value("--budget").empty() ? 2.0 : std::stod(value("--budget"));
+      ResultsOptions opt;
+      opt.path = value("--results");
+      opt.only = value("--only");
+      opt.quick = has("--quick");
+      opt.anchor_timeout = limits.timeout;
+      if (!value("--budget").empty()) opt.budget = std::stod(value("--budget"));
+      if (!value("--throughput").empty()) opt.throughput_cases = std::stoi(value("--throughput"));
       std::vector<char*> gb_argv{argv[0]};
       int gb_argc = 1;
       benchmark::Initialize(&gb_argc, gb_argv.data());
-      return results_mode(value("--results"), budget, value("--only"), has("--quick"));
+      return results_mode(opt);
+    }
+    if (has("--throughput-only")) {  // the throughput family alone, printed
+      int n = value("--throughput").empty() ? 5000 : std::stoi(value("--throughput"));
+      for (int contacts : {2, 3}) {
+        wb::ThroughputResult t = wb::run_throughput(contacts, n);
+        std::printf("%d contacts, %d cases: verdict-first %.0f/s, analyze %.0f/s, full %.0f/s (CPU)%s%s\n", contacts,
+                    n, t.verdict_first.per_second(), t.analyze.per_second(), t.full.per_second(),
+                    t.disagreement.empty() ? "" : "; ROUTE DISAGREEMENT: ", t.disagreement.c_str());
+        if (!t.disagreement.empty()) return 3;
+      }
+      return 0;
     }
     const bool smoke = has("--smoke");
     // Remaining flags go to Google Benchmark.
     std::vector<char*> gb_argv{argv[0]};
     for (int i = 1; i < argc; ++i)
       if (std::string(argv[i]) != "--smoke") gb_argv.push_back(argv[i]);
+    if (smoke)  // the throughput family's route agreement on a few cases
+      for (int contacts : {2, 3}) {
+        wb::ThroughputResult t = wb::run_throughput(contacts, 100);
+        if (!t.disagreement.empty()) {
+          std::fprintf(stderr, "ROUTE DISAGREEMENT: %s\n", t.disagreement.c_str());
+          return 3;
+        }
+      }
     int gb_argc = static_cast<int>(gb_argv.size());
     benchmark::Initialize(&gb_argc, gb_argv.data());
     bool mismatch = false;
@@ -608,7 +881,7 @@ int main(int argc, char** argv) {
     for (const auto& f : wb::all_families()) {
       if (smoke && f.generators() > 40) continue;
       if (smoke) {
-        CheckRow r = check_family(f, false, false, 1e9);
+        CheckRow r = check_family(f, false, false, limits);
         mismatch = mismatch || r.mismatch;
       }
       for (Method m : kMethods) {

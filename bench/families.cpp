@@ -183,11 +183,56 @@ std::string random_planar_case(const FamilySpec& f) {
 
 }  // namespace
 
+std::vector<std::string> throughput_cases(int contacts, int count, unsigned seed) {
+  // Directions: every primitive Pythagorean quadruple with d <= 25 (exact
+  // unit normals), and the upward ones, so that about half of the grasps
+  // have a contact underneath and the verdicts mix.
+  const std::vector<Quad> all = upward_quadruples(true), up = upward_quadruples(false);
+  const std::array<Rational, 5> mus{Rational(1, 4), Rational(1, 3), Rational(1, 2), Rational(2, 3), Rational(1)};
+  std::mt19937 rng(seed);
+  std::vector<std::string> out;
+  out.reserve(static_cast<std::size_t>(count));
+  for (int k = 0; k < count; ++k) {
+    json cs = json::array();
+    std::vector<Quad> chosen;
+    for (int i = 0; i < contacts; ++i) {
+      const bool upward = rng() % 2 == 0;
+      const std::vector<Quad>& pool = upward ? up : all;
+      Quad u = pool[rng() % pool.size()];
+      // Distinct contact points (a repeated one would be a valid but dull case).
+      auto same = [&u](const Quad& q) { return q.a == u.a && q.b == u.b && q.c == u.c; };
+      while (std::any_of(chosen.begin(), chosen.end(), same)) u = all[rng() % all.size()];
+      chosen.push_back(u);
+      cs.push_back({{"name", "c" + std::to_string(i)},
+                    {"kind", "environment"},
+                    {"position", {num(Rational(-u.a, u.d)), num(Rational(-u.b, u.d)), num(Rational(-u.c, u.d))}},
+                    {"normal", {u.a, u.b, u.c}},
+                    {"mu", num(mus[rng() % mus.size()])}});
+    }
+    const Rational cx(static_cast<long>(rng() % 21) - 10, 50), cy(static_cast<long>(rng() % 21) - 10, 50);
+    json doc = {{"name", "throughput_" + std::to_string(contacts) + "_" + std::to_string(k)},
+                {"description", "benchmark throughput family (bench/families.cpp)"},
+                {"dimension", 3},
+                {"object",
+                 {{"center_of_mass", {num(cx), num(cy), 0}},
+                  {"reference_point", {0, 0, 0}},
+                  {"weight", 1},
+                  {"gravity_direction", {0, 0, -1}}}},
+                {"friction", {{"edges", 4}, {"pyramid", "inscribed"}}},
+                {"contacts", cs}};
+    out.push_back(doc.dump());
+  }
+  return out;
+}
+
 std::vector<FamilySpec> all_families() {
   std::vector<FamilySpec> out;
   for (int n : {2, 4, 8, 16, 32, 64})
     out.push_back({"planar_" + std::to_string(n), "planar cradle", 2, n, 2, 0, ForceMode::normal_joint});
   const std::vector<std::pair<int, int>> sizes{{4, 4}, {8, 4}, {12, 4}, {6, 8}, {12, 8}, {16, 8}, {32, 8}};
+  // The smallest grasps (two and three fingers), without force control.
+  for (int n : {2, 3})
+    out.push_back({"spatial_" + std::to_string(n) + "x4", "spatial bowl", 3, n, 4, 0, ForceMode::normal_joint});
   for (int fc : {0, 1, 2})
     for (auto [n, s] : sizes) {
       std::string name = "spatial_" + std::to_string(n) + "x" + std::to_string(s);

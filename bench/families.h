@@ -48,4 +48,12 @@ std::vector<FamilySpec> all_families();
 /// The case-file text of a family (a valid docs/case-format.md document).
 std::string case_json(const FamilySpec& f);
 
+/// The throughput family: `count` spatial grasps with `contacts` contacts
+/// each (4-edge inscribed pyramids, mu from {1/4, 1/3, 1/2, 2/3, 1}), a unit
+/// ball with contacts at rational points -n of the sphere (normals from
+/// primitive Pythagorean quadruples, half of them drawn from the upward
+/// ones), the centre of mass at a random (x, y, 0) with |x|, |y| <= 1/5;
+/// std::mt19937(seed) decides everything.
+std::vector<std::string> throughput_cases(int contacts, int count, unsigned seed);
+
 }  // namespace wrenchcert_bench

@@ -1,0 +1,120 @@
+#include "throughput.h"
+
+#include "families.h"
+
+#include "wrenchcert/analyze.h"
+#include "wrenchcert/case_io.h"
+#include "wrenchcert/certificate.h"
+#include "wrenchcert/measures.h"
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <ctime>
+#include <functional>
+#include <optional>
+#include <vector>
+
+namespace wrenchcert_bench {
+
+namespace wc = wrenchcert;
+
+namespace {
+
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// What both routes must agree on, exactly.
+struct Outcome {
+  wc::Verdict verdict = wc::Verdict::infeasible;
+  int z1_sign = 0;
+  bool z1_infinite = false;
+  std::optional<wc::Rational> z1_squared;
+  wc::InternalForceVerdict internal_force = wc::InternalForceVerdict::never;
+  bool operator==(const Outcome& o) const {
+    return verdict == o.verdict && z1_sign == o.z1_sign && z1_infinite == o.z1_infinite &&
+           z1_squared == o.z1_squared && internal_force == o.internal_force;
+  }
+};
+
+Outcome outcome_of(const wc::Analysis& a) {
+  Outcome o;
+  if (a.stability) {
+    o.verdict = a.stability->verdict;
+    o.z1_sign = a.stability->z1.sign;
+    o.z1_infinite = a.stability->z1.infinite;
+    o.z1_squared = a.stability->z1.squared;
+  }
+  o.internal_force = a.internal_force.verdict;
+  return o;
+}
+
+ThroughputRoute timed(const std::vector<std::string>& cases, const std::function<long(std::size_t)>& body) {
+  ThroughputRoute r;
+  r.cases = static_cast<int>(cases.size());
+  const double c0 = thread_cpu_seconds();
+  const auto w0 = std::chrono::steady_clock::now();
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    long x = body(i);
+    benchmark::DoNotOptimize(x);
+  }
+  r.cpu_seconds = thread_cpu_seconds() - c0;
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  return r;
+}
+
+}  // namespace
+
+ThroughputResult run_throughput(int contacts, int count) {
+  ThroughputResult out;
+  out.contacts = contacts;
+  out.cases = count;
+  const std::vector<std::string> cases = throughput_cases(contacts, count, 1000u + static_cast<unsigned>(contacts));
+  auto name = [&](std::size_t i) { return "throughput_" + std::to_string(contacts) + "_" + std::to_string(i) + ".json"; };
+
+  // Untimed warm-up on a few cases: the process-wide memo tables (circle
+  // points, GLPK's environment) are filled outside the measurement.
+  for (std::size_t i = 0; i < cases.size() && i < 5; ++i) {
+    wc::Model m = wc::parse_case(cases[i], name(i));
+    wc::Analysis a = wc::analyze(m);
+    benchmark::DoNotOptimize(a);
+  }
+
+  wc::AnalyzeOptions verdict_first;
+  verdict_first.measures = wc::parse_measures("verdict,z1,internal_force");
+  std::vector<Outcome> first(cases.size());
+  out.verdict_first = timed(cases, [&](std::size_t i) {
+    wc::Model m = wc::parse_case(cases[i], name(i));
+    wc::Analysis a = wc::analyze(m, verdict_first);
+    first[i] = outcome_of(a);
+    return static_cast<long>(a.internal_force.verdict);
+  });
+  std::vector<Outcome> hull(cases.size());
+  out.analyze = timed(cases, [&](std::size_t i) {
+    wc::Model m = wc::parse_case(cases[i], name(i));
+    wc::Analysis a = wc::analyze(m);
+    hull[i] = outcome_of(a);
+    return static_cast<long>(a.polyhedron ? a.polyhedron->facets.size() : 0);
+  });
+  out.full = timed(cases, [&](std::size_t i) {
+    wc::Model m = wc::parse_case(cases[i], name(i));
+    wc::Analysis a = wc::analyze(m);
+    nlohmann::json cert = wc::make_certificate(m, a, cases[i]);
+    return static_cast<long>(cert.size());
+  });
+
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    ++out.verdicts[wc::to_string(hull[i].verdict)];
+    ++out.internal_force[wc::to_string(hull[i].internal_force)];
+    if (!(first[i] == hull[i]) && out.disagreement.empty())
+      out.disagreement = name(i) + ": the verdict-first route gives " + wc::to_string(first[i].verdict) + " / " +
+                         wc::to_string(first[i].internal_force) + ", the hull route " + wc::to_string(hull[i].verdict) +
+                         " / " + wc::to_string(hull[i].internal_force) + " (or z1 differs)";
+  }
+  return out;
+}
+
+}  // namespace wrenchcert_bench

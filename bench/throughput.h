@@ -1,0 +1,36 @@
+// The throughput family: many small spatial grasps analysed one after the
+// other through the library API in one process (one thread), reported as
+// cases per second per core (CPU time of the calling thread).
+#pragma once
+
+#include <map>
+#include <string>
+
+namespace wrenchcert_bench {
+
+struct ThroughputRoute {
+  double cpu_seconds = 0;   ///< thread CPU time of the whole loop
+  double wall_seconds = 0;
+  double per_second() const { return cpu_seconds > 0 ? cases / cpu_seconds : 0; }
+  int cases = 0;
+};
+
+struct ThroughputResult {
+  int contacts = 0;
+  int cases = 0;
+  /// Every case parsed from its JSON text inside the timed loop, then:
+  ThroughputRoute verdict_first;  ///< analyze with measures verdict,z1,internal_force (no hull)
+  ThroughputRoute analyze;        ///< analyze, every measure (exact hull)
+  ThroughputRoute full;           ///< analyze + make_certificate (with its self-check)
+  std::map<std::string, int> verdicts;            ///< stability verdict -> cases
+  std::map<std::string, int> internal_force;      ///< internal-force verdict -> cases
+  /// Empty when every case got the same stability verdict, z1 (exact) and
+  /// internal-force verdict on the verdict-first and the hull route.
+  std::string disagreement;
+};
+
+/// Generate `count` grasps with `contacts` contacts (families.h
+/// throughput_cases, seed fixed per contact count) and run the three routes.
+ThroughputResult run_throughput(int contacts, int count);
+
+}  // namespace wrenchcert_bench
