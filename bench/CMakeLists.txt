@@ -10,6 +10,12 @@ find_path(LRS_INCLUDE_DIR lrslib/lrslib.h)
 find_library(NORMALIZ_LIBRARY normaliz)
 find_path(NORMALIZ_INCLUDE_DIR libnormaliz/libnormaliz.h)
 find_library(GMPXX_LIBRARY gmpxx)
+# Debian's Normaliz is built with e-antic: its headers instantiate e-antic's
+# number-field class, so the bench links libeanticxx when it is there.
+find_library(EANTICXX_LIBRARY eanticxx)
+if(NOT EANTICXX_LIBRARY)
+  set(EANTICXX_LIBRARY "")
+endif()
 
 if(NOT QHULL_R_LIBRARY OR NOT QHULL_R_INCLUDE_DIR OR NOT CDDGMP_LIBRARY OR NOT CDD_INCLUDE_DIR OR NOT GLPK_LIBRARY
    OR NOT LRS_LIBRARY OR NOT LRS_INCLUDE_DIR OR NOT NORMALIZ_LIBRARY OR NOT NORMALIZ_INCLUDE_DIR)
@@ -23,7 +29,7 @@ add_executable(wrenchcert_bench bench_main.cpp families.cpp baselines.cpp cdd_hu
 target_include_directories(wrenchcert_bench PRIVATE ${PROJECT_SOURCE_DIR}/src ${QHULL_R_INCLUDE_DIR} ${CDD_INCLUDE_DIR}
                            ${GLPK_INCLUDE_DIR} ${LRS_INCLUDE_DIR} ${NORMALIZ_INCLUDE_DIR})
 target_link_libraries(wrenchcert_bench PRIVATE wrenchcert::wrenchcert benchmark::benchmark
-                      ${QHULL_R_LIBRARY} ${CDDGMP_LIBRARY} ${LRS_LIBRARY} ${NORMALIZ_LIBRARY} ${GMPXX_LIBRARY}
+                      ${QHULL_R_LIBRARY} ${CDDGMP_LIBRARY} ${LRS_LIBRARY} ${NORMALIZ_LIBRARY} ${EANTICXX_LIBRARY} ${GMPXX_LIBRARY}
                       ${GLPK_LIBRARY} ${GMP_LIBRARY})
 target_compile_options(wrenchcert_bench PRIVATE -Wall -Wextra)
 

@@ -119,6 +119,9 @@ wc::InputLimits limits_of(const wb::FamilySpec& f) {
   return l;
 }
 
+// The analysis options that go with those limits (--max-generators).
+wc::AnalyzeOptions options_of(const wb::FamilySpec& f) { return wc::analyze_options(limits_of(f)); }
+
 Prepared& prepared(const wb::FamilySpec& f) {
   static std::map<std::string, std::unique_ptr<Prepared>> cache;
   auto& slot = cache[f.name];
@@ -144,16 +147,16 @@ long run_once(const Prepared& p, Method m) {
       return static_cast<long>(model.contacts.size());
     }
     case Method::analyze: {
-      wc::Analysis a = wc::analyze(p.model);
+      wc::Analysis a = wc::analyze(p.model, options_of(p.spec));
       return static_cast<long>(a.polyhedron->facets.size());
     }
     case Method::full: {
-      wc::Analysis a = wc::analyze(p.model);
+      wc::Analysis a = wc::analyze(p.model, options_of(p.spec));
       nlohmann::json cert = wc::make_certificate(p.model, a, p.json);
       return static_cast<long>(a.polyhedron->facets.size() + cert.size());
     }
     case Method::hull: {
-      wc::Polyhedron P = wc::build_polyhedron(p.data);
+      wc::Polyhedron P = wc::build_polyhedron(p.data, options_of(p.spec).hull);
       return static_cast<long>(P.facets.size());
     }
     case Method::glpk_z1: {
@@ -165,7 +168,7 @@ long run_once(const Prepared& p, Method m) {
     case Method::lrs: return wb::lrs_facets(p.vrep).facets;
     case Method::normaliz: return wb::normaliz_facets(p.vrep).facets;
     case Method::quality: {
-      wc::AnalyzeOptions options;
+      wc::AnalyzeOptions options = options_of(p.spec);
       options.quality = true;
       wc::Analysis a = wc::analyze(p.model, options);
       return static_cast<long>(a.quality->gws_l1 ? a.quality->gws_l1->facets.size() : 0);
@@ -298,7 +301,7 @@ CheckRow check_family(const wb::FamilySpec& f, bool canonical, bool time_all, An
   row.rays = static_cast<int>(p.vrep.rays.size());
   row.generators = row.points + row.rays;
   auto t0 = std::chrono::steady_clock::now();
-  wc::Analysis a = wc::analyze(p.model);
+  wc::Analysis a = wc::analyze(p.model, options_of(f));
   row.first_seconds[Method::analyze] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   row.exact = static_cast<int>(a.polyhedron->facets.size());
   row.verdict = wc::to_string(a.stability->verdict);
@@ -324,9 +327,16 @@ CheckRow check_family(const wb::FamilySpec& f, bool canonical, bool time_all, An
 
   // P = R^n (force closure): the cone is not pointed, so the sliced-cone
   // qhull baseline does not apply.
+  // P of lower dimension (two contacts: no moment about the line through
+  // them): qhull needs a full-dimensional input; the anchors work in P's
+  // affine hull like wrenchcert.
   const bool whole = a.polyhedron->whole_space();
+  const bool flat = !a.polyhedron->equations.empty();
   if (whole) {
     row.note += "P = R^n (force closure): qhull baseline not applicable; ";
+  } else if (flat) {
+    row.note += "P has dimension " + std::to_string(a.polyhedron->dimension) +
+                " < n: the sliced-cone qhull baseline needs a full-dimensional P; ";
   } else {
     t0 = std::chrono::steady_clock::now();
     wb::HullCount q = wb::qhull_facets(p.dvrep);
@@ -363,9 +373,10 @@ CheckRow check_family(const wb::FamilySpec& f, bool canonical, bool time_all, An
   // qhull rounds the input to double: on many-digit inputs its merged facet
   // count is reported, not counted as a mismatch (the exact anchors decide).
   const bool float_can_merge = f.digits > 17;
-  if (float_can_merge && !whole && row.qhull != row.exact)
+  const bool qhull_applies = !whole && !flat;
+  if (float_can_merge && qhull_applies && row.qhull != row.exact)
     row.note += "qhull (double input) finds " + std::to_string(row.qhull) + " facets; ";
-  row.mismatch = (!whole && !float_can_merge && row.qhull != row.exact) || anchor_failed;
+  row.mismatch = (qhull_applies && !float_can_merge && row.qhull != row.exact) || anchor_failed;
   for (const auto& [m, c] : row.anchor) row.mismatch = row.mismatch || c != row.exact;
   if (row.mismatch) {
     std::string counts = "wrenchcert " + std::to_string(row.exact) + ", qhull " + std::to_string(row.qhull);

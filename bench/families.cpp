@@ -251,6 +251,7 @@ std::vector<FamilySpec> all_families() {
   for (int n : {6, 12, 32, 64, 128}) {
     FamilySpec f{"closure_" + std::to_string(n) + "x8", "spatial force closure", 3, n, 8, 0, ForceMode::normal_joint};
     f.shape = Shape::closure;
+    f.raised_limits = n * 8 + 1 > 1024;  // 128 x 8 rays and the gravity point: 1025 generators
     out.push_back(f);
   }
   for (int n : {64, 256, 1024}) {

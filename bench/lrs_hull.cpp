@@ -14,6 +14,7 @@
 #define MA
 #define GMP
 extern "C" {
+#include <lrslib/lrsrestart.h>  // lrslib.h uses lrs_restart_dat without including it
 #include <lrslib/lrslib.h>
 }
 #undef positive
