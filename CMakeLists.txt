@@ -106,6 +106,7 @@ target_compile_definitions(wrenchcert_hull PRIVATE CGAL_EIGEN3_ENABLED)
 # --- analysis: stability, internal force, analyze, certificate, report.
 add_library(wrenchcert_analysis STATIC
   src/analysis/stability.cpp
+  src/analysis/nearest_point_guided.cpp
   src/analysis/internal_force.cpp
   src/analysis/analyze.cpp
   src/analysis/certificate.cpp

@@ -47,6 +47,7 @@ add_executable(wrenchcert_tests
   float_lp_test.cpp
   internal_force_test.cpp
   lineality_test.cpp
+  nearest_point_test.cpp
   polyhedron_test.cpp
   properties_test.cpp
   quality_test.cpp

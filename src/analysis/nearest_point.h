@@ -1,9 +1,13 @@
 // The point of P nearest the origin (internal to the analysis layer): one
-// exact convex QP (or LP) over P's V-representation, CGAL's QP solver.
+// exact convex QP (or LP) over P's V-representation, CGAL's QP solver; or,
+// in the metric M^-1, from P's facets with exactly verified KKT conditions.
 #pragma once
 
 #include "hull/exact_lp.h"
 #include "wrenchcert/polyhedron.h"
+
+#include <optional>
+#include <vector>
 
 namespace wrenchcert::internal {
 
@@ -14,5 +18,21 @@ namespace wrenchcert::internal {
 /// Precondition: P non-empty.  Throws InternalError if the program has no
 /// optimum (it always has one for a non-empty P).
 ProgramSolution nearest_point_program(const Polyhedron& P, const RMat* metric_inv, const RMat* kinv);
+
+/// The Q in P minimising Q^T M^-1 Q (M symmetric positive definite) from
+/// P's facets and equations, without the QP: a float least-distance solve
+/// (Lawson-Hanson NNLS on the Cholesky-transformed facets) proposes the
+/// tight facets S; Q = -M C^T x with (C M C^T) x = -beta over S and the
+/// equations, exactly; Q is returned only when the KKT conditions hold
+/// exactly (x >= 0 on S, a.Q <= b for every facet, every equation), which
+/// make it the program's unique optimum.  nullopt (use
+/// nearest_point_program) when the proposal does not verify, or when the
+/// origin is in P.  Source: nearest_point_guided.cpp.
+std::optional<RVec> nearest_point_from_facets(const Polyhedron& P, const RMat& M);
+
+/// The exact half of nearest_point_from_facets: the KKT point for the given
+/// proposal of tight facets (indices into P.facets), or nullopt when it
+/// fails any condition.
+std::optional<RVec> nearest_point_kkt(const Polyhedron& P, const RMat& M, const std::vector<std::size_t>& tight);
 
 }  // namespace wrenchcert::internal

@@ -284,8 +284,16 @@ StabilityResult analyze_stability(const Model& model, const WrenchData& data, co
   }
 
   r.verdict = Verdict::non_equilibrium;
-  ProgramSolution s = nearest_point_program(P, &Minv, nullptr);
-  RVec q(s.x.begin(), s.x.begin() + static_cast<long>(n));
+  // The optimum is unique (M^-1 is positive definite): the facet route, when
+  // its KKT check passes, gives the same point as the QP over the generators.
+  std::optional<RVec> guided = nearest_point_from_facets(P, M);
+  RVec q;
+  if (guided) {
+    q = std::move(*guided);
+  } else {
+    ProgramSolution s = nearest_point_program(P, &Minv, nullptr);
+    q = RVec(s.x.begin(), s.x.begin() + static_cast<long>(n));
+  }
   r.nearest_point = q;
   r.z = measure_from_squared(-1, quad(Minv, q));
   r.z.basis = MeasureBasis::nearest_point_qp;

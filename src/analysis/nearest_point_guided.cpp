@@ -1,0 +1,244 @@
+// The nearest point of P from its facets: a float least-distance solve
+// proposes which facets are tight, the exact KKT conditions decide
+// (analysis/nearest_point.h; docs/theory.md, "non-equilibrium").
+#include "analysis/nearest_point.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <vector>
+
+namespace wrenchcert::internal {
+
+namespace {
+
+using Dense = std::vector<double>;  // row-major
+
+// Solve the small symmetric system A z = r (p x p) by Gaussian elimination
+// with partial pivoting; false when a pivot is negligible.
+bool solve_small(std::vector<double> A, std::vector<double> r, std::size_t p, std::vector<double>& z) {
+  for (std::size_t c = 0; c < p; ++c) {
+    std::size_t piv = c;
+    for (std::size_t i = c + 1; i < p; ++i)
+      if (std::fabs(A[i * p + c]) > std::fabs(A[piv * p + c])) piv = i;
+    double scale = 0;
+    for (std::size_t j = 0; j < p; ++j) scale = std::max(scale, std::fabs(A[c * p + j]));
+    if (!(std::fabs(A[piv * p + c]) > 1e-12 * std::max(scale, 1e-300))) return false;
+    if (piv != c) {
+      for (std::size_t j = 0; j < p; ++j) std::swap(A[c * p + j], A[piv * p + j]);
+      std::swap(r[c], r[piv]);
+    }
+    for (std::size_t i = c + 1; i < p; ++i) {
+      const double f = A[i * p + c] / A[c * p + c];
+      if (f == 0) continue;
+      for (std::size_t j = c; j < p; ++j) A[i * p + j] -= f * A[c * p + j];
+      r[i] -= f * r[c];
+    }
+  }
+  z.assign(p, 0);
+  for (std::size_t c = p; c-- > 0;) {
+    double s = r[c];
+    for (std::size_t j = c + 1; j < p; ++j) s -= A[c * p + j] * z[j];
+    z[c] = s / A[c * p + c];
+  }
+  return std::all_of(z.begin(), z.end(), [](double v) { return std::isfinite(v); });
+}
+
+// Lawson-Hanson NNLS: u >= 0 minimising |E u - f| (E is k x m, column j at
+// E[j * k ...]).  Returns the passive set (u_j > 0), or nullopt when the
+// iteration does not settle.
+std::optional<std::vector<std::size_t>> nnls(const Dense& E, const Dense& f, std::size_t k, std::size_t m) {
+  std::vector<double> u(m, 0.0), res(f), w(m);
+  std::vector<char> passive(m, 0);
+  auto column = [&](std::size_t j) { return &E[j * k]; };
+  auto residual = [&] {
+    res = f;
+    for (std::size_t j = 0; j < m; ++j)
+      if (u[j] != 0)
+        for (std::size_t i = 0; i < k; ++i) res[i] -= column(j)[i] * u[j];
+  };
+  const double tol = 1e-11;
+  for (std::size_t outer = 0; outer < 3 * m + 10; ++outer) {
+    residual();
+    std::size_t t = m;
+    double best = tol;
+    for (std::size_t j = 0; j < m; ++j) {
+      if (passive[j]) continue;
+      double s = 0;
+      for (std::size_t i = 0; i < k; ++i) s += column(j)[i] * res[i];
+      w[j] = s;
+      if (s > best) {
+        best = s;
+        t = j;
+      }
+    }
+    if (t == m) {
+      std::vector<std::size_t> out;
+      for (std::size_t j = 0; j < m; ++j)
+        if (passive[j]) out.push_back(j);
+      return out;
+    }
+    passive[t] = 1;
+    for (std::size_t inner = 0; inner < 3 * k + 10; ++inner) {
+      std::vector<std::size_t> Pset;
+      for (std::size_t j = 0; j < m; ++j)
+        if (passive[j]) Pset.push_back(j);
+      const std::size_t p = Pset.size();
+      if (p > k) return std::nullopt;  // more than k independent columns cannot be
+      std::vector<double> A(p * p), r(p), z;
+      for (std::size_t a = 0; a < p; ++a) {
+        for (std::size_t b = 0; b < p; ++b) {
+          double s = 0;
+          for (std::size_t i = 0; i < k; ++i) s += column(Pset[a])[i] * column(Pset[b])[i];
+          A[a * p + b] = s;
+        }
+        double s = 0;
+        for (std::size_t i = 0; i < k; ++i) s += column(Pset[a])[i] * f[i];
+        r[a] = s;
+      }
+      if (!solve_small(A, r, p, z)) return std::nullopt;
+      if (std::all_of(z.begin(), z.end(), [](double v) { return v > 0; })) {
+        for (std::size_t a = 0; a < p; ++a) u[Pset[a]] = z[a];
+        break;
+      }
+      double alpha = 1;
+      for (std::size_t a = 0; a < p; ++a)
+        if (z[a] <= 0) {
+          const double x = u[Pset[a]];
+          alpha = std::min(alpha, x / (x - z[a]));
+        }
+      for (std::size_t a = 0; a < p; ++a) {
+        double& x = u[Pset[a]];
+        x += alpha * (z[a] - x);
+        if (x <= tol * 1e-3) {
+          x = 0;
+          passive[Pset[a]] = 0;
+        }
+      }
+      if (inner + 1 == 3 * k + 10) return std::nullopt;
+    }
+  }
+  return std::nullopt;
+}
+
+// Lower Cholesky factor of the symmetric positive definite M (double).
+std::optional<Dense> cholesky(const RMat& M) {
+  const std::size_t n = M.rows;
+  Dense L(n * n, 0.0);
+  for (std::size_t j = 0; j < n; ++j) {
+    double d = to_double(M(j, j));
+    for (std::size_t k = 0; k < j; ++k) d -= L[j * n + k] * L[j * n + k];
+    if (!(d > 0)) return std::nullopt;
+    L[j * n + j] = std::sqrt(d);
+    for (std::size_t i = j + 1; i < n; ++i) {
+      double s = to_double(M(i, j));
+      for (std::size_t k = 0; k < j; ++k) s -= L[i * n + k] * L[j * n + k];
+      L[i * n + j] = s / L[j * n + j];
+    }
+  }
+  return L;
+}
+
+// The facets that the float least-distance solve finds tight: min |y|
+// subject to (L^T a) . y <= b (q = L y, M = L L^T, so |y|^2 = q^T M^-1 q),
+// as NNLS (Lawson and Hanson, "Solving Least Squares Problems", ch. 23).
+std::optional<std::vector<std::size_t>> proposed_tight_facets(const Polyhedron& P, const RMat& M) {
+  const std::size_t n = static_cast<std::size_t>(P.n);
+  auto L = cholesky(M);
+  if (!L) return std::nullopt;
+  // Rows g . y >= h with g = -(L^T a) / s, h = -b / s: the facets, then each
+  // equation as two inequalities.
+  std::vector<std::pair<RVec const*, Rational const*>> rows;
+  for (const auto& f : P.facets) rows.emplace_back(&f.a, &f.b);
+  const std::size_t facets = rows.size();
+  for (const auto& e : P.equations) rows.emplace_back(&e.a, &e.b);
+  const std::size_t m = facets + 2 * P.equations.size(), k = n + 1;
+  Dense E(m * k);
+  std::size_t col = 0;
+  auto put = [&](const RVec& a, const Rational& b, double sign) {
+    double* c = &E[col++ * k];
+    double s = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      double v = 0;  // (L^T a)_i = sum_r L(r, i) a_r
+      for (std::size_t r = i; r < n; ++r) v += (*L)[r * n + i] * to_double(a[r]);
+      c[i] = -sign * v;
+      s += v * v;
+    }
+    c[n] = -sign * to_double(b);
+    s = std::sqrt(s + c[n] * c[n]);
+    if (!(s > 0) || !std::isfinite(s)) return false;
+    for (std::size_t i = 0; i < k; ++i) c[i] /= s;
+    return true;
+  };
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    if (!put(*rows[r].first, *rows[r].second, 1.0)) return std::nullopt;
+    if (r >= facets && !put(*rows[r].first, *rows[r].second, -1.0)) return std::nullopt;
+  }
+  Dense f(k, 0.0);
+  f[n] = 1;
+  auto passive = nnls(E, f, k, m);
+  if (!passive) return std::nullopt;
+  std::vector<std::size_t> tight;
+  for (std::size_t j : *passive)
+    if (j < facets) tight.push_back(j);
+  return tight;
+}
+
+}  // namespace
+
+std::optional<RVec> nearest_point_from_facets(const Polyhedron& P, const RMat& M) {
+  const std::size_t n = static_cast<std::size_t>(P.n);
+  if (P.empty || M.rows != n || M.cols != n) return std::nullopt;
+  auto tight = proposed_tight_facets(P, M);
+  if (!tight) return std::nullopt;
+  return nearest_point_kkt(P, M, *tight);
+}
+
+std::optional<RVec> nearest_point_kkt(const Polyhedron& P, const RMat& M, const std::vector<std::size_t>& proposed) {
+  const std::size_t n = static_cast<std::size_t>(P.n);
+  if (P.empty || M.rows != n || M.cols != n) return std::nullopt;
+  for (std::size_t i : proposed)
+    if (i >= P.facets.size()) return std::nullopt;
+  const std::vector<std::size_t>* tight = &proposed;
+  // C: the proposed tight facets, then the equations; beta their right sides.
+  std::vector<const RVec*> C;
+  std::vector<const Rational*> beta;
+  for (std::size_t i : *tight) {
+    C.push_back(&P.facets[i].a);
+    beta.push_back(&P.facets[i].b);
+  }
+  for (const auto& e : P.equations) {
+    C.push_back(&e.a);
+    beta.push_back(&e.b);
+  }
+  const std::size_t c = C.size();
+  if (c == 0) return std::nullopt;  // the origin itself would be nearest: not a non-equilibrium case
+  // H x = -beta with H = C M C^T; then q = -M C^T x satisfies C q = beta and
+  // 2 M^-1 q + C^T (2 x) = 0 (stationarity), whichever solution x is.
+  std::vector<RVec> MCt(c);  // M c_i
+  for (std::size_t i = 0; i < c; ++i) MCt[i] = M * *C[i];
+  RMat H(c, c);
+  RVec rhs(c);
+  for (std::size_t i = 0; i < c; ++i) {
+    for (std::size_t j = 0; j < c; ++j) H(i, j) = dot(*C[i], MCt[j]);
+    rhs[i] = -*beta[i];
+  }
+  auto x = solve(H, rhs);
+  if (!x) return std::nullopt;
+  // Dual feasibility: multipliers of the inequalities >= 0 (equations: free).
+  for (std::size_t i = 0; i < tight->size(); ++i)
+    if ((*x)[i] < 0) return std::nullopt;
+  RVec q(n);
+  for (std::size_t i = 0; i < c; ++i)
+    if (sgn((*x)[i]) != 0) q = q - (*x)[i] * MCt[i];
+  // Primal feasibility against every facet and equation, exactly.  With
+  // complementary slackness (C q = beta) these are the KKT conditions of the
+  // strictly convex program: q is its unique optimum.
+  for (const auto& f : P.facets)
+    if (dot(f.a, q) > f.b) return std::nullopt;
+  for (const auto& e : P.equations)
+    if (dot(e.a, q) != e.b) return std::nullopt;
+  return q;
+}
+
+}  // namespace wrenchcert::internal
