@@ -79,6 +79,25 @@ TEST(NearestPointFromFacets, WrongProposalsAreRefused) {
   EXPECT_EQ(*fast, (RVec{1, 1}));
 }
 
+// z1's program min |K^-1 Q|_1 over P, K = I: on {w1 + 2 w2 >= 2} (a line
+// along e3) the only minimiser is (0, 1, 0) with value 1 (moving weight to
+// w1 costs twice as much, any w3 adds |w3|).  On {w1 + w2 >= 2} every point
+// of the segment from (2, 0, 0) to (0, 2, 0) is optimal: no unique optimum,
+// so the facet route must decline.
+TEST(NearestPointZ1FromFacets, UniqueOptimumOrNothing) {
+  const RMat I = RMat::identity(3);
+  Polyhedron P = build_polyhedron_from_generators(
+      3, {point({2, 0, 0}), ray({2, -1, 0}), ray({-2, 1, 0}), ray({1, 1, 0}), ray({0, 0, 1}), ray({0, 0, -1})});
+  ASSERT_EQ(P.facets.size(), 1u);
+  auto u = nearest_point_z1_from_facets(P, I);
+  ASSERT_TRUE(u.has_value());
+  EXPECT_EQ(u->u, (RVec{0, 1, 0}));
+  EXPECT_EQ(u->value, 1);
+  Polyhedron Q = build_polyhedron_from_generators(
+      3, {point({2, 0, 0}), ray({1, -1, 0}), ray({-1, 1, 0}), ray({1, 1, 0}), ray({0, 0, 1}), ray({0, 0, -1})});
+  EXPECT_FALSE(nearest_point_z1_from_facets(Q, I).has_value());
+}
+
 // The origin in P: no facet is tight at the optimum 0, nothing to propose.
 TEST(NearestPointFromFacets, OriginInsideGivesNothing) {
   Polyhedron P = build_polyhedron_from_generators(2, {point({-1, -1}), point({1, -1}), point({0, 2})});
@@ -92,7 +111,7 @@ TEST(NearestPointFromFacets, OriginInsideGivesNothing) {
 TEST(NearestPointFromFacets, EqualsTheExactQp) {
   std::mt19937 rng(1312);
   auto small = [&](int lo, int hi) { return static_cast<long>(lo + static_cast<int>(rng() % static_cast<unsigned>(hi - lo + 1))); };
-  int compared = 0, answered = 0;
+  int compared = 0, answered = 0, answered_z1 = 0;
   for (int trial = 0; trial < 120; ++trial) {
     const std::size_t n = trial % 2 ? 6 : 3;
     const int shape = trial % 4;  // 0: polytope, 1: rays, 2: a line, 3: in a hyperplane
@@ -139,7 +158,20 @@ TEST(NearestPointFromFacets, EqualsTheExactQp) {
       ++answered;
       EXPECT_EQ(*q, expected) << "trial " << trial;
     }
+    // z1's l1 program with K = B + 5 I (nonsingular: diagonally dominant).
+    RMat K = B;
+    for (std::size_t i = 0; i < n; ++i) K(i, i) += 5 * static_cast<long>(n);
+    const RMat Kinv = inverse(K);
+    ProgramSolution s1 = nearest_point_program(P, nullptr, &Kinv);
+    if (auto u = nearest_point_z1_from_facets(P, K)) {
+      ++answered_z1;
+      EXPECT_EQ(K * u->u, RVec(s1.x.begin(), s1.x.begin() + static_cast<long>(n))) << "trial " << trial;
+      EXPECT_EQ(u->value, s1.value) << "trial " << trial;
+    }
   }
   EXPECT_GE(compared, 60);
   EXPECT_GE(answered * 10, compared * 9) << answered << " of " << compared;
+  // Ties are common in the l1 geometry of small integers: the route must
+  // still prove a unique optimum on a good share.
+  EXPECT_GE(answered_z1 * 4, compared * 3) << answered_z1 << " of " << compared;
 }

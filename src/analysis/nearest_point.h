@@ -4,6 +4,7 @@
 #pragma once
 
 #include "hull/exact_lp.h"
+#include "hull/float_guidance.h"
 #include "wrenchcert/polyhedron.h"
 
 #include <optional>
@@ -33,6 +34,13 @@ std::optional<RVec> nearest_point_from_facets(const Polyhedron& P, const RMat& M
 /// The exact half of nearest_point_from_facets: the KKT point for the given
 /// proposal of tight facets (indices into P.facets), or nullopt when it
 /// fails any condition.
+/// min |u|_1 over Q = K u in P (K nonsingular), from P's facets and
+/// equations (rows a^T K): the unique optimum u and its value, or nullopt
+/// when float_guided_unique_l1_minimum (hull/float_guidance.h) cannot prove
+/// one.  Then K u is the Q minimising |K^-1 Q|_1 over P that any exact
+/// solver returns.
+std::optional<UniqueL1Minimum> nearest_point_z1_from_facets(const Polyhedron& P, const RMat& K);
+
 std::optional<RVec> nearest_point_kkt(const Polyhedron& P, const RMat& M, const std::vector<std::size_t>& tight);
 
 }  // namespace wrenchcert::internal

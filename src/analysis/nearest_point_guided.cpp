@@ -241,4 +241,22 @@ std::optional<RVec> nearest_point_kkt(const Polyhedron& P, const RMat& M, const 
   return q;
 }
 
+std::optional<UniqueL1Minimum> nearest_point_z1_from_facets(const Polyhedron& P, const RMat& K) {
+  const std::size_t n = static_cast<std::size_t>(P.n);
+  if (P.empty || K.rows != n || K.cols != n) return std::nullopt;
+  const RMat Kt = K.transposed();
+  std::vector<RVec> le, eq;
+  RVec b_le, b_eq;
+  le.reserve(P.facets.size());
+  for (const auto& f : P.facets) {
+    le.push_back(Kt * f.a);  // (a^T K)^T
+    b_le.push_back(f.b);
+  }
+  for (const auto& e : P.equations) {
+    eq.push_back(Kt * e.a);
+    b_eq.push_back(e.b);
+  }
+  return float_guided_unique_l1_minimum(le, b_le, eq, b_eq, n);
+}
+
 }  // namespace wrenchcert::internal

@@ -209,4 +209,101 @@ std::optional<VerifiedOptimum> float_guided_optimum(const std::vector<RVec>& row
   return out;
 }
 
+std::optional<UniqueL1Minimum> float_guided_unique_l1_minimum(const std::vector<RVec>& le, const RVec& b_le,
+                                                             const std::vector<RVec>& eq, const RVec& b_eq,
+                                                             std::size_t n) {
+  if (n == 0 || le.size() != b_le.size() || eq.size() != b_eq.size()) return std::nullopt;
+  const std::size_t m = le.size() + eq.size();
+  auto row_of = [&](std::size_t r) -> const RVec& { return r < le.size() ? le[r] : eq[r - le.size()]; };
+  auto rhs_of = [&](std::size_t r) -> const Rational& { return r < le.size() ? b_le[r] : b_eq[r - le.size()]; };
+  GlpkProblem lp = make_glpk_problem();
+  glp_set_obj_dir(lp.get(), GLP_MIN);
+  if (m > 0) glp_add_rows(lp.get(), static_cast<int>(m));
+  glp_add_cols(lp.get(), static_cast<int>(2 * n));  // u+ (1..n), u- (n+1..2n)
+  for (std::size_t j = 0; j < 2 * n; ++j) {
+    glp_set_col_bnds(lp.get(), static_cast<int>(j) + 1, GLP_LO, 0.0, 0.0);
+    glp_set_obj_coef(lp.get(), static_cast<int>(j) + 1, 1.0);
+  }
+  std::vector<int> ia{0}, ja{0};
+  std::vector<double> ar{0.0};
+  for (std::size_t r = 0; r < m; ++r) {
+    const RVec& row = row_of(r);
+    if (row.size() != n) return std::nullopt;
+    const double rhs = to_double(rhs_of(r));
+    if (!std::isfinite(rhs)) return std::nullopt;
+    glp_set_row_bnds(lp.get(), static_cast<int>(r) + 1, r < le.size() ? GLP_UP : GLP_FX, rhs, rhs);
+    for (std::size_t j = 0; j < n; ++j) {
+      if (row[j] == 0) continue;
+      const double v = to_double(row[j]);
+      if (!std::isfinite(v)) return std::nullopt;
+      for (int side : {0, 1}) {
+        ia.push_back(static_cast<int>(r) + 1);
+        ja.push_back(static_cast<int>(j + side * n) + 1);
+        ar.push_back(side ? -v : v);
+      }
+    }
+  }
+  if (ar.size() > 1) glp_load_matrix(lp.get(), static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
+  glp_smcp parm = guidance_simplex_parameters(lp);
+  if (glp_simplex(lp.get(), &parm) != 0 || glp_get_status(lp.get()) != GLP_OPT) return std::nullopt;
+
+  // The proposal: tight rows (inequalities nonbasic at their bound, and the
+  // equations), the support and its signs (a basic u+ or u-).
+  std::vector<std::size_t> rows_T;
+  for (std::size_t r = 0; r < m; ++r)
+    if (r >= le.size() || glp_get_row_stat(lp.get(), static_cast<int>(r) + 1) == GLP_NU) rows_T.push_back(r);
+  std::vector<std::size_t> support;
+  std::vector<int> sign(n, 0);
+  for (std::size_t j = 0; j < n; ++j) {
+    const bool plus = glp_get_col_stat(lp.get(), static_cast<int>(j) + 1) == GLP_BS;
+    const bool minus = glp_get_col_stat(lp.get(), static_cast<int>(j + n) + 1) == GLP_BS;
+    if (plus && minus) return std::nullopt;
+    if (plus || minus) {
+      sign[j] = plus ? 1 : -1;
+      support.push_back(j);
+    }
+  }
+  const std::size_t k = support.size();
+  if (k != rows_T.size() || k == 0) return std::nullopt;  // degenerate: no uniqueness proof this way
+
+  // Exact primal: C_S u_S = beta, nonsingular.
+  RMat CS(k, k);
+  RVec beta(k);
+  for (std::size_t a = 0; a < k; ++a) {
+    for (std::size_t b = 0; b < k; ++b) CS(a, b) = row_of(rows_T[a])[support[b]];
+    beta[a] = rhs_of(rows_T[a]);
+  }
+  if (rank(CS) != k) return std::nullopt;
+  auto uS = solve(CS, beta);
+  if (!uS) return std::nullopt;
+  RVec u(n);
+  Rational value = 0;
+  for (std::size_t b = 0; b < k; ++b) {
+    const Rational& x = (*uS)[b];
+    if (sgn(x) != sign[support[b]]) return std::nullopt;
+    u[support[b]] = x;
+    value += sign[support[b]] > 0 ? x : Rational(-x);
+  }
+  for (std::size_t r = 0; r < m; ++r) {
+    const Rational lhs = dot(row_of(r), u);
+    if (r < le.size() ? lhs > rhs_of(r) : lhs != rhs_of(r)) return std::nullopt;
+  }
+  // Exact dual: C_S^T w = -sign(u_S); w > 0 on the inequalities of T, and
+  // |(C^T w)_i| < 1 off the support (strict: uniqueness).
+  RMat CSt = CS.transposed();
+  RVec minus_sign(k);
+  for (std::size_t b = 0; b < k; ++b) minus_sign[b] = -sign[support[b]];
+  auto w = solve(CSt, minus_sign);
+  if (!w) return std::nullopt;
+  for (std::size_t a = 0; a < k; ++a)
+    if (rows_T[a] < le.size() && sgn((*w)[a]) <= 0) return std::nullopt;
+  for (std::size_t j = 0; j < n; ++j) {
+    if (sign[j] != 0) continue;
+    Rational g = 0;
+    for (std::size_t a = 0; a < k; ++a) g += (*w)[a] * row_of(rows_T[a])[j];
+    if (abs(g) >= 1) return std::nullopt;
+  }
+  return UniqueL1Minimum{std::move(u), std::move(value)};
+}
+
 }  // namespace wrenchcert::internal

@@ -65,4 +65,25 @@ std::optional<VerifiedOptimum> float_guided_optimum(const std::vector<RVec>& row
 std::optional<VerifiedOptimum> float_guided_minimum(const std::vector<RVec>& rows, const RVec& b, const RVec& c,
                                                     const std::vector<bool>& nonneg);
 
+/// The unique minimiser of |u|_1 subject to le u <= b_le and eq u = b_eq
+/// (rows of length n), with its value, when it is unique and provably so.
+struct UniqueL1Minimum {
+  RVec u;
+  Rational value;  ///< |u|_1
+};
+
+/// Float-guided exact l1 minimum with a uniqueness proof: GLPK solves the
+/// LP (u = u+ - u-) in double only to propose the tight inequality rows T
+/// and the signs of u.  Then, exactly: u from the square system (rows T and
+/// the equations, on the proposed support S), required nonsingular, with
+/// the proposed signs, and feasible for every row; the multipliers w from
+/// C_S^T w = -sign(u_S); w > 0 on T and |(C^T w)_i| < 1 off S.  These are
+/// optimality conditions with strict complementarity and a nonsingular
+/// system, so u is the LP's only optimum: any exact solver returns the
+/// same point.  nullopt means "not proved this way" (GLPK failed, a
+/// degenerate or non-unique optimum, or a proposal that does not verify).
+std::optional<UniqueL1Minimum> float_guided_unique_l1_minimum(const std::vector<RVec>& le, const RVec& b_le,
+                                                             const std::vector<RVec>& eq, const RVec& b_eq,
+                                                             std::size_t n);
+
 }  // namespace wrenchcert::internal
