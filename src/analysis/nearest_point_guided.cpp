@@ -244,17 +244,41 @@ std::optional<RVec> nearest_point_kkt(const Polyhedron& P, const RMat& M, const 
 std::optional<UniqueL1Minimum> nearest_point_z1_from_facets(const Polyhedron& P, const RMat& K) {
   const std::size_t n = static_cast<std::size_t>(P.n);
   if (P.empty || K.rows != n || K.cols != n) return std::nullopt;
-  const RMat Kt = K.transposed();
+  // Rows a^T K with K = Ki / l (Ki integer; facet normals are integers):
+  // (a^T Ki) u <= l b is the same constraint in integer arithmetic.
+  Integer l = 1;
+  for (const auto& x : K.data) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), x.get_den().get_mpz_t());
+  std::vector<Integer> Ki(K.data.size());
+  for (std::size_t k = 0; k < Ki.size(); ++k) Ki[k] = K.data[k].get_num() * (l / K.data[k].get_den());
+  Integer t;
+  auto row = [&](const RVec& a, std::vector<RVec>& out) {
+    RVec r(n);
+    for (std::size_t j = 0; j < n; ++j) {
+      t = 0;
+      for (std::size_t i = 0; i < n; ++i)
+        if (sgn(Ki[i * n + j]) != 0 && sgn(a[i]) != 0)
+          mpz_addmul(t.get_mpz_t(), a[i].get_num().get_mpz_t(), Ki[i * n + j].get_mpz_t());
+      r[j] = Rational(t);
+    }
+    out.push_back(std::move(r));
+  };
   std::vector<RVec> le, eq;
   RVec b_le, b_eq;
   le.reserve(P.facets.size());
+  b_le.reserve(P.facets.size());
   for (const auto& f : P.facets) {
-    le.push_back(Kt * f.a);  // (a^T K)^T
-    b_le.push_back(f.b);
+    if (f.a.size() != n) return std::nullopt;
+    for (const auto& x : f.a)
+      if (x.get_den() != 1) return std::nullopt;  // normals are primitive integers
+    row(f.a, le);
+    b_le.push_back(f.b * l);
   }
   for (const auto& e : P.equations) {
-    eq.push_back(Kt * e.a);
-    b_eq.push_back(e.b);
+    if (e.a.size() != n) return std::nullopt;
+    for (const auto& x : e.a)
+      if (x.get_den() != 1) return std::nullopt;
+    row(e.a, eq);
+    b_eq.push_back(e.b * l);
   }
   return float_guided_unique_l1_minimum(le, b_le, eq, b_eq, n);
 }
