@@ -12,6 +12,8 @@
 //                                               throughput family (N cases per
 //                                               contact count, default 5000), FILE
 //   wrenchcert_bench --memory-child FAMILY METHOD   (internal: one run, in a child)
+//   wrenchcert_bench --profile-throughput CONTACTS ROUTE N   the same for N throughput
+//                                               cases (ROUTE verdict_first, analyze, full)
 //   wrenchcert_bench --profile FAMILY METHOD [N]    one warm-up run, then N runs
 //                                               (default 10) measured under
 //                                               valgrind --tool=callgrind
@@ -31,6 +33,7 @@
 #include "wrenchcert/analyze.h"
 #include "wrenchcert/case_io.h"
 #include "wrenchcert/certificate.h"
+#include "wrenchcert/measures.h"
 #include "wrenchcert/report.h"
 #include "tools/seed_float_lp.h"
 
@@ -822,6 +825,27 @@ int main(int argc, char** argv) {
       auto it = std::find(args.begin(), args.end(), "--memory-child");
       if (args.end() - it < 3) return 2;
       return memory_child(*(it + 1), *(it + 2));
+    }
+    if (has("--profile-throughput")) {  // CONTACTS ROUTE N: callgrind-measured throughput loop
+      auto it = std::find(args.begin(), args.end(), "--profile-throughput");
+      if (args.end() - it < 4) return 2;
+      const int contacts = std::stoi(*(it + 1)), n = std::stoi(*(it + 3));
+      const std::string route = *(it + 2);
+      const std::vector<std::string> cases = wb::throughput_cases(contacts, n, 1000u + static_cast<unsigned>(contacts));
+      wc::AnalyzeOptions options;
+      if (route == "verdict_first") options.measures = wc::parse_measures("verdict,z1,internal_force");
+      auto one = [&](const std::string& text) {
+        wc::Model m = wc::parse_case(text, "throughput.json");
+        wc::Analysis a = wc::analyze(m, options);
+        long r = static_cast<long>(a.internal_force.verdict);
+        if (route == "full") r += static_cast<long>(wc::make_certificate(m, a, text).size());
+        benchmark::DoNotOptimize(r);
+      };
+      one(cases.front());
+      CALLGRIND_TOGGLE_COLLECT;
+      for (const auto& c : cases) one(c);
+      CALLGRIND_TOGGLE_COLLECT;
+      return 0;
     }
     if (has("--profile")) {
       auto it = std::find(args.begin(), args.end(), "--profile");
