@@ -160,13 +160,20 @@ std::optional<VerifiedOptimum> float_guided_minimum(const std::vector<RVec>& row
     if (!xb) return std::nullopt;
     for (std::size_t k = 0; k < basic.size(); ++k) out.x[basic[k]] = (*xb)[k];
   }
-  RMat at(tight.size(), m);
-  RVec ct(tight.size());
+  // A row whose auxiliary variable GLPK keeps basic (degenerate bases of
+  // equality rows do that) has a zero multiplier: y_i = 0 completes the
+  // dual system, which would otherwise be underdetermined.
+  std::vector<std::size_t> basic_rows;
+  for (std::size_t i = 0; i < m; ++i)
+    if (glp_get_row_stat(lp.get(), static_cast<int>(i) + 1) == GLP_BS) basic_rows.push_back(i);
+  RMat at(tight.size() + basic_rows.size(), m);
+  RVec ct(tight.size() + basic_rows.size());
   for (std::size_t k = 0; k < tight.size(); ++k) {
     for (std::size_t i = 0; i < m; ++i) at(k, i) = rows[i][tight[k]];
     ct[k] = c[tight[k]];
   }
-  if (tight.empty()) {
+  for (std::size_t k = 0; k < basic_rows.size(); ++k) at(tight.size() + k, basic_rows[k]) = 1;
+  if (tight.empty() && basic_rows.empty()) {
     out.y.assign(m, Rational(0));
   } else {
     auto y = solve(at, ct);
