@@ -181,13 +181,26 @@ std::optional<VerifiedOptimum> float_guided_minimum(const std::vector<RVec>& row
     out.y = std::move(*y);
   }
   // The proof: primal feasible, dual feasible, equal objective values.
-  for (std::size_t i = 0; i < m; ++i)
-    if (dot(rows[i], out.x) != b[i]) return std::nullopt;
+  // (The rows are sparse: only products of two nonzeros are summed.)
+  Rational acc, prod;
+  for (std::size_t i = 0; i < m; ++i) {
+    acc = 0;
+    for (std::size_t j = 0; j < nv; ++j)
+      if (sgn(rows[i][j]) != 0 && sgn(out.x[j]) != 0) {
+        mpq_mul(prod.get_mpq_t(), rows[i][j].get_mpq_t(), out.x[j].get_mpq_t());
+        acc += prod;
+      }
+    if (acc != b[i]) return std::nullopt;
+  }
   for (std::size_t j = 0; j < nv; ++j) {
     if (nonneg[j] && out.x[j] < 0) return std::nullopt;
-    Rational aty = 0;
-    for (std::size_t i = 0; i < m; ++i) aty += rows[i][j] * out.y[i];
-    if (nonneg[j] ? aty > c[j] : aty != c[j]) return std::nullopt;
+    acc = 0;
+    for (std::size_t i = 0; i < m; ++i)
+      if (sgn(rows[i][j]) != 0 && sgn(out.y[i]) != 0) {
+        mpq_mul(prod.get_mpq_t(), rows[i][j].get_mpq_t(), out.y[i].get_mpq_t());
+        acc += prod;
+      }
+    if (nonneg[j] ? acc > c[j] : acc != c[j]) return std::nullopt;
   }
   out.value = dot(c, out.x);
   if (out.value != dot(b, out.y)) return std::nullopt;
