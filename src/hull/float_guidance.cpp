@@ -264,6 +264,9 @@ std::optional<UniqueL1Minimum> float_guided_unique_l1_minimum(const std::vector<
     }
   }
   if (ar.size() > 1) glp_load_matrix(lp.get(), static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
+  // Rows a^T K u <= l b mix entries of very different sizes: without
+  // scaling GLPK reports some feasible programs infeasible.
+  glp_scale_prob(lp.get(), GLP_SF_AUTO);
   glp_smcp parm = guidance_simplex_parameters(lp);
   if (glp_simplex(lp.get(), &parm) != 0 || glp_get_status(lp.get()) != GLP_OPT) return std::nullopt;
 
