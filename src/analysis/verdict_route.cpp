@@ -74,40 +74,40 @@ std::optional<Rational> lp_maximum(const std::vector<RVec>& rows, const RVec& b,
   return -s.value;
 }
 
-// min over Q in P of |Kinv Q|_1.  Variables (Q free, x, s, sigma+, sigma-):
-//   Q - W x = q_known, A x = tau, s - Kinv Q - sigma+ = 0, s + Kinv Q - sigma- = 0.
+// min over Q in P of |Kinv Q|_1.  Q = q_known + W x is eliminated, and
+// Kinv Q = p - m with p, m >= 0 (at an optimum p_i m_i = 0, so the objective
+// sum p + m is the 1-norm).  Variables (x, p, m), all >= 0:
+//   p - m - Kinv W x = Kinv q_known,   A x = tau.
+// (n + part rows instead of 3n + part rows with Q and the bounds s as
+// variables: the exact basis solve is the cost, and it is cubic in the rows.)
 Rational one_norm_distance(const Multipliers& m, const WrenchData& d, const RMat& kinv) {
-  const std::size_t n = m.n, nx = m.nx, nv = n + nx + 3 * n;
+  const std::size_t n = m.n, nx = m.nx, nv = nx + 2 * n, p0 = nx, m0 = nx + n;
   std::vector<RVec> rows;
   RVec b;
-  for (std::size_t r = 0; r < n; ++r) {
+  for (std::size_t i = 0; i < n; ++i) {
     RVec row(nv);
-    row[r] = 1;
-    for (std::size_t j = 0; j < nx; ++j) row[n + j] = -m.wrench_rows[r][j];
+    Rational rhs = 0;
+    for (std::size_t c = 0; c < n; ++c) {
+      const Rational& k = kinv(i, c);
+      if (sgn(k) == 0) continue;
+      rhs += k * d.q_known[c];
+      for (std::size_t j = 0; j < nx; ++j)
+        if (sgn(m.wrench_rows[c][j]) != 0) row[j] -= k * m.wrench_rows[c][j];
+    }
+    row[p0 + i] = 1;
+    row[m0 + i] = -1;
     rows.push_back(std::move(row));
-    b.push_back(d.q_known[r]);
+    b.push_back(std::move(rhs));
   }
   for (std::size_t i = 0; i < m.part_rows.size(); ++i) {
     RVec row(nv);
-    for (std::size_t j = 0; j < nx; ++j) row[n + j] = m.part_rows[i][j];
+    for (std::size_t j = 0; j < nx; ++j) row[j] = m.part_rows[i][j];
     rows.push_back(std::move(row));
     b.push_back(m.tau[i]);
   }
-  const std::size_t s0 = n + nx, p0 = s0 + n, q0 = p0 + n;
-  for (int sg : {1, -1})
-    for (std::size_t i = 0; i < n; ++i) {
-      RVec row(nv);
-      row[s0 + i] = 1;
-      for (std::size_t c = 0; c < n; ++c) row[c] = -sg * kinv(i, c);
-      row[(sg > 0 ? p0 : q0) + i] = -1;
-      rows.push_back(std::move(row));
-      b.push_back(0);
-    }
   RVec c(nv);
-  for (std::size_t i = 0; i < n; ++i) c[s0 + i] = -1;
-  std::vector<bool> free(nv, false);
-  for (std::size_t i = 0; i < n; ++i) free[i] = true;
-  auto v = lp_maximum(rows, b, c, free);
+  for (std::size_t i = 0; i < n; ++i) c[p0 + i] = c[m0 + i] = -1;
+  auto v = lp_maximum(rows, b, c, std::vector<bool>(nv, false));
   if (!v) internal_error("stability_by_lps", "the 1-norm distance LP is unbounded");
   return -*v;
 }
