@@ -712,8 +712,10 @@ int results_mode(const ResultsOptions& opt) {
           "(include/wrenchcert/measures.h: exact LPs, no hull); `analyze` = every measure; `full` = analyze + "
           "make_certificate. Both routes gave the same stability verdict, z1 (exact) and internal-force verdict on "
           "every case.\n\n"
+       << "The full route runs under a watchdog (a forked child reports after every case); a case with no result "
+          "within 20 s is stopped, named in the last column and left out of the full rate.\n\n"
        << "| contacts | cases | verdicts (hull route) | internal force | verdict-first /s | analyze /s | **full /s** "
-          "| verdict-first per case | full per case |\n|---|---|---|---|---|---|---|---|---|\n";
+          "| verdict-first per case | full per case | full: stopped cases |\n|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& t : throughput) {
       std::string v, k;
       for (const auto& [name, n] : t.verdicts) v += (v.empty() ? "" : ", ") + name + " " + std::to_string(n);
@@ -721,7 +723,11 @@ int results_mode(const ResultsOptions& opt) {
       md << "| " << t.contacts << " | " << t.cases << " | " << v << " | " << k << " | "
          << fmt_rate(t.verdict_first.per_second()) << " | " << fmt_rate(t.analyze.per_second()) << " | **"
          << fmt_rate(t.full.per_second()) << "** | " << fmt_time(1e6 * t.verdict_first.cpu_seconds / t.cases)
-         << " | " << fmt_time(1e6 * t.full.cpu_seconds / t.cases) << " |\n";
+         << " | " << fmt_time(1e6 * t.full.cpu_seconds / std::max(1, t.full.cases)) << " | ";
+      if (t.full.stalled.empty()) md << "none";
+      for (std::size_t k = 0; k < t.full.stalled.size(); ++k)
+        md << (k ? ", " : "") << "throughput_" << t.contacts << "_" << t.full.stalled[k];
+      md << " |\n";
     }
   }
 
@@ -826,6 +832,32 @@ int main(int argc, char** argv) {
       if (args.end() - it < 3) return 2;
       return memory_child(*(it + 1), *(it + 2));
     }
+    if (has("--throughput-case")) {  // CONTACTS INDEX: print that case's JSON text
+      auto it = std::find(args.begin(), args.end(), "--throughput-case");
+      if (args.end() - it < 3) return 2;
+      const int contacts = std::stoi(*(it + 1)), index = std::stoi(*(it + 2));
+      std::printf("%s\n", wb::throughput_cases(contacts, index + 1, 1000u + static_cast<unsigned>(contacts)).back().c_str());
+      return 0;
+    }
+    if (has("--throughput-trace")) {  // CONTACTS N: the full route case by case, each index printed first
+      auto it = std::find(args.begin(), args.end(), "--throughput-trace");
+      if (args.end() - it < 3) return 2;
+      const int contacts = std::stoi(*(it + 1)), n = std::stoi(*(it + 2));
+      const std::vector<std::string> cases = wb::throughput_cases(contacts, n, 1000u + static_cast<unsigned>(contacts));
+      for (std::size_t i = 0; i < cases.size(); ++i) {
+        std::fprintf(stderr, "start %zu\n", i);
+        auto t0 = std::chrono::steady_clock::now();
+        wc::Model m = wc::parse_case(cases[i], "throughput.json");
+        wc::Analysis a = wc::analyze(m);
+        auto t1 = std::chrono::steady_clock::now();
+        nlohmann::json cert = wc::make_certificate(m, a, cases[i]);
+        auto t2 = std::chrono::steady_clock::now();
+        const double ta = std::chrono::duration<double>(t1 - t0).count(), tc = std::chrono::duration<double>(t2 - t1).count();
+        if (ta + tc > 0.1) std::printf("case %zu: analyze %.3f s, certificate %.3f s\n", i, ta, tc);
+        std::fflush(stdout);
+      }
+      return 0;
+    }
     if (has("--profile-throughput")) {  // CONTACTS ROUTE N: callgrind-measured throughput loop
       auto it = std::find(args.begin(), args.end(), "--profile-throughput");
       if (args.end() - it < 4) return 2;
@@ -888,9 +920,11 @@ int main(int argc, char** argv) {
       int n = value("--throughput").empty() ? 5000 : std::stoi(value("--throughput"));
       for (int contacts : {2, 3}) {
         wb::ThroughputResult t = wb::run_throughput(contacts, n);
-        std::printf("%d contacts, %d cases: verdict-first %.0f/s, analyze %.0f/s, full %.0f/s (CPU)%s%s\n", contacts,
-                    n, t.verdict_first.per_second(), t.analyze.per_second(), t.full.per_second(),
-                    t.disagreement.empty() ? "" : "; ROUTE DISAGREEMENT: ", t.disagreement.c_str());
+        std::printf("%d contacts, %d cases: verdict-first %.0f/s, analyze %.0f/s, full %.0f/s (CPU), %zu stopped%s%s\n",
+                    contacts, n, t.verdict_first.per_second(), t.analyze.per_second(), t.full.per_second(),
+                    t.full.stalled.size(), t.disagreement.empty() ? "" : "; ROUTE DISAGREEMENT: ", t.disagreement.c_str());
+        for (int k : t.full.stalled) std::printf("  stopped: throughput_%d_%d\n", contacts, k);
+        std::fflush(stdout);
         if (!t.disagreement.empty()) return 3;
       }
       return 0;

@@ -9,7 +9,13 @@
 
 #include <benchmark/benchmark.h>
 
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <chrono>
+#include <cstring>
 #include <ctime>
 #include <functional>
 #include <optional>
@@ -66,9 +72,80 @@ ThroughputRoute timed(const std::vector<std::string>& cases, const std::function
   return r;
 }
 
+// The loop in forked children: after each case the child writes the case
+// index and its thread CPU time so far; the parent kills a child that stays
+// silent for `stall` seconds and restarts after the stalled case.
+ThroughputRoute timed_watched(const std::vector<std::string>& cases, const std::function<long(std::size_t)>& body,
+                              double stall) {
+  ThroughputRoute r;
+  const auto w0 = std::chrono::steady_clock::now();
+  std::size_t start = 0;
+  while (start < cases.size()) {
+    int fd[2];
+    if (pipe(fd) != 0) break;
+    std::fflush(nullptr);
+    pid_t pid = fork();
+    if (pid < 0) {
+      close(fd[0]);
+      close(fd[1]);
+      break;
+    }
+    if (pid == 0) {
+      close(fd[0]);
+      const double c0 = thread_cpu_seconds();
+      for (std::size_t i = start; i < cases.size(); ++i) {
+        long x = body(i);
+        benchmark::DoNotOptimize(x);
+        const double rec[2] = {static_cast<double>(i), thread_cpu_seconds() - c0};
+        if (write(fd[1], rec, sizeof rec) != static_cast<ssize_t>(sizeof rec)) _exit(1);
+      }
+      _exit(0);
+    }
+    close(fd[1]);
+    double last_cpu = 0;
+    long last = static_cast<long>(start) - 1;
+    bool stalled = false;
+    std::string pending;
+    for (;;) {
+      pollfd pfd{fd[0], POLLIN, 0};
+      int k = poll(&pfd, 1, static_cast<int>(stall * 1000));
+      if (k == 0) {
+        stalled = true;
+        break;
+      }
+      if (k < 0) continue;
+      char buf[4096];
+      ssize_t got = read(fd[0], buf, sizeof buf);
+      if (got <= 0) break;
+      pending.append(buf, static_cast<std::size_t>(got));
+      while (pending.size() >= 2 * sizeof(double)) {
+        double rec[2];
+        std::memcpy(rec, pending.data(), sizeof rec);
+        pending.erase(0, sizeof rec);
+        last = static_cast<long>(rec[0]);
+        last_cpu = rec[1];
+      }
+    }
+    close(fd[0]);
+    if (stalled) kill(pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    r.cpu_seconds += last_cpu;
+    r.cases += static_cast<int>(last + 1 - static_cast<long>(start));
+    if (!stalled && last + 1 < static_cast<long>(cases.size())) {  // the child died: count it as stalled there
+      stalled = true;
+    }
+    if (!stalled) break;
+    r.stalled.push_back(static_cast<int>(last + 1));
+    start = static_cast<std::size_t>(last + 2);
+  }
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  return r;
+}
+
 }  // namespace
 
-ThroughputResult run_throughput(int contacts, int count) {
+ThroughputResult run_throughput(int contacts, int count, double stall_seconds) {
   ThroughputResult out;
   out.contacts = contacts;
   out.cases = count;
@@ -99,12 +176,12 @@ ThroughputResult run_throughput(int contacts, int count) {
     hull[i] = outcome_of(a);
     return static_cast<long>(a.polyhedron ? a.polyhedron->facets.size() : 0);
   });
-  out.full = timed(cases, [&](std::size_t i) {
+  out.full = timed_watched(cases, [&](std::size_t i) {
     wc::Model m = wc::parse_case(cases[i], name(i));
     wc::Analysis a = wc::analyze(m);
     nlohmann::json cert = wc::make_certificate(m, a, cases[i]);
     return static_cast<long>(cert.size());
-  });
+  }, stall_seconds);
 
   for (std::size_t i = 0; i < cases.size(); ++i) {
     ++out.verdicts[wc::to_string(hull[i].verdict)];

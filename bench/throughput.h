@@ -5,14 +5,18 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 namespace wrenchcert_bench {
 
 struct ThroughputRoute {
-  double cpu_seconds = 0;   ///< thread CPU time of the whole loop
+  double cpu_seconds = 0;   ///< thread CPU time of the whole loop (the cases that finished)
   double wall_seconds = 0;
   double per_second() const { return cpu_seconds > 0 ? cases / cpu_seconds : 0; }
-  int cases = 0;
+  int cases = 0;            ///< cases that finished
+  /// Cases stopped by the watchdog (no result within the stall limit): they
+  /// are named in RESULTS.md and left out of the rate, never silently.
+  std::vector<int> stalled;
 };
 
 struct ThroughputResult {
@@ -21,7 +25,7 @@ struct ThroughputResult {
   /// Every case parsed from its JSON text inside the timed loop, then:
   ThroughputRoute verdict_first;  ///< analyze with measures verdict,z1,internal_force (no hull)
   ThroughputRoute analyze;        ///< analyze, every measure (exact hull)
-  ThroughputRoute full;           ///< analyze + make_certificate (with its self-check)
+  ThroughputRoute full;           ///< analyze + make_certificate (with its self-check), under a watchdog
   std::map<std::string, int> verdicts;            ///< stability verdict -> cases
   std::map<std::string, int> internal_force;      ///< internal-force verdict -> cases
   /// Empty when every case got the same stability verdict, z1 (exact) and
@@ -31,6 +35,9 @@ struct ThroughputResult {
 
 /// Generate `count` grasps with `contacts` contacts (families.h
 /// throughput_cases, seed fixed per contact count) and run the three routes.
-ThroughputResult run_throughput(int contacts, int count);
+/// The full route runs in a forked child that reports after every case; a
+/// case that reports nothing for `stall_seconds` is killed with its child,
+/// recorded in `full.stalled`, and the loop goes on in a new child.
+ThroughputResult run_throughput(int contacts, int count, double stall_seconds = 20);
 
 }  // namespace wrenchcert_bench
