@@ -266,3 +266,24 @@ TEST(CertificateCli, AnalyzeThenCheck) {
   EXPECT_EQ(run(cli + " check '" + garbage + "'"), 2);
   fs::remove_all(dir);
 }
+
+// A three-contact grasp (the benchmark's throughput_3_521) whose z1 dual LP
+// took CGAL's exact QP solver minutes: the certificate now takes the
+// float-guided exact optimum, and the checker proves z1 from both sides.
+TEST(Certificate, SmallDegenerateZ1DualIsQuick) {
+  const std::string text =
+      R"({"contacts":[{"kind":"environment","mu":"1/4","name":"c0","normal":[-20,5,4],"position":["20/21","-5/21","-4/21"]},)"
+      R"({"kind":"environment","mu":"1/2","name":"c1","normal":[-2,-3,6],"position":["2/7","3/7","-6/7"]},)"
+      R"({"kind":"environment","mu":"1/3","name":"c2","normal":[-12,15,16],"position":["12/25","-15/25","-16/25"]}],)"
+      R"("dimension":3,"friction":{"edges":4,"pyramid":"inscribed"},"name":"throughput_3_521",)"
+      R"("object":{"center_of_mass":["6/50","2/50",0],"gravity_direction":[0,0,-1],"reference_point":[0,0,0],"weight":1}})";
+  const Model m = parse_case(text, "throughput_3_521.json");
+  const Analysis a = analyze(m);
+  ASSERT_TRUE(a.stability);
+  ASSERT_EQ(a.stability->verdict, Verdict::non_equilibrium);
+  const CertificateCheck r = check(make_certificate(m, a, text));
+  EXPECT_TRUE(r.ok) << r.failed_claim << ": " << r.message;
+  bool z1_proved = false;
+  for (const auto& line : r.verified) z1_proved = z1_proved || line.find("z1 = ") != std::string::npos;
+  EXPECT_TRUE(z1_proved);
+}

@@ -222,16 +222,58 @@ json z1_non_equilibrium(const WrenchData& d, const Polyhedron& P, const Stabilit
   p.lower[n] = p.upper[n] = std::nullopt;
   p.objective = RVec(n + 1);
   p.objective[n] = -1;
+  std::vector<RVec> generator_rows;
   for (const auto& g : P.generators) {
     RVec row(n + 1), kg = Kinv * g.w;
     for (std::size_t i = 0; i < n; ++i) row[i] = kg[i];
     if (g.is_point) row[n] = -1;
+    generator_rows.push_back(row);
     p.add_row(std::move(row), Relation::greater_equal, 0);
   }
-  ProgramSolution sol = solve_program(p);
-  if (sol.status != ProgramStatus::optimal) internal_error("z1_non_equilibrium", "z1 dual program not optimal");
-  RVec sv(sol.x.begin(), sol.x.begin() + static_cast<long>(n));
-  Rational v = sol.x[n];
+  RVec sv(n);
+  Rational v;
+  // Floats propose first: the same LP in equality form for GLPK, its basis
+  // re-solved and verified exactly (primal, dual and equal values, so the
+  // optimum is exact).  CGAL's exact QP solver, the fallback, can take
+  // minutes on small degenerate programs (a three-contact grasp).
+  // Variables: s (n, free), v (free), one surplus per generator row, and
+  // p_i, m_i >= 0 with s_i + p_i = 1, s_i - m_i = -1.
+  {
+    const std::size_t G = generator_rows.size(), cols = n + 1 + G + 2 * n;
+    std::vector<RVec> rows;
+    RVec b;
+    for (std::size_t j = 0; j < G; ++j) {
+      RVec row(cols);
+      for (std::size_t i = 0; i <= n; ++i) row[i] = generator_rows[j][i];
+      row[n + 1 + j] = -1;
+      rows.push_back(std::move(row));
+      b.push_back(0);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      RVec up(cols), down(cols);
+      up[i] = 1;
+      up[n + 1 + G + i] = 1;
+      down[i] = 1;
+      down[n + 1 + G + n + i] = -1;
+      rows.push_back(std::move(up));
+      b.push_back(1);
+      rows.push_back(std::move(down));
+      b.push_back(-1);
+    }
+    RVec cost(cols);
+    cost[n] = 1;
+    std::vector<bool> free(cols, false);
+    for (std::size_t i = 0; i <= n; ++i) free[i] = true;
+    if (auto opt = float_guided_optimum(rows, b, cost, free)) {
+      for (std::size_t i = 0; i < n; ++i) sv[i] = opt->x[i];
+      v = opt->x[n];
+    } else {
+      ProgramSolution sol = solve_program(p);
+      if (sol.status != ProgramStatus::optimal) internal_error("z1_non_equilibrium", "z1 dual program not optimal");
+      sv = RVec(sol.x.begin(), sol.x.begin() + static_cast<long>(n));
+      v = sol.x[n];
+    }
+  }
   RVec a(n);  // a = -K^-T s
   for (std::size_t c = 0; c < n; ++c)
     for (std::size_t i = 0; i < n; ++i) a[c] -= Kinv(i, c) * sv[i];
