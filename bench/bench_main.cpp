@@ -285,6 +285,7 @@ struct CheckRow {
   int exact = -1, qhull = -1;
   std::map<Method, int> anchor;  ///< facet count per anchor that ran (-1: failed)
   std::string verdict, z1_exact, z1_glpk, note;
+  bool glpk_optimal = false;  ///< GLPK answered (optimal, infeasible, unbounded); a failure's time is no comparison
   bool mismatch = false;
   std::map<Method, double> first_seconds;  // one untimed run, for calibration
 };
@@ -315,6 +316,7 @@ CheckRow check_family(const wb::FamilySpec& f, bool canonical, bool time_all, An
   t0 = std::chrono::steady_clock::now();
   wc::FloatLpResult lp = wc::internal::float_z1(p.fdata);
   row.first_seconds[Method::glpk_z1] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  row.glpk_optimal = lp.status != wc::FloatStatus::failed;
   if (lp.status == wc::FloatStatus::optimal) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.7g", lp.value);
@@ -567,7 +569,18 @@ int results_mode(const ResultsOptions& opt) {
   for (const auto& f : wb::all_families())
     if (std::regex_search(f.name, only_re)) families.push_back(f);
 
-  // The facet check first: a disagreement stops the benchmark before any
+  // Peak memory first, in fresh children, while this process is still small:
+  // posix_spawn shares the parent's address space until exec, and Linux
+  // counts the parent's high-water mark into the child's ru_maxrss.
+  std::map<std::string, long> rss_kb;
+  long baseline_kb = child_maxrss_kb("none", "none");
+  std::fprintf(stderr, "peak memory of one full exact analysis per family (child processes)...\n");
+  for (const auto& f : families) rss_kb[f.name] = child_maxrss_kb(f.name, "full");
+  for (const auto& f : families)
+    if (f.name == "spatial_12x8")
+      for (Method m : kAnchors) rss_kb[std::string(name_of(m)) + "/" + f.name] = child_maxrss_kb(f.name, name_of(m));
+
+  // The facet check: a disagreement stops the benchmark before any
   // timing (a fast wrong answer is not a result).
   std::fprintf(stderr, "facet check of all methods and calibration...\n");
   std::vector<CheckRow> rows;
@@ -598,15 +611,6 @@ int results_mode(const ResultsOptions& opt) {
         return 3;
       }
     }
-
-  // Peak memory, in fresh children (nothing else running in them).
-  std::map<std::string, long> rss_kb;
-  long baseline_kb = child_maxrss_kb("none", "none");
-  std::fprintf(stderr, "peak memory of one full exact analysis per family (child processes)...\n");
-  for (const auto& f : families) rss_kb[f.name] = child_maxrss_kb(f.name, "full");
-  for (const auto& f : families)
-    if (f.name == "spatial_12x8")
-      for (Method m : kAnchors) rss_kb[std::string(name_of(m)) + "/" + f.name] = child_maxrss_kb(f.name, name_of(m));
 
   // Repetitions from the first run's time: about `budget` seconds of
   // measurement per benchmark.  An anchor whose first run (in its child)
@@ -694,10 +698,11 @@ int results_mode(const ResultsOptions& opt) {
        << anchor_text(r, Method::lrs) << " / " << anchor_text(r, Method::normaliz) << " | " << r.verdict << " | "
        << cell(Method::parse, f.name) << " | " << cell(Method::analyze, f.name) << " | **"
        << fmt_time(full) << "**" << (reps_of(Method::full, f.name) < 5 ? " (" + std::to_string(reps_of(Method::full, f.name)) + " reps)" : "")
-       << " | " << cell(Method::hull, f.name) << " | " << cell(Method::glpk_z1, f.name) << " | "
+       << " | " << cell(Method::hull, f.name) << " | "
+       << (r.glpk_optimal ? cell(Method::glpk_z1, f.name) : "GLPK " + r.z1_glpk) << " | "
        << cell(Method::qhull, f.name) << " | " << cell(Method::cddlib, f.name) << " | " << cell(Method::lrs, f.name)
        << " | " << cell(Method::normaliz, f.name) << " | " << fmt_ratio(full / med(Method::qhull, f.name)) << " | "
-       << fmt_ratio(full / med(Method::glpk_z1, f.name)) << " | " << fmt_ratio(med(Method::lrs, f.name) / full)
+       << (r.glpk_optimal ? fmt_ratio(full / med(Method::glpk_z1, f.name)) : std::string("—")) << " | " << fmt_ratio(med(Method::lrs, f.name) / full)
        << " | " << fmt_ratio(med(Method::normaliz, f.name) / full) << " | "
        << fmt_ratio(med(Method::cddlib, f.name) / full) << " | " << rss << " |\n";
   }
@@ -791,7 +796,7 @@ int results_mode(const ResultsOptions& opt) {
       }
     if (worst > 0)
       md << "* Peak memory (largest of the 32×8 bowls): " << worst / 1024.0 << " MiB at " << where
-         << " (compare with the previous run below the end marker).\n";
+         << " (the previous session's table, below the end marker, had 12.7 MiB there).\n";
   }
   // The cliff targets: common-but-hard inputs (force closure, many contacts, huge digits).
   for (auto [name, limit_us] : std::vector<std::pair<std::string, double>>{
