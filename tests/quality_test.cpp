@@ -25,6 +25,8 @@
 #include "oracle.h"
 #include "test_support.h"
 
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -454,7 +456,11 @@ void expect_same(const GwsEpsilon& e, const oracle::Measure& o, const std::strin
 TEST(QualityDifferential, EpsilonsAndVolumeAgainstCdd) {
   Rng r(1406);
   int l1 = 0, linf = 0;
-  for (int round = 0; round < 80; ++round) {
+  // WRENCHCERT_DIFF_SCALE (as in differential_test.cpp; .ci/sanitize sets 0.25) scales the rounds.
+  const char* scale_text = std::getenv("WRENCHCERT_DIFF_SCALE");
+  const double scale = scale_text && std::atof(scale_text) > 0 ? std::atof(scale_text) : 1.0;
+  const int rounds = std::max(8, static_cast<int>(80 * scale));
+  for (int round = 0; round < rounds; ++round) {
     // Every fourth task spatial, with at most 3 contacts (12 points in R^6:
     // the oracle's brute-force nearest point and recursive volume stay quick).
     const int d = round % 4 == 3 ? 3 : 2, n = d == 2 ? 3 : 6;
@@ -491,8 +497,8 @@ TEST(QualityDifferential, EpsilonsAndVolumeAgainstCdd) {
     expect_same(*q.epsilon_linf.value, oracle::z_measure(oracle::cdd_hrep(sums, {}, n), identity(n)), where);
     ++linf;
   }
-  EXPECT_EQ(l1, 80);
-  EXPECT_GT(linf, 25);
+  EXPECT_EQ(l1, rounds);
+  EXPECT_GT(linf, 25 * rounds / 80);
 }
 
 // The two exact volume routes (facet pulling, triangulation) and the
