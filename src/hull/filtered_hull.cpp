@@ -15,7 +15,6 @@ extern "C" {
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <string>
 #include <memory>
@@ -180,6 +179,7 @@ FilteredSigns::FilteredSigns(const std::vector<RVec>& vectors) {
   hi_.resize(vectors.size() * dim_);
   exact_.reserve(vectors.size());
   for (std::size_t i = 0; i < vectors.size(); ++i) {
+    if (vectors[i].size() != dim_) internal_error("FilteredSigns::FilteredSigns", "the vectors' lengths differ");
     std::vector<Integer> row;
     row.reserve(dim_);
     for (std::size_t k = 0; k < dim_; ++k) row.push_back(integer_of(vectors[i][k]));
