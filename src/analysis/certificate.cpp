@@ -215,20 +215,13 @@ json z1_non_equilibrium(const WrenchData& d, const Polyhedron& P, const Stabilit
   const std::size_t n = static_cast<std::size_t>(d.n);
   const RMat& K = *r.z1_factor;
   const RMat Kinv = inverse(K);
-  Program p;
-  p.variables = n + 1;  // s, v
-  p.lower.assign(n + 1, Rational(-1));
-  p.upper.assign(n + 1, Rational(1));
-  p.lower[n] = p.upper[n] = std::nullopt;
-  p.objective = RVec(n + 1);
-  p.objective[n] = -1;
-  std::vector<RVec> generator_rows;
+  // max v s.t. (K^-1 g).s - v >= 0 at points g, (K^-1 r).s >= 0 on rays r, -1 <= s <= 1.
+  std::vector<RVec> generator_rows;  // (K^-1 g, -1 or 0) over (s, v)
   for (const auto& g : P.generators) {
     RVec row(n + 1), kg = Kinv * g.w;
     for (std::size_t i = 0; i < n; ++i) row[i] = kg[i];
     if (g.is_point) row[n] = -1;
-    generator_rows.push_back(row);
-    p.add_row(std::move(row), Relation::greater_equal, 0);
+    generator_rows.push_back(std::move(row));
   }
   RVec sv(n);
   Rational v;
@@ -268,6 +261,14 @@ json z1_non_equilibrium(const WrenchData& d, const Polyhedron& P, const Stabilit
       for (std::size_t i = 0; i < n; ++i) sv[i] = opt->x[i];
       v = opt->x[n];
     } else {
+      Program p;
+      p.variables = n + 1;  // s, v
+      p.lower.assign(n + 1, Rational(-1));
+      p.upper.assign(n + 1, Rational(1));
+      p.lower[n] = p.upper[n] = std::nullopt;
+      p.objective = RVec(n + 1);
+      p.objective[n] = -1;
+      for (const auto& row : generator_rows) p.add_row(row, Relation::greater_equal, 0);
       ProgramSolution sol = solve_program(p);
       if (sol.status != ProgramStatus::optimal) internal_error("z1_non_equilibrium", "z1 dual program not optimal");
       sv = RVec(sol.x.begin(), sol.x.begin() + static_cast<long>(n));

@@ -221,19 +221,18 @@ std::optional<SpanningDependency> float_guided_spanning_dependency(const std::ve
   if (n == 0 || R <= n) return std::nullopt;
   // B: n rays independent in double (Gram-Schmidt on unit-scaled copies, the
   // largest residual first); their exact rank is checked with the proof.
-  std::vector<std::vector<double>> unit(R, std::vector<double>(n));
+  std::vector<std::vector<double>> residual(R, std::vector<double>(n));  // unit-scaled copies, then their residuals
   for (std::size_t i = 0; i < R; ++i) {
     double scale = 0;
     for (std::size_t k = 0; k < n; ++k) {
-      unit[i][k] = to_double(rays[i][k]);
-      if (!std::isfinite(unit[i][k])) return std::nullopt;
-      scale = std::max(scale, std::fabs(unit[i][k]));
+      residual[i][k] = to_double(rays[i][k]);
+      if (!std::isfinite(residual[i][k])) return std::nullopt;
+      scale = std::max(scale, std::fabs(residual[i][k]));
     }
     if (scale == 0 || !std::isfinite(1 / scale)) return std::nullopt;
-    for (double& x : unit[i]) x /= scale;
+    for (double& x : residual[i]) x /= scale;
   }
   std::vector<std::size_t> basis;
-  std::vector<std::vector<double>> residual = unit;
   for (std::size_t step = 0; step < n; ++step) {
     std::size_t best = R;
     double best_norm = 1e-9;
