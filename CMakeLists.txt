@@ -98,7 +98,8 @@ add_library(wrenchcert_hull STATIC
   src/hull/lineality.cpp
   src/hull/hull_volume.cpp
   src/hull/minkowski_sum.cpp
-  src/hull/float_gws.cpp)
+  src/hull/float_gws.cpp
+  src/hull/small_lp.cpp)
 wrenchcert_layer(wrenchcert_hull)
 # Eigen is header-only: BUILD_INTERFACE keeps it out of the installed link interface.
 target_link_libraries(wrenchcert_hull PUBLIC wrenchcert_core

@@ -2,8 +2,10 @@
 
 #include "hull/exact_lp.h"
 #include "hull/float_guidance.h"
+#include "hull/small_lp.h"
 #include "wrenchcert/error.h"
 
+#include <algorithm>
 #include <optional>
 
 namespace wrenchcert::internal {
@@ -52,13 +54,26 @@ bool shown_member(const Multipliers& m, const WrenchData& d, const RVec& target,
   RVec rhs = homogeneous ? target : target - d.q_known;
   rows.insert(rows.end(), m.part_rows.begin(), m.part_rows.end());
   for (const auto& t : m.tau) rhs.push_back(homogeneous ? Rational(0) : t);
+  // Machine integers (small_lp.h; GMP integers for a basis whose values
+  // outgrow them); the GMP-rational route only for a program whose scaled
+  // entries do not fit in int64 (a second GLPK run on a program GLPK just
+  // found infeasible would say the same).
+  SmallLp lp;
+  if (small_lp_from_rationals(rows, rhs, RVec(), m.nx, lp)) return small_lp_feasible(lp);
   return float_guided_nonnegative_solution(rows, rhs, m.nx).has_value();
 }
 
 // One LP in the form  maximise c.x  s.t.  rows x = b,  x >= 0 except `free`:
-// a verified float-guided optimum, else CGAL's exact solver.  nullopt: unbounded.
+// a float-guided optimum verified in machine integers (small_lp.h), else one
+// verified in GMP rationals (float_guidance.h), else CGAL's exact solver.
+// nullopt: unbounded.
 std::optional<Rational> lp_maximum(const std::vector<RVec>& rows, const RVec& b, const RVec& c,
                                    const std::vector<bool>& free) {
+  if (std::find(free.begin(), free.end(), true) == free.end()) {
+    SmallLp lp;
+    if (small_lp_from_rationals(rows, b, c, c.size(), lp))
+      if (auto v = small_lp_maximum(lp)) return v;
+  }
   if (auto v = float_guided_optimum(rows, b, c, free)) return v->value;
   Program p;
   p.variables = c.size();

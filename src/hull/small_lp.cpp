@@ -1,0 +1,281 @@
+#include "hull/small_lp.h"
+
+#include "hull/glpk.h"
+
+#include <numeric>
+
+namespace wrenchcert::internal {
+
+namespace {
+
+// lcm of the denominators of v[0..n) (and of `extra`, if given) in int64.
+bool small_lcm(const Rational* v, std::size_t n, const Rational* extra, i64& l) {
+  l = 1;
+  auto take = [&](const Rational& q) {
+    i64 d;
+    if (!to_small(q.get_den(), d)) return false;
+    if (d == 1) return true;
+    const i64 g = std::gcd(l, d);
+    return !__builtin_mul_overflow(l / g, d, &l) && l != INT64_MIN;
+  };
+  for (std::size_t j = 0; j < n; ++j)
+    if (!take(v[j])) return false;
+  return !extra || take(*extra);
+}
+
+// q * l as int64 (l a multiple of q's denominator).
+bool scaled(const Rational& q, i64 l, i64& out) {
+  i64 nu, d;
+  if (!to_small(q.get_num(), nu) || !to_small(q.get_den(), d)) return false;
+  return !__builtin_mul_overflow(nu, l / d, &out) && out != INT64_MIN;
+}
+
+bool add_product(i128& acc, i64 a, i64 b) { return !__builtin_add_overflow(acc, static_cast<i128>(a) * b, &acc); }
+
+// Reused buffers: no allocation once they have grown.
+struct Scratch {
+  std::vector<int> ia, ja;
+  std::vector<double> ar;
+  std::vector<std::size_t> basic_cols, tight_rows, pivots;
+  std::vector<i64> m, xn, yn;
+  std::vector<Integer> big, xb, yb;  // the GMP path
+  Integer dx, dy, acc, t;
+};
+Scratch& scratch() {
+  thread_local Scratch s;
+  return s;
+}
+
+// GLPK's optimal basis (max c.x, or any feasible basis without the
+// objective): the basic columns and the rows whose auxiliary variable is
+// nonbasic (fixed at b_i).  Their counts agree for a valid basis.
+bool propose(const SmallLp& lp, bool with_objective, Scratch& s) {
+  const int m = static_cast<int>(lp.rows), nv = static_cast<int>(lp.cols);
+  if (m == 0 || nv == 0) return false;
+  GlpkProblem g = make_glpk_problem();
+  glp_prob* p = g.get();
+  glp_set_obj_dir(p, GLP_MAX);
+  glp_add_rows(p, m);
+  glp_add_cols(p, nv);
+  s.ia.assign(1, 0);
+  s.ja.assign(1, 0);
+  s.ar.assign(1, 0.0);
+  for (int i = 0; i < m; ++i) {
+    const double rhs = static_cast<double>(lp.b[static_cast<std::size_t>(i)]);
+    glp_set_row_bnds(p, i + 1, GLP_FX, rhs, rhs);
+    for (int j = 0; j < nv; ++j) {
+      const i64 v = lp.a[static_cast<std::size_t>(i) * lp.cols + static_cast<std::size_t>(j)];
+      if (v == 0) continue;
+      s.ia.push_back(i + 1);
+      s.ja.push_back(j + 1);
+      s.ar.push_back(static_cast<double>(v));
+    }
+  }
+  for (int j = 0; j < nv; ++j) {
+    glp_set_col_bnds(p, j + 1, GLP_LO, 0.0, 0.0);
+    if (with_objective) glp_set_obj_coef(p, j + 1, static_cast<double>(lp.c[static_cast<std::size_t>(j)]));
+  }
+  if (s.ar.size() > 1) glp_load_matrix(p, static_cast<int>(s.ar.size()) - 1, s.ia.data(), s.ja.data(), s.ar.data());
+  glp_smcp parm = guidance_simplex_parameters(g);
+  if (glp_simplex(p, &parm) != 0 || glp_get_status(p) != GLP_OPT) return false;
+  s.basic_cols.clear();
+  s.tight_rows.clear();
+  for (int j = 0; j < nv; ++j)
+    if (glp_get_col_stat(p, j + 1) == GLP_BS) s.basic_cols.push_back(static_cast<std::size_t>(j));
+  for (int i = 0; i < m; ++i)
+    if (glp_get_row_stat(p, i + 1) != GLP_BS) s.tight_rows.push_back(static_cast<std::size_t>(i));
+  return s.basic_cols.size() == s.tight_rows.size();
+}
+
+// How an exact check ended: `overflow` means "redo in GMP integers".
+enum class Check { holds, fails, overflow };
+
+// The k x k basis system, B(a, e) = A(tight[a], basic[e]) with right-hand
+// side b(tight[a]), or (transpose) B^T with c(basic[a]), as the augmented
+// k x (k + 1) matrix in `m` (int64 or GMP integers).
+template <class T>
+void basis_system(const SmallLp& lp, const Scratch& s, bool transpose, std::vector<T>& m) {
+  const std::size_t k = s.basic_cols.size(), w = k + 1;
+  m.resize(k * w);
+  for (std::size_t a = 0; a < k; ++a) {
+    for (std::size_t e = 0; e < k; ++e)
+      m[a * w + e] = static_cast<long>(transpose ? lp.a[s.tight_rows[e] * lp.cols + s.basic_cols[a]]
+                                                 : lp.a[s.tight_rows[a] * lp.cols + s.basic_cols[e]]);
+    m[a * w + k] = static_cast<long>(transpose ? lp.c[s.basic_cols[a]] : lp.b[s.tight_rows[a]]);
+  }
+}
+
+// After Gauss-Jordan elimination of a nonsingular system, row e is
+// d e_e | t_e: the solution is z_e = t_e / d (returned with d > 0).
+bool nonsingular(const Scratch& s, std::size_t k) { return s.pivots.size() == k && (k == 0 || s.pivots[k - 1] == k - 1); }
+
+Check solve_small(const SmallLp& lp, Scratch& s, bool transpose, std::vector<i64>& num, i64& den) {
+  const std::size_t k = s.basic_cols.size(), w = k + 1;
+  num.assign(k, 0);
+  den = 1;
+  if (k == 0) return Check::holds;
+  basis_system(lp, s, transpose, s.m);
+  if (!bareiss_small(s.m, k, w, true, s.pivots)) return Check::overflow;
+  if (!nonsingular(s, k)) return Check::fails;
+  den = s.m[(k - 1) * w + (k - 1)];
+  const bool flip = den < 0;  // |den| <= 2^63 - 1: negation cannot overflow
+  if (flip) den = -den;
+  for (std::size_t e = 0; e < k; ++e) num[e] = flip ? -s.m[e * w + k] : s.m[e * w + k];
+  return Check::holds;
+}
+
+bool solve_big(const SmallLp& lp, Scratch& s, bool transpose, std::vector<Integer>& num, Integer& den) {
+  const std::size_t k = s.basic_cols.size(), w = k + 1;
+  num.resize(k);
+  den = 1;
+  if (k == 0) return true;
+  basis_system(lp, s, transpose, s.big);
+  bareiss_big(s.big, k, w, true, s.pivots);
+  if (!nonsingular(s, k)) return false;
+  den = s.big[(k - 1) * w + (k - 1)];
+  const bool flip = sgn(den) < 0;
+  if (flip) mpz_neg(den.get_mpz_t(), den.get_mpz_t());
+  for (std::size_t e = 0; e < k; ++e) {
+    num[e] = s.big[e * w + k];
+    if (flip) mpz_neg(num[e].get_mpz_t(), num[e].get_mpz_t());
+  }
+  return true;
+}
+
+// acc += x a (a an int64 entry of the program).
+void addmul(Integer& acc, const Integer& x, i64 a) {
+  if (a >= 0) mpz_addmul_ui(acc.get_mpz_t(), x.get_mpz_t(), static_cast<unsigned long>(a));
+  else mpz_submul_ui(acc.get_mpz_t(), x.get_mpz_t(), static_cast<unsigned long>(-a));
+}
+
+// Primal: A x = b with x = xn / dx on the basic columns (0 elsewhere), x >= 0.
+Check primal_small(const SmallLp& lp, const Scratch& s, const std::vector<i64>& xn, i64 dx) {
+  for (i64 v : xn)
+    if (v < 0) return Check::fails;
+  for (std::size_t i = 0; i < lp.rows; ++i) {
+    i128 acc = 0;
+    for (std::size_t e = 0; e < xn.size(); ++e)
+      if (!add_product(acc, lp.a[i * lp.cols + s.basic_cols[e]], xn[e])) return Check::overflow;
+    if (acc != static_cast<i128>(lp.b[i]) * dx) return Check::fails;
+  }
+  return Check::holds;
+}
+
+bool primal_big(const SmallLp& lp, Scratch& s, const std::vector<Integer>& xn, const Integer& dx) {
+  for (const auto& v : xn)
+    if (sgn(v) < 0) return false;
+  for (std::size_t i = 0; i < lp.rows; ++i) {
+    s.acc = 0;
+    for (std::size_t e = 0; e < xn.size(); ++e) addmul(s.acc, xn[e], lp.a[i * lp.cols + s.basic_cols[e]]);
+    mpz_mul_si(s.t.get_mpz_t(), dx.get_mpz_t(), lp.b[i]);
+    if (s.acc != s.t) return false;
+  }
+  return true;
+}
+
+// Dual: y = yn / dy on the tight rows (0 on rows whose auxiliary variable is
+// basic), A^T y >= c in every column.
+Check dual_small(const SmallLp& lp, const Scratch& s, const std::vector<i64>& yn, i64 dy) {
+  for (std::size_t j = 0; j < lp.cols; ++j) {
+    i128 acc = 0;
+    for (std::size_t a = 0; a < yn.size(); ++a)
+      if (!add_product(acc, lp.a[s.tight_rows[a] * lp.cols + j], yn[a])) return Check::overflow;
+    if (acc < static_cast<i128>(lp.c[j]) * dy) return Check::fails;
+  }
+  return Check::holds;
+}
+
+bool dual_big(const SmallLp& lp, Scratch& s, const std::vector<Integer>& yn, const Integer& dy) {
+  for (std::size_t j = 0; j < lp.cols; ++j) {
+    s.acc = 0;
+    for (std::size_t a = 0; a < yn.size(); ++a) addmul(s.acc, yn[a], lp.a[s.tight_rows[a] * lp.cols + j]);
+    mpz_mul_si(s.t.get_mpz_t(), dy.get_mpz_t(), lp.c[j]);
+    if (s.acc < s.t) return false;
+  }
+  return true;
+}
+
+// c.x = b.y, and the value c.x / c_scale.
+std::optional<Rational> value_big(const SmallLp& lp, Scratch& s, const std::vector<Integer>& xn, const Integer& dx,
+                                  const std::vector<Integer>& yn, const Integer& dy) {
+  Integer cx = 0, by = 0;
+  for (std::size_t e = 0; e < xn.size(); ++e) addmul(cx, xn[e], lp.c[s.basic_cols[e]]);
+  for (std::size_t a = 0; a < yn.size(); ++a) addmul(by, yn[a], lp.b[s.tight_rows[a]]);
+  if (cx * dy != by * dx) return std::nullopt;
+  Rational value;
+  value.get_num() = cx;
+  mpz_mul_si(value.get_den_mpz_t(), dx.get_mpz_t(), lp.c_scale);
+  value.canonicalize();
+  return value;
+}
+
+}  // namespace
+
+bool small_lp_from_rationals(const std::vector<RVec>& rows, const RVec& b, const RVec& c, std::size_t cols,
+                             SmallLp& out) {
+  if (rows.size() != b.size() || (!c.empty() && c.size() != cols)) return false;
+  out.rows = rows.size();
+  out.cols = cols;
+  out.a.assign(out.rows * cols, 0);
+  out.b.assign(out.rows, 0);
+  out.c.assign(cols, 0);
+  out.c_scale = 1;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (rows[i].size() != cols) return false;
+    i64 l;
+    if (!small_lcm(rows[i].data(), cols, &b[i], l)) return false;
+    for (std::size_t j = 0; j < cols; ++j)
+      if (sgn(rows[i][j]) != 0 && !scaled(rows[i][j], l, out.a[i * cols + j])) return false;
+    if (!scaled(b[i], l, out.b[i])) return false;
+  }
+  if (!c.empty()) {
+    if (!small_lcm(c.data(), cols, nullptr, out.c_scale)) return false;
+    for (std::size_t j = 0; j < cols; ++j)
+      if (!scaled(c[j], out.c_scale, out.c[j])) return false;
+  }
+  return true;
+}
+
+std::optional<Rational> small_lp_maximum(const SmallLp& lp) {
+  Scratch& s = scratch();
+  if (!propose(lp, true, s)) return std::nullopt;
+  i64 dx, dy;
+  Check c = solve_small(lp, s, false, s.xn, dx);
+  if (c == Check::holds) c = primal_small(lp, s, s.xn, dx);
+  if (c == Check::holds) c = solve_small(lp, s, true, s.yn, dy);
+  if (c == Check::holds) c = dual_small(lp, s, s.yn, dy);
+  if (c == Check::fails) return std::nullopt;
+  if (c == Check::holds) {
+    i128 cx = 0, by = 0, l, r;
+    bool fits = true;
+    for (std::size_t e = 0; e < s.xn.size(); ++e) fits = fits && add_product(cx, lp.c[s.basic_cols[e]], s.xn[e]);
+    for (std::size_t a = 0; a < s.yn.size(); ++a) fits = fits && add_product(by, lp.b[s.tight_rows[a]], s.yn[a]);
+    fits = fits && !__builtin_mul_overflow(cx, static_cast<i128>(dy), &l) &&
+           !__builtin_mul_overflow(by, static_cast<i128>(dx), &r);
+    if (fits) {
+      if (l != r) return std::nullopt;
+      Rational value;
+      value.get_num() = to_integer(cx);
+      value.get_den() = to_integer(static_cast<i128>(dx) * lp.c_scale);  // both > 0, each < 2^63
+      value.canonicalize();
+      return value;
+    }
+  }
+  // A value left the machine range: the same basis, in GMP integers.
+  if (!solve_big(lp, s, false, s.xb, s.dx) || !primal_big(lp, s, s.xb, s.dx) || !solve_big(lp, s, true, s.yb, s.dy) ||
+      !dual_big(lp, s, s.yb, s.dy))
+    return std::nullopt;
+  return value_big(lp, s, s.xb, s.dx, s.yb, s.dy);
+}
+
+bool small_lp_feasible(const SmallLp& lp) {
+  Scratch& s = scratch();
+  if (!propose(lp, false, s)) return false;
+  i64 dx;
+  Check c = solve_small(lp, s, false, s.xn, dx);
+  if (c == Check::holds) c = primal_small(lp, s, s.xn, dx);
+  if (c != Check::overflow) return c == Check::holds;
+  return solve_big(lp, s, false, s.xb, s.dx) && primal_big(lp, s, s.xb, s.dx);
+}
+
+}  // namespace wrenchcert::internal
