@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <optional>
+#include <stdexcept>
 
 namespace wrenchcert::internal {
 
@@ -45,14 +46,36 @@ Multipliers multipliers(const WrenchData& d) {
   return m;
 }
 
+bool is_diagonal(const RMat& a) {
+  for (std::size_t i = 0; i < a.rows; ++i)
+    for (std::size_t j = 0; j < a.cols; ++j)
+      if (i != j && a(i, j) != 0) return false;
+  return true;
+}
+
+// K^-1: entrywise for a diagonal K (the factor of a diagonal inertia), else by elimination.
+RMat diagonal_inverse(const RMat& k) {
+  if (!is_diagonal(k)) return inverse(k);
+  RMat inv(k.rows, k.cols);
+  for (std::size_t i = 0; i < k.rows; ++i) {
+    if (sgn(k(i, i)) == 0) throw std::domain_error("inverse of a singular matrix");
+    mpq_inv(inv(i, i).get_mpq_t(), k(i, i).get_mpq_t());
+  }
+  return inv;
+}
+
 // Is `target` in P (homogeneous: in its recession cone)?  True only with a
 // verified float-guided point (W x = target - q_known, A x = tau, x >= 0);
 // false means "not shown this way".
 bool shown_member(const Multipliers& m, const WrenchData& d, const RVec& target, bool homogeneous) {
   if (m.nx == 0) return homogeneous ? is_zero(target) : target == d.q_known;
-  std::vector<RVec> rows = m.wrench_rows;
+  std::vector<RVec> with_parts;  // the wrench rows, then the part rows (copied only when there are any)
+  if (!m.part_rows.empty()) {
+    with_parts = m.wrench_rows;
+    with_parts.insert(with_parts.end(), m.part_rows.begin(), m.part_rows.end());
+  }
+  const std::vector<RVec>& rows = m.part_rows.empty() ? m.wrench_rows : with_parts;
   RVec rhs = homogeneous ? target : target - d.q_known;
-  rows.insert(rows.end(), m.part_rows.begin(), m.part_rows.end());
   for (const auto& t : m.tau) rhs.push_back(homogeneous ? Rational(0) : t);
   // Machine integers (small_lp.h; GMP integers for a basis whose values
   // outgrow them); the GMP-rational route only for a program whose scaled
@@ -98,10 +121,26 @@ std::optional<Rational> lp_maximum(const std::vector<RVec>& rows, const RVec& b,
 Rational one_norm_distance(const Multipliers& m, const WrenchData& d, const RMat& kinv) {
   const std::size_t n = m.n, nx = m.nx, nv = nx + 2 * n, p0 = nx, m0 = nx + n;
   std::vector<RVec> rows;
+  rows.reserve(n + m.part_rows.size());
   RVec b;
+  b.reserve(n + m.part_rows.size());
+  // A diagonal K^-1 with positive entries k_i (the common case): row i
+  // divided by k_i > 0, i.e.  -W_i x + p_i / k_i - m_i / k_i = q_known_i,
+  // the same constraint with no products to form.
+  bool diagonal = is_diagonal(kinv);
+  for (std::size_t i = 0; i < n && diagonal; ++i) diagonal = sgn(kinv(i, i)) > 0;
   for (std::size_t i = 0; i < n; ++i) {
     RVec row(nv);
     Rational rhs = 0;
+    if (diagonal) {
+      for (std::size_t j = 0; j < nx; ++j) mpq_neg(row[j].get_mpq_t(), m.wrench_rows[i][j].get_mpq_t());
+      mpq_inv(row[p0 + i].get_mpq_t(), kinv(i, i).get_mpq_t());
+      mpq_neg(row[m0 + i].get_mpq_t(), row[p0 + i].get_mpq_t());
+      rhs = d.q_known[i];
+      rows.push_back(std::move(row));
+      b.push_back(std::move(rhs));
+      continue;
+    }
     for (std::size_t c = 0; c < n; ++c) {
       const Rational& k = kinv(i, c);
       if (sgn(k) == 0) continue;
@@ -160,13 +199,6 @@ SignedMeasure measure_from_squared(int sign, const Rational& sq, MeasureBasis ba
   return m;
 }
 
-bool is_diagonal(const RMat& a) {
-  for (std::size_t i = 0; i < a.rows; ++i)
-    for (std::size_t j = 0; j < a.cols; ++j)
-      if (i != j && a(i, j) != 0) return false;
-  return true;
-}
-
 }  // namespace
 
 StabilityResult stability_by_lps(const Model& model, const WrenchData& data, bool want_z1) {
@@ -195,7 +227,7 @@ StabilityResult stability_by_lps(const Model& model, const WrenchData& data, boo
   bool origin_in = shown_member(m, data, RVec(n), false);
   std::optional<Rational> distance;  // min |Kinv Q|_1 over P with K the factor, when computed
   if (!origin_in) {
-    const RMat kinv = r.z1_factor ? inverse(*r.z1_factor) : RMat::identity(n);
+    const RMat kinv = !r.z1_factor ? RMat::identity(n) : diagonal_inverse(*r.z1_factor);
     const Rational v = one_norm_distance(m, data, kinv);
     origin_in = v == 0;
     if (r.z1_factor) distance = v;

@@ -3,6 +3,7 @@
 #include "core/small_int.h"
 
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <stdexcept>
 
@@ -79,10 +80,67 @@ RVec operator*(const Rational& s, const RVec& a) {
   return r;
 }
 
+namespace {
+
+std::uint64_t gcd_u64(std::uint64_t a, std::uint64_t b) {
+  while (b != 0) {
+    const std::uint64_t t = a % b;
+    a = b;
+    b = t;
+  }
+  return a;
+}
+
+// The machine-integer path of dot: the sum N / D of the products, with D
+// the lcm of the products' denominators kept in int64 and N in __int128.
+// False when a value leaves that range (the GMP path then decides).
+bool rational_dot_small(const RVec& a, const RVec& b, Rational& out) {
+  using internal::i128;
+  using internal::i64;
+  i128 N = 0;
+  i64 D = 1;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (sgn(a[i]) == 0 || sgn(b[i]) == 0) continue;
+    i64 an, ad, bn, bd, q;
+    if (!internal::to_small(a[i].get_num(), an) || !internal::to_small(a[i].get_den(), ad) ||
+        !internal::to_small(b[i].get_num(), bn) || !internal::to_small(b[i].get_den(), bd))
+      return false;
+    if (__builtin_mul_overflow(ad, bd, &q) || q == INT64_MIN) return false;
+    const i128 p = static_cast<i128>(an) * bn;  // |p| < 2^126
+    if (q == D) {
+      if (__builtin_add_overflow(N, p, &N)) return false;
+      continue;
+    }
+    // N / D + p / q = (N (q / g) + p (D / g)) / (D (q / g)), g = gcd(D, q).
+    const i64 g = static_cast<i64>(gcd_u64(static_cast<std::uint64_t>(D), static_cast<std::uint64_t>(q)));
+    const i64 qg = q / g, Dg = D / g;
+    i128 t1, t2;
+    i64 D2;
+    if (__builtin_mul_overflow(N, static_cast<i128>(qg), &t1) || __builtin_mul_overflow(p, static_cast<i128>(Dg), &t2) ||
+        __builtin_add_overflow(t1, t2, &N) || __builtin_mul_overflow(D, qg, &D2) || D2 == INT64_MIN)
+      return false;
+    D = D2;
+  }
+  out.get_num() = internal::to_integer(N);
+  mpz_set_si(out.get_den_mpz_t(), D);
+  out.canonicalize();
+  return true;
+}
+
+}  // namespace
+
 Rational dot(const RVec& a, const RVec& b) {
   if (a.size() != b.size()) throw std::invalid_argument("dot: length mismatch");
-  Rational s = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
+  Rational s;
+  if (rational_dot_small(a, b, s)) return s;
+  // GMP: one reused product temporary, zeros skipped.
+  s = 0;
+  thread_local Rational prod;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (sgn(a[i]) != 0 && sgn(b[i]) != 0) {
+      mpq_mul(prod.get_mpq_t(), a[i].get_mpq_t(), b[i].get_mpq_t());
+      mpq_add(s.get_mpq_t(), s.get_mpq_t(), prod.get_mpq_t());
+    }
   return s;
 }
 
@@ -303,14 +361,19 @@ bool is_positive_definite(const RMat& a) {
 
 RVec primitive_integer(const RVec& v) {
   if (is_zero(v)) return v;
-  Integer l = 1, g = 0;
-  for (const auto& x : v) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), x.get_den().get_mpz_t());
+  // In integers: v_i l = num_i (l / den_i), then divided by their gcd g
+  // (exact divisions, no rational canonicalisation).
+  Integer l = 1, g = 0, f;
+  for (const auto& x : v)
+    if (x.get_den() != 1) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), x.get_den().get_mpz_t());
   RVec r(v.size());
   for (std::size_t i = 0; i < v.size(); ++i) {
-    r[i] = v[i] * l;
-    mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), r[i].get_num().get_mpz_t());
+    Integer& nu = r[i].get_num();
+    mpz_divexact(f.get_mpz_t(), l.get_mpz_t(), v[i].get_den().get_mpz_t());
+    mpz_mul(nu.get_mpz_t(), v[i].get_num().get_mpz_t(), f.get_mpz_t());
+    mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), nu.get_mpz_t());
   }
-  for (auto& x : r) x /= g;
+  for (auto& x : r) mpz_divexact(x.get_num_mpz_t(), x.get_num_mpz_t(), g.get_mpz_t());  // den stays 1
   return r;
 }
 
@@ -481,15 +544,19 @@ Ldlt ldlt_positive_pivots(const RMat& M) {
   const std::size_t n = M.rows;
   Ldlt f{RMat::identity(n), RVec(n), 0};
   for (std::size_t j = 0; j < n; ++j) {
+    // Zero entries of L are skipped (a diagonal M, the common case, has
+    // nothing to eliminate).
     Rational s = M(j, j);
-    for (std::size_t k = 0; k < j; ++k) s -= f.L(j, k) * f.L(j, k) * f.D[k];
+    for (std::size_t k = 0; k < j; ++k)
+      if (sgn(f.L(j, k)) != 0) s -= f.L(j, k) * f.L(j, k) * f.D[k];
     if (s <= 0) return f;
     f.D[j] = s;
     f.positive_pivots = j + 1;
     for (std::size_t i = j + 1; i < n; ++i) {
       Rational t = M(i, j);
-      for (std::size_t k = 0; k < j; ++k) t -= f.L(i, k) * f.L(j, k) * f.D[k];
-      f.L(i, j) = t / f.D[j];
+      for (std::size_t k = 0; k < j; ++k)
+        if (sgn(f.L(i, k)) != 0 && sgn(f.L(j, k)) != 0) t -= f.L(i, k) * f.L(j, k) * f.D[k];
+      if (sgn(t) != 0) f.L(i, j) = t / f.D[j];
     }
   }
   return f;
