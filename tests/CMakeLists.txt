@@ -14,7 +14,8 @@ add_executable(wrenchcert_core_tests
   core/io_test.cpp
   core/validate_test.cpp
   core/printable_test.cpp
-  core/small_int_test.cpp)
+  core/small_int_test.cpp
+  core/linalg_fast_paths_test.cpp)
 target_link_libraries(wrenchcert_core_tests PRIVATE wrenchcert::core GTest::gtest GTest::gtest_main)
 # io_test reaches the internal I/O layer (src/core/io.h).
 target_include_directories(wrenchcert_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
@@ -60,7 +61,8 @@ add_executable(wrenchcert_tests
   scale_out_test.cpp
 
   verdict_route_test.cpp
-  bracket_test.cpp)
+  bracket_test.cpp
+  small_lp_test.cpp)
 target_include_directories(wrenchcert_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(wrenchcert_tests PRIVATE wrenchcert::wrenchcert wrenchcert_oracle GTest::gtest GTest::gtest_main)
 target_compile_definitions(wrenchcert_tests PRIVATE WRENCHCERT_HAVE_ORACLE=1)

@@ -120,17 +120,29 @@ std::optional<Rational> lp_maximum(const std::vector<RVec>& rows, const RVec& b,
 // variables: the exact basis solve is the cost, and it is cubic in the rows.)
 Rational one_norm_distance(const Multipliers& m, const WrenchData& d, const RMat& kinv) {
   const std::size_t n = m.n, nx = m.nx, nv = nx + 2 * n, p0 = nx, m0 = nx + n;
-  std::vector<RVec> rows;
-  rows.reserve(n + m.part_rows.size());
-  RVec b;
-  b.reserve(n + m.part_rows.size());
+  // Reused per thread: the rows' entries keep their GMP storage from case to case.
+  thread_local std::vector<RVec> rows;
+  thread_local RVec b;
+  rows.clear();
+  b.clear();
   // A diagonal K^-1 with positive entries k_i (the common case): row i
   // divided by k_i > 0, i.e.  -W_i x + p_i / k_i - m_i / k_i = q_known_i,
   // the same constraint with no products to form.
   bool diagonal = is_diagonal(kinv);
   for (std::size_t i = 0; i < n && diagonal; ++i) diagonal = sgn(kinv(i, i)) > 0;
+  thread_local std::vector<RVec> spare;  // rows kept from earlier calls
+  auto fresh_row = [&] {
+    RVec row;
+    if (!spare.empty()) {
+      row = std::move(spare.back());
+      spare.pop_back();
+    }
+    row.resize(nv);
+    for (auto& x : row) x = 0;
+    return row;
+  };
   for (std::size_t i = 0; i < n; ++i) {
-    RVec row(nv);
+    RVec row = fresh_row();
     Rational rhs = 0;
     if (diagonal) {
       for (std::size_t j = 0; j < nx; ++j) mpq_neg(row[j].get_mpq_t(), m.wrench_rows[i][j].get_mpq_t());
@@ -154,7 +166,7 @@ Rational one_norm_distance(const Multipliers& m, const WrenchData& d, const RMat
     b.push_back(std::move(rhs));
   }
   for (std::size_t i = 0; i < m.part_rows.size(); ++i) {
-    RVec row(nv);
+    RVec row = fresh_row();
     for (std::size_t j = 0; j < nx; ++j) row[j] = m.part_rows[i][j];
     rows.push_back(std::move(row));
     b.push_back(m.tau[i]);
@@ -162,6 +174,7 @@ Rational one_norm_distance(const Multipliers& m, const WrenchData& d, const RMat
   RVec c(nv);
   for (std::size_t i = 0; i < n; ++i) c[p0 + i] = c[m0 + i] = -1;
   auto v = lp_maximum(rows, b, c, std::vector<bool>(nv, false));
+  for (auto& row : rows) spare.push_back(std::move(row));
   if (!v) internal_error("stability_by_lps", "the 1-norm distance LP is unbounded");
   return -*v;
 }
@@ -224,9 +237,11 @@ StabilityResult stability_by_lps(const Model& model, const WrenchData& data, boo
   const Multipliers m = multipliers(data);
 
   // Is the origin in P?
-  bool origin_in = shown_member(m, data, RVec(n), false);
+  // One LP answers it: the exact 1-norm distance is 0 iff the origin is in
+  // P (a membership LP first would be a second GLPK run whenever it is not).
+  bool origin_in = false;
   std::optional<Rational> distance;  // min |Kinv Q|_1 over P with K the factor, when computed
-  if (!origin_in) {
+  {
     const RMat kinv = !r.z1_factor ? RMat::identity(n) : diagonal_inverse(*r.z1_factor);
     const Rational v = one_norm_distance(m, data, kinv);
     origin_in = v == 0;

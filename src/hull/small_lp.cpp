@@ -2,6 +2,7 @@
 
 #include "hull/glpk.h"
 
+#include <cstdint>
 #include <numeric>
 
 namespace wrenchcert::internal {
@@ -227,6 +228,17 @@ bool small_lp_from_rationals(const std::vector<RVec>& rows, const RVec& b, const
     for (std::size_t j = 0; j < cols; ++j)
       if (sgn(rows[i][j]) != 0 && !scaled(rows[i][j], l, out.a[i * cols + j])) return false;
     if (!scaled(b[i], l, out.b[i])) return false;
+    // Divided by the gcd of its entries (a positive factor again): smaller
+    // basis minors, fewer overflows into the GMP path.
+    std::uint64_t g = static_cast<std::uint64_t>(out.b[i] < 0 ? -out.b[i] : out.b[i]);
+    for (std::size_t j = 0; j < cols && g != 1; ++j) {
+      const i64 v = out.a[i * cols + j];
+      g = std::gcd(g, static_cast<std::uint64_t>(v < 0 ? -v : v));
+    }
+    if (g > 1) {
+      for (std::size_t j = 0; j < cols; ++j) out.a[i * cols + j] /= static_cast<i64>(g);
+      out.b[i] /= static_cast<i64>(g);
+    }
   }
   if (!c.empty()) {
     if (!small_lcm(c.data(), cols, nullptr, out.c_scale)) return false;
