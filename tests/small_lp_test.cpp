@@ -24,25 +24,31 @@ struct RandomLp {
   RVec b, c;
 };
 
+Rational q(long num, long den) {
+  Rational r(num, den);
+  r.canonicalize();
+  return r;
+}
+
 RandomLp random_lp(std::mt19937& rng, std::size_t m, std::size_t n, long range, long den_range) {
   std::uniform_int_distribution<long> entry(-range, range), den(1, den_range), small(0, 3);
   RandomLp lp;
   RVec x0(n);
   Rational S = 0;
   for (auto& x : x0) {
-    x = Rational(small(rng), den(rng));
+    x = q(small(rng), den(rng));
     S += x;
   }
   for (std::size_t i = 0; i < m; ++i) {
     RVec row(n);
-    for (auto& a : row) a = rng() % 3 == 0 ? Rational(0) : Rational(entry(rng), den(rng));
+    for (auto& a : row) a = rng() % 3 == 0 ? Rational(0) : q(entry(rng), den(rng));
     lp.b.push_back(dot(row, x0));
     lp.rows.push_back(std::move(row));
   }
   lp.rows.push_back(RVec(n, Rational(1)));
   lp.b.push_back(S);
   lp.c.resize(n);
-  for (auto& x : lp.c) x = Rational(entry(rng), den(rng));
+  for (auto& x : lp.c) x = q(entry(rng), den(rng));
   return lp;
 }
 

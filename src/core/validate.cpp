@@ -47,6 +47,15 @@ class Checker {
 // Exact test of positive definiteness for symmetric M: every pivot of
 // M = L D L^T is > 0 (linalg.h).  The first failing pivot's index, or -1.
 long first_nonpositive_pivot(const RMat& M) {
+  // A diagonal M (the common case) is its own D in M = L D L^T (L = I).
+  bool diagonal = true;
+  for (std::size_t i = 0; i < M.rows && diagonal; ++i)
+    for (std::size_t j = 0; j < M.cols && diagonal; ++j) diagonal = i == j || sgn(M(i, j)) == 0;
+  if (diagonal && M.rows == M.cols) {
+    for (std::size_t i = 0; i < M.rows; ++i)
+      if (sgn(M(i, i)) <= 0) return static_cast<long>(i);
+    return -1;
+  }
   const std::size_t ok = ldlt_positive_pivots(M).positive_pivots;
   return ok == M.rows ? -1 : static_cast<long>(ok);
 }
