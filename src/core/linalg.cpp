@@ -60,27 +60,10 @@ RVec operator*(const RMat& a, const RVec& x) {
   return y;
 }
 
-RVec operator+(const RVec& a, const RVec& b) {
-  if (a.size() != b.size()) throw std::invalid_argument("vector sum: length mismatch");
-  RVec s(a.size());
-  for (std::size_t i = 0; i < a.size(); ++i) s[i] = a[i] + b[i];
-  return s;
-}
-
-RVec operator-(const RVec& a, const RVec& b) {
-  if (a.size() != b.size()) throw std::invalid_argument("vector difference: length mismatch");
-  RVec s(a.size());
-  for (std::size_t i = 0; i < a.size(); ++i) s[i] = a[i] - b[i];
-  return s;
-}
-
-RVec operator*(const Rational& s, const RVec& a) {
-  RVec r(a.size());
-  for (std::size_t i = 0; i < a.size(); ++i) r[i] = s * a[i];
-  return r;
-}
-
 namespace {
+
+using internal::i128;
+using internal::i64;
 
 std::uint64_t gcd_u64(std::uint64_t a, std::uint64_t b) {
   while (b != 0) {
@@ -90,6 +73,78 @@ std::uint64_t gcd_u64(std::uint64_t a, std::uint64_t b) {
   }
   return a;
 }
+
+std::uint64_t magnitude(i64 x) { return x < 0 ? static_cast<std::uint64_t>(-x) : static_cast<std::uint64_t>(x); }
+
+// num / den (den > 0, already in lowest terms) into out, when both fit in
+// int64; false otherwise (the caller then uses GMP).
+bool set_small(Rational& out, i128 num, i128 den) {
+  i64 n, d;
+  if (!internal::narrow(num, n) || !internal::narrow(den, d)) return false;
+  mpq_set_si(out.get_mpq_t(), n, static_cast<unsigned long>(d));
+  return true;
+}
+
+bool parts(const Rational& q, i64& n, i64& d) { return internal::to_small(q.get_num(), n) && internal::to_small(q.get_den(), d); }
+
+// out = a * b for canonical a, b with int64 parts: GMP's own algorithm
+// (cross-cancel the gcds, so the result is canonical) on machine words.
+bool mul_small(Rational& out, const Rational& a, const Rational& b) {
+  i64 an, ad, bn, bd;
+  if (!parts(a, an, ad) || !parts(b, bn, bd)) return false;
+  if (an == 0 || bn == 0) {
+    out = 0;
+    return true;
+  }
+  const i64 g1 = static_cast<i64>(gcd_u64(magnitude(an), static_cast<std::uint64_t>(bd)));
+  const i64 g2 = static_cast<i64>(gcd_u64(magnitude(bn), static_cast<std::uint64_t>(ad)));
+  return set_small(out, static_cast<i128>(an / g1) * (bn / g2), static_cast<i128>(ad / g2) * (bd / g1));
+}
+
+// out = a + sign b (sign = +-1) for canonical a, b with int64 parts:
+// with g = gcd(ad, bd), t = an (bd / g) + sign bn (ad / g) and g2 = gcd(t, g),
+// a + b = (t / g2) / ((ad / g) (bd / g2)) in lowest terms (GMP's algorithm).
+bool add_small(Rational& out, const Rational& a, const Rational& b, int sign) {
+  i64 an, ad, bn, bd;
+  if (!parts(a, an, ad) || !parts(b, bn, bd)) return false;
+  const i64 g = static_cast<i64>(gcd_u64(static_cast<std::uint64_t>(ad), static_cast<std::uint64_t>(bd)));
+  const i128 t = static_cast<i128>(an) * (bd / g) + static_cast<i128>(sign) * bn * (ad / g);  // |t| < 2^127
+  if (t == 0) {
+    out = 0;
+    return true;
+  }
+  i64 t64;
+  if (!internal::narrow(t, t64)) return false;
+  const i64 g2 = static_cast<i64>(gcd_u64(magnitude(t64), static_cast<std::uint64_t>(g)));
+  return set_small(out, t64 / g2, static_cast<i128>(ad / g) * (bd / g2));
+}
+
+}  // namespace
+
+RVec operator+(const RVec& a, const RVec& b) {
+  if (a.size() != b.size()) throw std::invalid_argument("vector sum: length mismatch");
+  RVec s(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!add_small(s[i], a[i], b[i], 1)) s[i] = a[i] + b[i];
+  return s;
+}
+
+RVec operator-(const RVec& a, const RVec& b) {
+  if (a.size() != b.size()) throw std::invalid_argument("vector difference: length mismatch");
+  RVec s(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!add_small(s[i], a[i], b[i], -1)) s[i] = a[i] - b[i];
+  return s;
+}
+
+RVec operator*(const Rational& s, const RVec& a) {
+  RVec r(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!mul_small(r[i], s, a[i])) r[i] = s * a[i];
+  return r;
+}
+
+namespace {
 
 // The machine-integer path of dot: the sum N / D of the products, with D
 // the lcm of the products' denominators kept in int64 and N in __int128.

@@ -125,3 +125,28 @@ TEST(LinalgFastPaths, LdltReproducesTheMatrix) {
   indefinite(1, 1) = 3;  // 3 - 4 < 0
   EXPECT_EQ(ldlt_positive_pivots(indefinite).positive_pivots, 1u);
 }
+
+TEST(LinalgFastPaths, VectorSumDifferenceAndScalingEqualGmp) {
+  // The results must also be canonical: == on mpq_class compares the stored
+  // numerator and denominator.
+  std::mt19937_64 rng(7);
+  const std::vector<Rational> edge{from_text("9223372036854775807"), from_text("-9223372036854775807"),
+                                   from_text("9223372036854775808"), from_text("1/9223372036854775807"),
+                                   from_text("-4611686018427387904/9223372036854775783"), Rational(0)};
+  for (int round = 0; round < 3000; ++round) {
+    const std::size_t n = 1 + rng() % 6;
+    const long num = round % 3 == 0 ? 100 : (round % 3 == 1 ? 1L << 40 : INT64_MAX);
+    RVec a = random_vector(rng, n, num, round % 2 ? 60 : INT64_MAX), b = random_vector(rng, n, num, 1L << 33);
+    if (round % 5 == 0) a[0] = edge[rng() % edge.size()], b[0] = edge[rng() % edge.size()];
+    const Rational s = round % 7 == 0 ? edge[rng() % edge.size()] : a[n - 1];
+    const RVec sum = a + b, diff = a - b, scaled = s * a;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Rational es = a[k] + b[k], ed = a[k] - b[k], em = s * a[k];
+      ASSERT_EQ(sum[k], es) << "round " << round;
+      ASSERT_EQ(diff[k], ed) << "round " << round;
+      ASSERT_EQ(scaled[k], em) << "round " << round;
+      ASSERT_EQ(sum[k].get_den(), es.get_den());
+      ASSERT_EQ(scaled[k].get_num(), em.get_num());
+    }
+  }
+}
