@@ -105,9 +105,10 @@ TEST(SmallLp, ScaledRowsAndObjective) {
   // max x1 / 3 + x2 / 2 s.t. x1 / 2 + x2 / 3 = 1: at x1 = 2, value 2/3, or x2 = 3, value 3/2.
   SmallLp s;
   ASSERT_TRUE(small_lp_from_rationals({{Rational(1, 2), Rational(1, 3)}}, {Rational(1)}, {Rational(1, 3), Rational(1, 2)}, 2, s));
-  EXPECT_EQ(s.a, (std::vector<i64>{3, 2}));
-  EXPECT_EQ(s.b, (std::vector<i64>{6}));
-  EXPECT_EQ(s.c, (std::vector<i64>{2, 3}));
+  // Columns times 2 and 3 (x' = (x1 / 2, x2 / 3)): x1' + x2' = 1, objective (2/3, 3/2) = (4, 9) / 6.
+  EXPECT_EQ(s.a, (std::vector<i64>{1, 1}));
+  EXPECT_EQ(s.b, (std::vector<i64>{1}));
+  EXPECT_EQ(s.c, (std::vector<i64>{4, 9}));
   EXPECT_EQ(s.c_scale, 6);
   auto v = small_lp_maximum(s);
   ASSERT_TRUE(v.has_value());

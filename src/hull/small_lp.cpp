@@ -40,6 +40,8 @@ struct Scratch {
   std::vector<std::size_t> basic_cols, tight_rows, pivots;
   std::vector<i64> m, xn, yn;
   std::vector<Integer> big, xb, yb;  // the GMP path
+  std::vector<i64> col_l, col_g;       // the column scaling
+  RVec scaled_c;
   Integer dx, dy, acc, t;
 };
 Scratch& scratch() {
@@ -215,22 +217,56 @@ std::optional<Rational> value_big(const SmallLp& lp, Scratch& s, const std::vect
 bool small_lp_from_rationals(const std::vector<RVec>& rows, const RVec& b, const RVec& c, std::size_t cols,
                              SmallLp& out) {
   if (rows.size() != b.size() || (!c.empty() && c.size() != cols)) return false;
-  out.rows = rows.size();
+  const std::size_t m = rows.size();
+  out.rows = m;
   out.cols = cols;
-  out.a.assign(out.rows * cols, 0);
-  out.b.assign(out.rows, 0);
+  out.a.assign(m * cols, 0);
+  out.b.assign(m, 0);
   out.c.assign(cols, 0);
   out.c_scale = 1;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    if (rows[i].size() != cols) return false;
-    i64 l;
-    if (!small_lcm(rows[i].data(), cols, &b[i], l)) return false;
-    for (std::size_t j = 0; j < cols; ++j)
-      if (sgn(rows[i][j]) != 0 && !scaled(rows[i][j], l, out.a[i * cols + j])) return false;
-    if (!scaled(b[i], l, out.b[i])) return false;
-    // Divided by the gcd of its entries (a positive factor again): smaller
-    // basis minors, fewer overflows into the GMP path.
-    std::uint64_t g = static_cast<std::uint64_t>(out.b[i] < 0 ? -out.b[i] : out.b[i]);
+  for (const auto& row : rows)
+    if (row.size() != cols) return false;
+  // Columns first: column j times s_j = L_j / G_j > 0 (L_j the lcm of its
+  // denominators, G_j the gcd of the numerators that gives) is a primitive
+  // integer column.  x_j = s_j x'_j maps {x >= 0} onto {x' >= 0}, and the
+  // objective c'_j = c_j s_j keeps every value c.x = c'.x' (the dual y is
+  // the same): the same program, with the short entries of each column
+  // (a contact's own denominators) instead of a row's lcm over all contacts.
+  std::vector<i64>& L = scratch().col_l;
+  std::vector<i64>& G = scratch().col_g;
+  L.assign(cols, 1);
+  G.assign(cols, 0);
+  for (std::size_t j = 0; j < cols; ++j) {
+    for (std::size_t i = 0; i < m; ++i) {
+      const Rational& q = rows[i][j];
+      if (sgn(q) == 0) continue;
+      i64 d;
+      if (!to_small(q.get_den(), d)) return false;
+      const i64 g = std::gcd(L[j], d);
+      if (__builtin_mul_overflow(L[j] / g, d, &L[j]) || L[j] == INT64_MIN) return false;
+    }
+    std::uint64_t g = 0;
+    for (std::size_t i = 0; i < m; ++i) {
+      i64& e = out.a[i * cols + j];
+      if (sgn(rows[i][j]) != 0 && !scaled(rows[i][j], L[j], e)) return false;
+      g = std::gcd(g, static_cast<std::uint64_t>(e < 0 ? -e : e));
+    }
+    G[j] = g == 0 ? 1 : static_cast<i64>(g);
+    if (G[j] > 1)
+      for (std::size_t i = 0; i < m; ++i) out.a[i * cols + j] /= G[j];
+  }
+  // Then each row with its right-hand side: times den(b_i), divided by the
+  // gcd of the result (positive factors: the same constraint).
+  for (std::size_t i = 0; i < m; ++i) {
+    i64 bn, bd;
+    if (!to_small(b[i].get_num(), bn) || !to_small(b[i].get_den(), bd)) return false;
+    if (bd != 1)
+      for (std::size_t j = 0; j < cols; ++j) {
+        i64& e = out.a[i * cols + j];
+        if (__builtin_mul_overflow(e, bd, &e) || e == INT64_MIN) return false;
+      }
+    out.b[i] = bn;
+    std::uint64_t g = static_cast<std::uint64_t>(bn < 0 ? -bn : bn);
     for (std::size_t j = 0; j < cols && g != 1; ++j) {
       const i64 v = out.a[i * cols + j];
       g = std::gcd(g, static_cast<std::uint64_t>(v < 0 ? -v : v));
@@ -241,9 +277,20 @@ bool small_lp_from_rationals(const std::vector<RVec>& rows, const RVec& b, const
     }
   }
   if (!c.empty()) {
-    if (!small_lcm(c.data(), cols, nullptr, out.c_scale)) return false;
+    RVec& cs = scratch().scaled_c;
+    cs.resize(cols);
+    for (std::size_t j = 0; j < cols; ++j) {
+      if (sgn(c[j]) == 0) {
+        cs[j] = 0;
+        continue;
+      }
+      mpq_set_si(cs[j].get_mpq_t(), L[j], static_cast<unsigned long>(G[j]));
+      mpq_canonicalize(cs[j].get_mpq_t());
+      mpq_mul(cs[j].get_mpq_t(), cs[j].get_mpq_t(), c[j].get_mpq_t());
+    }
+    if (!small_lcm(cs.data(), cols, nullptr, out.c_scale)) return false;
     for (std::size_t j = 0; j < cols; ++j)
-      if (!scaled(c[j], out.c_scale, out.c[j])) return false;
+      if (!scaled(cs[j], out.c_scale, out.c[j])) return false;
   }
   return true;
 }

@@ -22,20 +22,23 @@
 namespace wrenchcert::internal {
 
 /// maximise c.x  s.t.  A x = b,  x >= 0, in integers: A row-major
-/// (rows x cols), b (rows), c (cols).  The rational program it was scaled
-/// from has objective c / c_scale (c_scale > 0); each row was multiplied by
-/// a positive integer (which changes neither the feasible set nor the
-/// optimum value).
+/// (rows x cols), b (rows), c (cols).  It has the optimum value of the
+/// rational program it was scaled from times c_scale (> 0): each column was
+/// multiplied by a positive rational s_j with its objective coefficient
+/// (x_j = s_j x'_j keeps x >= 0 and every objective value), each row with
+/// its right-hand side by a positive rational (the same constraint), and the
+/// objective by c_scale.
 struct SmallLp {
   std::size_t rows = 0, cols = 0;
   std::vector<i64> a, b, c;
   i64 c_scale = 1;
 };
 
-/// Scale the rational program (rows of length c.size(); each row with its
-/// right-hand side by the lcm of their denominators, the objective by the
-/// lcm of its own) to int64; false when a value leaves the int64 range.
-/// An empty c gives the zero objective.
+/// Scale the rational program (rows of length `cols`) to int64: each column
+/// to a primitive integer column, each row then by its right-hand side's
+/// denominator and divided by its gcd, the objective by the lcm of its
+/// denominators; false when a value leaves the int64 range.  An empty c
+/// gives the zero objective.
 bool small_lp_from_rationals(const std::vector<RVec>& rows, const RVec& b, const RVec& c, std::size_t cols,
                              SmallLp& out);
 
