@@ -9,21 +9,6 @@ namespace wrenchcert::internal {
 
 namespace {
 
-// lcm of the denominators of v[0..n) (and of `extra`, if given) in int64.
-bool small_lcm(const Rational* v, std::size_t n, const Rational* extra, i64& l) {
-  l = 1;
-  auto take = [&](const Rational& q) {
-    i64 d;
-    if (!to_small(q.get_den(), d)) return false;
-    if (d == 1) return true;
-    const i64 g = std::gcd(l, d);
-    return !__builtin_mul_overflow(l / g, d, &l) && l != INT64_MIN;
-  };
-  for (std::size_t j = 0; j < n; ++j)
-    if (!take(v[j])) return false;
-  return !extra || take(*extra);
-}
-
 // q * l as int64 (l a multiple of q's denominator).
 bool scaled(const Rational& q, i64 l, i64& out) {
   i64 nu, d;
@@ -40,8 +25,7 @@ struct Scratch {
   std::vector<std::size_t> basic_cols, tight_rows, pivots;
   std::vector<i64> m, xn, yn;
   std::vector<Integer> big, xb, yb;  // the GMP path
-  std::vector<i64> col_l, col_g;       // the column scaling
-  RVec scaled_c;
+  std::vector<i64> col_l, col_g, c_num, c_den;  // the column scaling
   Integer dx, dy, acc, t;
 };
 Scratch& scratch() {
@@ -277,20 +261,26 @@ bool small_lp_from_rationals(const std::vector<RVec>& rows, const RVec& b, const
     }
   }
   if (!c.empty()) {
-    RVec& cs = scratch().scaled_c;
-    cs.resize(cols);
+    // c'_j = c_j L_j / G_j = cn / cd (int64, common factors cancelled
+    // crosswise), then all times the lcm of the cd (c_scale).
+    std::vector<i64>& cn = scratch().c_num;
+    std::vector<i64>& cd = scratch().c_den;
+    cn.assign(cols, 0);
+    cd.assign(cols, 1);
     for (std::size_t j = 0; j < cols; ++j) {
-      if (sgn(c[j]) == 0) {
-        cs[j] = 0;
-        continue;
-      }
-      mpq_set_si(cs[j].get_mpq_t(), L[j], static_cast<unsigned long>(G[j]));
-      mpq_canonicalize(cs[j].get_mpq_t());
-      mpq_mul(cs[j].get_mpq_t(), cs[j].get_mpq_t(), c[j].get_mpq_t());
+      if (sgn(c[j]) == 0) continue;
+      i64 n, d;
+      if (!to_small(c[j].get_num(), n) || !to_small(c[j].get_den(), d)) return false;
+      const i64 g1 = std::gcd(L[j], d), g2 = std::gcd(n, G[j]);
+      if (__builtin_mul_overflow(n / g2, L[j] / g1, &cn[j]) || cn[j] == INT64_MIN ||
+          __builtin_mul_overflow(d / g1, G[j] / g2, &cd[j]) || cd[j] == INT64_MIN)
+        return false;
+      const i64 g = std::gcd(out.c_scale, cd[j]);
+      if (__builtin_mul_overflow(out.c_scale / g, cd[j], &out.c_scale) || out.c_scale == INT64_MIN) return false;
     }
-    if (!small_lcm(cs.data(), cols, nullptr, out.c_scale)) return false;
     for (std::size_t j = 0; j < cols; ++j)
-      if (!scaled(cs[j], out.c_scale, out.c[j])) return false;
+      if (cn[j] != 0 && (__builtin_mul_overflow(cn[j], out.c_scale / cd[j], &out.c[j]) || out.c[j] == INT64_MIN))
+        return false;
   }
   return true;
 }
