@@ -123,7 +123,10 @@ void read_contact_force_control(const Reader& c, Contact& ct, int d, const Input
 
 Contact read_contact(const Reader& c, int d, const Rational& default_mu, int default_edges, PyramidFit fit,
                      const InputLimits& limits) {
-  c.expect_object({"name", "kind", "position", "normal", "mu", "edges", "edge_vectors", "force", "jacobian", "torque"});
+  // The key sets are built once (they were a set of strings per object read).
+  static const std::set<std::string> keys{"name", "kind", "position", "normal", "mu",
+                                          "edges", "edge_vectors", "force", "jacobian", "torque"};
+  c.expect_object(keys);
   Contact ct;
   ct.json_path = c.path();
   ct.name = c.has("name") ? c.at("name").str() : c.path().substr(1);
@@ -197,8 +200,9 @@ Model parse_case(const std::string& text, const std::string& source, const Input
     throw InputError(source, "", "file is larger than " + std::to_string(limits.max_file_bytes) + " bytes (--max-file-bytes)");
   json doc = parse_json_exact(text, source);
   Reader root(doc, "", source, limits);
-  root.expect_object({"name", "description", "dimension", "object", "friction", "contacts", "external_wrenches",
-                      "matrix", "quality", "expected", "comment"});
+  static const std::set<std::string> keys{"name", "description", "dimension", "object", "friction", "contacts",
+                                          "external_wrenches", "matrix", "quality", "expected", "comment"};
+  root.expect_object(keys);
   Model m;
   m.source = source;
   m.source_text = text;
@@ -229,7 +233,9 @@ Model parse_case(const std::string& text, const std::string& source, const Input
   m.inertia = RMat::identity(n);
   if (root.has("object")) {
     Reader o = root.at("object");
-    o.expect_object({"center_of_mass", "reference_point", "weight", "gravity_direction", "inertia", "inertia_factor"});
+    static const std::set<std::string> keys{"center_of_mass", "reference_point", "weight", "gravity_direction",
+                                            "inertia", "inertia_factor"};
+    o.expect_object(keys);
     if (o.has("center_of_mass")) m.center_of_mass = o.at("center_of_mass").vector(du);
     m.reference_point = o.has("reference_point") ? o.at("reference_point").vector(du) : m.center_of_mass;
     if (o.has("weight")) m.weight = o.at("weight").number();
@@ -255,7 +261,8 @@ Model parse_case(const std::string& text, const std::string& source, const Input
   int edges = d == 2 ? 2 : 4;
   if (root.has("friction")) {
     Reader f = root.at("friction");
-    f.expect_object({"mu", "edges", "pyramid"});
+    static const std::set<std::string> keys{"mu", "edges", "pyramid"};
+    f.expect_object(keys);
     if (f.has("mu")) mu = f.at("mu").number();
     if (mu < 0) f.at("mu").fail("expected a friction coefficient mu >= 0");
     if (f.has("edges")) edges = read_edges(f.at("edges"), limits);
