@@ -112,6 +112,7 @@ add_library(wrenchcert_analysis STATIC
   src/analysis/internal_force.cpp
   src/analysis/analyze.cpp
   src/analysis/certificate.cpp
+  src/analysis/guided_lp.cpp
   src/analysis/certificate_completeness.cpp
   src/analysis/quality_certificate.cpp
   src/analysis/report.cpp

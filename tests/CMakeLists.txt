@@ -60,7 +60,9 @@ add_executable(wrenchcert_tests
   scale_out_test.cpp
 
   verdict_route_test.cpp
-  bracket_test.cpp)
+  bracket_test.cpp
+  exact_json_test.cpp
+  guided_lp_test.cpp)
 target_include_directories(wrenchcert_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(wrenchcert_tests PRIVATE wrenchcert::wrenchcert wrenchcert_oracle GTest::gtest GTest::gtest_main)
 target_compile_definitions(wrenchcert_tests PRIVATE WRENCHCERT_HAVE_ORACLE=1)

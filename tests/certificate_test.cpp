@@ -49,7 +49,42 @@ TEST(Sha256, KnownVectors) {  // FIPS 180-4 examples
   EXPECT_EQ(sha256_hex(std::string(1000000, 'a')), "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
 }
 
+// Lengths around the padding's block boundaries (55/56 bytes: one or two
+// tail blocks; 64: a whole block and a padding block).  Expected digests from
+// Python's hashlib on the same bytes ((7 i + 3) mod 256).
+TEST(Sha256, BlockBoundaries) {
+  auto bytes = [](std::size_t n) {
+    std::string s(n, '\0');
+    for (std::size_t i = 0; i < n; ++i) s[i] = static_cast<char>((7 * i + 3) % 256);
+    return s;
+  };
+  const std::pair<std::size_t, const char*> want[] = {
+      {55, "e7313d333c272e639f790978283f9eb392e843d0f29b7016828bb1daa4aac70b"},
+      {56, "4324d65f3c103567f5589c710bc08f8523f929a9272e3af36fc968e52abc6c27"},
+      {63, "81c80242132f230c3bd41b3e63bbcff16107339549214a99614ff26664625055"},
+      {64, "39e3d7b6b5d075d37d053ad89b24b41bef4f3c29760c84447cab3f3be1882241"},
+      {65, "aacca6ff74fdbb296d165a45cecfa04e5127bc008770fbbdd48006f2d2fae95e"},
+      {119, "9ce7368e4daf32341631b492e80359dc9f594b48453cd0dd5bf0b19279cc177e"},
+      {120, "7836b787757e95e58b3ca5aec90b1b004e8deba1e50e9675af9cabf1a13a04b5"},
+      {128, "d2742f1f4ac6bb7ca2b239ee18402ba8b3f9f8e652d2a72973c2b9ba11c08cf6"}};
+  for (const auto& [n, hex] : want) EXPECT_EQ(sha256_hex(bytes(n)), hex) << n << " bytes";
+}
+
 class CertificateOfCase : public ::testing::TestWithParam<std::string> {};
+
+// make_certificate checks the tree it returns instead of a re-parse of its
+// dump when survives_exact_round_trip holds (docs/notes.md): then the
+// written bytes must parse back to that very tree, at every indentation.
+TEST_P(CertificateOfCase, WrittenBytesParseBackToTheCheckedTree) {
+  const std::string path = GetParam();
+  json c = certificate_of(path);
+  ASSERT_TRUE(survives_exact_round_trip(c)) << path;
+  for (int indent : {-1, 2}) {
+    const json back = parse_json_exact(c.dump(indent) + "\n", "back");
+    EXPECT_EQ(back, c) << path << " indent " << indent;
+    EXPECT_EQ(back.dump(), c.dump()) << path << " indent " << indent;
+  }
+}
 
 // The certificate verifies, and what it proves equals the case's expected
 // block (from the seed or docs/derivations.md, not from wrenchcert).

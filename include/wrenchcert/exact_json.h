@@ -21,6 +21,16 @@ namespace wrenchcert {
 /// keys are an error.  Throws InputError(source, "", ...) on malformed JSON.
 nlohmann::json parse_json_exact(const std::string& text, const std::string& source);
 
+/// True when parse_json_exact(v.dump(indent)) is, for every indent, a tree
+/// equal to v (same types, same values): v holds only objects, arrays,
+/// strings, booleans, null and integers whose decimal text has at most 18
+/// characters (longer ones come back as strings), nests at most 64
+/// containers deep (parse_json_exact refuses deeper text), and every string
+/// and key is ASCII (dump() refuses invalid UTF-8; ASCII is always valid, and
+/// escapes are undone by the parser).  make_certificate uses it to check the
+/// tree it hands out instead of a re-parse of its dump (docs/notes.md).
+bool survives_exact_round_trip(const nlohmann::json& v);
+
 /// Read a number (JSON integer or numeric string) exactly; throws InputError
 /// naming `path` otherwise.
 Rational read_rational(const nlohmann::json& node, const std::string& source, const std::string& path,

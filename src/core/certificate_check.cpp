@@ -37,17 +37,22 @@ std::string sha256_hex(const std::string& data) {
       0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208, 0x90befffa, 0xa4506ceb, 0xbef9a3f7, 0xc67178f2};
   std::uint32_t h[8] = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
                         0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
-  std::string msg = data;
+  // The whole blocks straight from `data`; only the tail (at most two
+  // blocks with the padding and the length) is copied.
   const std::uint64_t bits = static_cast<std::uint64_t>(data.size()) * 8;
-  msg.push_back(static_cast<char>(0x80));
-  while (msg.size() % 64 != 56) msg.push_back('\0');
-  for (int i = 7; i >= 0; --i) msg.push_back(static_cast<char>((bits >> (8 * i)) & 0xff));
+  const std::size_t whole = data.size() / 64 * 64;
+  unsigned char tail[128] = {};
+  const std::size_t rest = data.size() - whole;
+  for (std::size_t i = 0; i < rest; ++i) tail[i] = static_cast<unsigned char>(data[whole + i]);
+  tail[rest] = 0x80;
+  const std::size_t tail_size = rest + 1 + 8 <= 64 ? 64 : 128;
+  for (int i = 0; i < 8; ++i) tail[tail_size - 1 - i] = static_cast<unsigned char>((bits >> (8 * i)) & 0xff);
   auto rotr = [](std::uint32_t x, int n) { return (x >> n) | (x << (32 - n)); };
-  for (std::size_t off = 0; off < msg.size(); off += 64) {
+  auto block = [&](const unsigned char* p) {
     std::uint32_t w[64];
     for (int i = 0; i < 16; ++i) {
       w[i] = 0;
-      for (int b = 0; b < 4; ++b) w[i] = (w[i] << 8) | static_cast<unsigned char>(msg[off + 4 * i + b]);
+      for (int b = 0; b < 4; ++b) w[i] = (w[i] << 8) | p[4 * i + b];
     }
     for (int i = 16; i < 64; ++i) {
       std::uint32_t s0 = rotr(w[i - 15], 7) ^ rotr(w[i - 15], 18) ^ (w[i - 15] >> 3);
@@ -61,7 +66,10 @@ std::string sha256_hex(const std::string& data) {
       hh = g; g = f; f = e; e = d + t1; d = c; c = b; b = a; a = t1 + t2;
     }
     h[0] += a; h[1] += b; h[2] += c; h[3] += d; h[4] += e; h[5] += f; h[6] += g; h[7] += hh;
-  }
+  };
+  const auto* bytes = reinterpret_cast<const unsigned char*>(data.data());
+  for (std::size_t off = 0; off < whole; off += 64) block(bytes + off);
+  for (std::size_t off = 0; off < tail_size; off += 64) block(tail + off);
   static const char* hex = "0123456789abcdef";
   std::string out;
   for (std::uint32_t x : h)
@@ -113,7 +121,17 @@ std::size_t CertificateReader::index(const json& node, const std::string& path, 
 RVec CertificateReader::vec(const json& node, const std::string& path) const {
   if (!node.is_array()) throw InputError(source, path, "expected an array of numbers");
   RVec v;
-  for (std::size_t i = 0; i < node.size(); ++i) v.push_back(number(node[i], path + "/" + std::to_string(i)));
+  v.reserve(node.size());
+  // An entry's pointer is built only for its message: read_rational's
+  // messages do not depend on the path, so the rethrow says exactly what a
+  // direct call with the entry's pointer would.
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    try {
+      v.push_back(read_rational(node[i], source, std::string(), number_limits));
+    } catch (const InputError& e) {
+      throw InputError(e.file(), path + "/" + std::to_string(i), e.expected());
+    }
+  }
   return v;
 }
 std::vector<RVec> CertificateReader::vecs(const json& node, const std::string& path) const {

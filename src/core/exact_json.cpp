@@ -2,7 +2,6 @@
 // into a double, and exact rationals read from and written to JSON.
 #include "wrenchcert/exact_json.h"
 
-#include <set>
 #include <sstream>
 #include <string_view>
 
@@ -12,6 +11,9 @@ using nlohmann::json;
 
 namespace {
 
+// No valid case nests deeper than a few levels (see ExactDomBuilder).
+constexpr std::size_t kMaxJsonDepth = 64;
+
 // SAX handler building a DOM in which non-integer numbers keep their text.
 class ExactDomBuilder : public nlohmann::json_sax<json> {
  public:
@@ -19,10 +21,20 @@ class ExactDomBuilder : public nlohmann::json_sax<json> {
   json root;
   std::string error, error_path;
 
-  // JSON pointer of the container being filled (for messages).
+  // JSON pointer of the container being filled (for messages).  Built only
+  // when a message needs it: from the open containers, each the last element
+  // of its array parent or the value of one key of its object parent.
   std::string here() const {
     std::string p;
-    for (const auto& step : path_) p += step;
+    for (std::size_t i = 1; i < stack_.size(); ++i) {
+      const json* parent = stack_[i - 1];
+      if (parent->is_array()) {
+        p += "/" + std::to_string(parent->size() - 1);
+      } else {
+        for (auto it = parent->begin(); it != parent->end(); ++it)
+          if (&it.value() == stack_[i]) p += "/" + it.key();
+      }
+    }
     return p;
   }
 
@@ -31,36 +43,32 @@ class ExactDomBuilder : public nlohmann::json_sax<json> {
   bool number_integer(number_integer_t v) override { return put(json(v)); }
   bool number_unsigned(number_unsigned_t v) override { return put(json(v)); }
   bool number_float(number_float_t, const string_t& s) override { return put(json(s)); }
-  bool string(string_t& s) override { return put(json(s)); }
+  bool string(string_t& s) override { return put(json(std::move(s))); }
   bool binary(binary_t&) override { return fail("binary values are not JSON"); }
   bool start_object(std::size_t) override {
     if (stack_.size() >= kMaxDepth) return too_deep();
-    std::string step = next_step();
     if (!put(json::object())) return false;
-    path_.push_back(step);
     stack_.push_back(last_);
-    keys_.emplace_back();
     return true;
   }
   bool key(string_t& k) override {
-    if (!keys_.back().insert(k).second) {
+    // The open object holds every key read so far (each value is stored as
+    // soon as it is read), so a duplicate is one already present.
+    if (stack_.back()->contains(k)) {
       error_path = here() + "/" + k;
       return fail("duplicate key \"" + k + "\" (each field may appear once)");
     }
-    key_ = k;
+    key_ = std::move(k);
     return true;
   }
-  bool end_object() override { stack_.pop_back(); keys_.pop_back(); path_.pop_back(); return true; }
+  bool end_object() override { stack_.pop_back(); return true; }
   bool start_array(std::size_t) override {
     if (stack_.size() >= kMaxDepth) return too_deep();
-    std::string step = next_step();
     if (!put(json::array())) return false;
-    path_.push_back(step);
     stack_.push_back(last_);
-    keys_.emplace_back();
     return true;
   }
-  bool end_array() override { stack_.pop_back(); keys_.pop_back(); path_.pop_back(); return true; }
+  bool end_array() override { stack_.pop_back(); return true; }
   bool parse_error(std::size_t pos, const std::string&, const nlohmann::detail::exception& ex) override {
     error_path = here();
     std::ostringstream os;
@@ -86,7 +94,7 @@ class ExactDomBuilder : public nlohmann::json_sax<json> {
     }
     json* parent = stack_.back();
     if (parent->is_object()) {
-      last_ = &((*parent)[key_] = std::move(v));
+      last_ = &(*parent->get_ptr<json::object_t*>()->emplace(std::move(key_), std::move(v)).first).second;
     } else {
       parent->push_back(std::move(v));
       last_ = &parent->back();
@@ -95,21 +103,13 @@ class ExactDomBuilder : public nlohmann::json_sax<json> {
   }
   // No valid case nests deeper than a few levels; refusing deep nesting up
   // front keeps every later (recursive) use of the tree within the stack.
-  static constexpr std::size_t kMaxDepth = 64;
+  static constexpr std::size_t kMaxDepth = kMaxJsonDepth;
   bool too_deep() {
     error_path = here();
     return fail("JSON nested deeper than " + std::to_string(kMaxDepth) + " levels");
   }
-  // The pointer step of the next value: "/key" in an object, "/index" in an array.
-  std::string next_step() const {
-    if (stack_.empty()) return "";
-    const json* parent = stack_.back();
-    return parent->is_object() ? "/" + key_ : "/" + std::to_string(parent->size());
-  }
   std::string source_;
-  std::vector<std::string> path_;
   std::vector<json*> stack_;
-  std::vector<std::set<std::string>> keys_;
   json* last_ = nullptr;
   std::string key_;
 };
@@ -193,7 +193,55 @@ std::string quote_number_literals(const std::string& text) {
 }
 
 
+bool ascii(const std::string& s) {
+  for (unsigned char c : s)
+    if (c >= 0x80) return false;
+  return true;
+}
+
+// Iterative (an explicit stack), like the parser's limit: `depth` counts the
+// open containers, the root container being 1.
+bool round_trip_closed(const json& root) {
+  std::vector<std::pair<const json*, std::size_t>> todo{{&root, 0}};
+  while (!todo.empty()) {
+    const auto [v, outer] = todo.back();
+    todo.pop_back();
+    switch (v->type()) {
+      case json::value_t::null:
+      case json::value_t::boolean:
+        break;
+      case json::value_t::string:
+        if (!ascii(v->get_ref<const std::string&>())) return false;
+        break;
+      case json::value_t::number_integer:
+        // quote_number_literals keeps integer tokens of at most 18 characters
+        // (sign included) as integers; longer ones would come back as strings.
+        if (std::to_string(v->get<std::int64_t>()).size() > 18) return false;
+        break;
+      case json::value_t::number_unsigned:
+        if (std::to_string(v->get<std::uint64_t>()).size() > 18) return false;
+        break;
+      case json::value_t::object:
+        if (outer + 1 > kMaxJsonDepth) return false;
+        for (auto it = v->begin(); it != v->end(); ++it) {
+          if (!ascii(it.key())) return false;
+          todo.emplace_back(&it.value(), outer + 1);
+        }
+        break;
+      case json::value_t::array:
+        if (outer + 1 > kMaxJsonDepth) return false;
+        for (const auto& e : *v) todo.emplace_back(&e, outer + 1);
+        break;
+      default:  // number_float (would come back as a string), binary, discarded
+        return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
+
+bool survives_exact_round_trip(const json& v) { return round_trip_closed(v); }
 
 std::string describe_json(const json& v) {
   // Containers are described, not dumped: dump() recurses, and hostile
