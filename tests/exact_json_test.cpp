@@ -57,14 +57,18 @@ TEST(ExactRoundTrip, RefusesWhatDoesNotComeBack) {
   };
   json ok = {{"a", json::array({1, -2, "3/4", true, nullptr})}, {"b", {{"c", "text \" \\ \n \t"}}}};
   ok["d"] = -12345678901234567;  // 18 characters with the sign
+  ok["e"] = "caf\xc3\xa9 \xe2\x80\x94 \xf0\x9f\x99\x82 \xf4\x8f\xbf\xbf";  // 2-, 3- and 4-byte forms, U+10FFFF
+  ok["f\xc2\xb5"] = "\xed\x9f\xbf\xee\x80\x80";                 // U+D7FF, U+E000 around the surrogates
   EXPECT_TRUE(survives_exact_round_trip(ok));
   EXPECT_TRUE(comes_back(ok));
   std::vector<json> bad;
   bad.push_back(json{{"x", 0.5}});                                // a float comes back as the string "0.5"
   bad.push_back(json{{"x", -1234567890123456789}});               // 20 characters: back as a string
   bad.push_back(json{{"x", 1234567890123456789u}});               // 19 characters
-  bad.push_back(json{{"x", "caf\xc3\xa9"}});                      // not ASCII (valid UTF-8, but refused here)
-  bad.push_back(json{{"x", "\xff"}});                             // invalid UTF-8: dump() throws
+  bad.push_back(json{{"x", "\xc0\xaf"}});                         // overlong '/': dump() throws
+  bad.push_back(json{{"x", "\xed\xa0\x80"}});                     // a surrogate
+  bad.push_back(json{{"x", "\xff"}});                             // not UTF-8 at all
+  bad.push_back(json{{"\xe2\x82", 1}});                           // a key cut short
   json deep = json::array();
   for (int i = 0; i < 64; ++i) deep = json::array({deep});       // 65 nested containers
   bad.push_back(deep);
@@ -72,7 +76,7 @@ TEST(ExactRoundTrip, RefusesWhatDoesNotComeBack) {
     EXPECT_FALSE(survives_exact_round_trip(v)) << v.dump(-1, ' ', false, json::error_handler_t::replace);
   }
   // Those the parser gives back differently or refuses:
-  for (std::size_t i : {0u, 1u, 2u, 4u, 5u}) EXPECT_FALSE(comes_back(bad[i])) << i;
+  for (std::size_t i = 0; i < bad.size(); ++i) EXPECT_FALSE(comes_back(bad[i])) << i;
   json edge = json::array();
   for (int i = 0; i < 63; ++i) edge = json::array({edge});       // 64 nested containers: the limit
   EXPECT_TRUE(survives_exact_round_trip(edge));

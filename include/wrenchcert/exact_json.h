@@ -26,8 +26,8 @@ nlohmann::json parse_json_exact(const std::string& text, const std::string& sour
 /// strings, booleans, null and integers whose decimal text has at most 18
 /// characters (longer ones come back as strings), nests at most 64
 /// containers deep (parse_json_exact refuses deeper text), and every string
-/// and key is ASCII (dump() refuses invalid UTF-8; ASCII is always valid, and
-/// escapes are undone by the parser).  make_certificate uses it to check the
+/// and key is well-formed UTF-8 (dump() refuses anything else and writes it
+/// unchanged, escapes are undone by the parser).  make_certificate uses it to check the
 /// tree it hands out instead of a re-parse of its dump (docs/notes.md).
 bool survives_exact_round_trip(const nlohmann::json& v);
 

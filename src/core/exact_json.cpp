@@ -193,9 +193,34 @@ std::string quote_number_literals(const std::string& text) {
 }
 
 
-bool ascii(const std::string& s) {
-  for (unsigned char c : s)
-    if (c >= 0x80) return false;
+// Well-formed UTF-8 (RFC 3629, Table 3-7 of Unicode: no overlong forms, no
+// surrogates, nothing above U+10FFFF): exactly what dump() accepts; it
+// throws on anything else.  The parser gives the same bytes back.
+bool valid_utf8(const std::string& s) {
+  const auto* p = reinterpret_cast<const unsigned char*>(s.data());
+  const std::size_t n = s.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned char c = p[i];
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    std::size_t len;
+    unsigned char lo = 0x80, hi = 0xBF;  // the range of the second byte
+    if (c >= 0xC2 && c <= 0xDF) len = 2;
+    else if (c == 0xE0) len = 3, lo = 0xA0;
+    else if ((c >= 0xE1 && c <= 0xEC) || c == 0xEE || c == 0xEF) len = 3;
+    else if (c == 0xED) len = 3, hi = 0x9F;
+    else if (c == 0xF0) len = 4, lo = 0x90;
+    else if (c >= 0xF1 && c <= 0xF3) len = 4;
+    else if (c == 0xF4) len = 4, hi = 0x8F;
+    else return false;
+    if (i + len > n) return false;
+    if (p[i + 1] < lo || p[i + 1] > hi) return false;
+    for (std::size_t k = 2; k < len; ++k)
+      if (p[i + k] < 0x80 || p[i + k] > 0xBF) return false;
+    i += len;
+  }
   return true;
 }
 
@@ -211,7 +236,7 @@ bool round_trip_closed(const json& root) {
       case json::value_t::boolean:
         break;
       case json::value_t::string:
-        if (!ascii(v->get_ref<const std::string&>())) return false;
+        if (!valid_utf8(v->get_ref<const std::string&>())) return false;
         break;
       case json::value_t::number_integer:
         // quote_number_literals keeps integer tokens of at most 18 characters
@@ -224,7 +249,7 @@ bool round_trip_closed(const json& root) {
       case json::value_t::object:
         if (outer + 1 > kMaxJsonDepth) return false;
         for (auto it = v->begin(); it != v->end(); ++it) {
-          if (!ascii(it.key())) return false;
+          if (!valid_utf8(it.key())) return false;
           todo.emplace_back(&it.value(), outer + 1);
         }
         break;
