@@ -34,6 +34,34 @@ TEST(ExactJsonPointers, DuplicateKeysAndMalformedTokensInNestedContainers) {
   EXPECT_EQ(pointer_of_error(R"({"a": [1, {"b": 2}], "c": {"d": [true]}})"), "(accepted)");
 }
 
+// read_rational's short-integer fast path gives parse_rational's value, and
+// refuses (with the same message) what parse_rational refuses.
+TEST(ExactJsonNumbers, ShortFormsAsParseRational) {
+  const std::vector<std::string> texts = {
+      "0", "-0", "+0", "7", "-7", "+7", "007", "3/4", "-3/4", "3/-4", "-3/-4", "+3/+4", "6/8", "-6/8", "0/5", "5/0",
+      "0/0", "1/", "/1", "1/2/3", "--1", "+-1", "1.5", "1.5/2", "1e3", "3/4e1", "", "-", "+", "/", " 1", "1 ",
+      "999999999999999999", "-999999999999999999/999999999999999998", "1000000000000000000", "12345678901234567890/3",
+      "999999999999999999/1000000000000000000", "x", "1/x", "0x10"};
+  for (const auto& t : texts) {
+    SCOPED_TRACE(t);
+    const auto want = parse_rational(t, 40);
+    try {
+      const Rational got = read_rational(json(t), "t.json", "/n");
+      ASSERT_TRUE(want.has_value());
+      EXPECT_EQ(got, *want);
+      EXPECT_EQ(to_string(got), to_string(*want));
+    } catch (const InputError& e) {
+      EXPECT_FALSE(want.has_value()) << e.what();
+      EXPECT_EQ(e.json_path(), "/n");
+    }
+  }
+  InputLimits tight;
+  tight.max_number_digits = 3;
+  EXPECT_THROW(read_rational(json("1234"), "t.json", "/n", tight), InputError);
+  EXPECT_THROW(read_rational(json("1/1234"), "t.json", "/n", tight), InputError);
+  EXPECT_EQ(read_rational(json("-123/456"), "t.json", "/n", tight), Rational(-41, 152));
+}
+
 TEST(ExactJsonPointers, KeysKeepTheirValues) {
   const json v = parse_json_exact(R"({"b": [1, "2/3", 0.25, {"c": null}], "a": {"x": -7}})", "t.json");
   EXPECT_EQ(v["b"][0], 1);

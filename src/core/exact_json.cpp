@@ -264,6 +264,44 @@ bool round_trip_closed(const json& root) {
   return true;
 }
 
+// A signed integer part of at most 18 digits ("+"/"-" allowed, as in
+// parse_decimal): false for anything else (decimals, exponents, empty).
+bool small_integer_part(std::string_view t, long& out) {
+  std::size_t i = 0;
+  bool negative = false;
+  if (i < t.size() && (t[i] == '+' || t[i] == '-')) negative = t[i++] == '-';
+  if (i == t.size() || t.size() - i > 18) return false;
+  long v = 0;
+  for (; i < t.size(); ++i) {
+    if (t[i] < '0' || t[i] > '9') return false;
+    v = 10 * v + (t[i] - '0');
+  }
+  out = negative ? -v : v;
+  return true;
+}
+
+// "p" or "p/q" with integer parts of at most 18 digits (and within
+// max_digits): the value parse_rational gives (its canonical p/q), without
+// its digit strings and powers of ten.  false: let parse_rational decide
+// (and word any refusal), e.g. for q = 0.
+bool small_rational(const std::string& s, std::size_t max_digits, Rational& out) {
+  const std::string_view t(s);
+  const auto slash = t.find('/');
+  long p = 0, q = 1;
+  auto digits = [](std::string_view part) { return part.size() - (!part.empty() && (part[0] == '+' || part[0] == '-')); };
+  if (slash == std::string_view::npos) {
+    if (!small_integer_part(t, p) || digits(t) > max_digits) return false;
+  } else {
+    const std::string_view a = t.substr(0, slash), b = t.substr(slash + 1);
+    if (!small_integer_part(a, p) || !small_integer_part(b, q) || q == 0) return false;
+    if (digits(a) > max_digits || digits(b) > max_digits) return false;
+  }
+  if (q < 0) p = -p, q = -q;  // |p|, |q| < 10^18: no overflow
+  mpq_set_si(out.get_mpq_t(), p, static_cast<unsigned long>(q));
+  out.canonicalize();
+  return true;
+}
+
 }  // namespace
 
 bool survives_exact_round_trip(const json& v) { return round_trip_closed(v); }
@@ -317,6 +355,7 @@ Rational read_rational(const json& node, const std::string& source, const std::s
   if (digits > limits.max_number_digits)
     throw InputError(source, path, "number has " + std::to_string(digits) + " digits, more than the limit of " +
                                        std::to_string(limits.max_number_digits) + " (--max-digits)");
+  if (Rational fast; small_rational(s, limits.max_number_digits, fast)) return fast;
   auto q = parse_rational(s, limits.max_number_digits);
   if (!q) throw InputError(source, path, std::string(what) + ", got \"" + s.substr(0, 40) + "\"");
   return *q;
