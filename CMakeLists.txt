@@ -92,6 +92,7 @@ add_library(wrenchcert_hull STATIC
   src/hull/exact_lp.cpp
   src/hull/origin_in_hull.cpp
   src/hull/float_guidance.cpp
+  src/hull/guided_lp.cpp
   src/hull/glpk.cpp
   src/hull/hull_limits.cpp
   src/hull/box_truncation.cpp
@@ -112,7 +113,6 @@ add_library(wrenchcert_analysis STATIC
   src/analysis/internal_force.cpp
   src/analysis/analyze.cpp
   src/analysis/certificate.cpp
-  src/analysis/guided_lp.cpp
   src/analysis/certificate_completeness.cpp
   src/analysis/quality_certificate.cpp
   src/analysis/report.cpp

@@ -1,8 +1,8 @@
-// analysis/guided_lp.h against what it replaces: sparse_solve must return
+// hull/guided_lp.h against what it replaces: sparse_solve must return
 // exactly solve()'s result, and the guided LPs exactly float_guidance.h's
 // results (same x, y and value, or both nullopt), on random sparse systems
 // and programs shaped like the certificate's (slack and bound columns).
-#include "analysis/guided_lp.h"
+#include "hull/guided_lp.h"
 #include "hull/float_guidance.h"
 
 #include <gtest/gtest.h>

@@ -13,7 +13,7 @@
 #include "analysis/certificate_witness.h"
 #include "analysis/quality_certificate.h"
 #include "hull/float_guidance.h"
-#include "analysis/guided_lp.h"
+#include "hull/guided_lp.h"
 #include "core/io.h"
 
 #include <limits>
@@ -90,7 +90,7 @@ json membership_witness(const WrenchData& d, const RVec& target, bool homogeneou
     parts.push_back(exact_vector(RVec(s.x.begin() + static_cast<long>(off), s.x.begin() + static_cast<long>(off + fc.A.cols))));
     off += fc.A.cols;
   }
-  out["k_parts"] = parts;
+  out["k_parts"] = std::move(parts);
   return out;
 }
 
@@ -121,7 +121,7 @@ json inequality_witness(const WrenchData& d, const RVec& a, const Rational& b) {
     ys.push_back(exact_vector(y));
   }
   if (bound > b) internal_error("valid_inequality", "inequality is not valid on P");
-  return json{{"a", exact_vector(a)}, {"b", to_string(b)}, {"y", ys}};
+  return json{{"a", exact_vector(a)}, {"b", to_string(b)}, {"y", std::move(ys)}};
 }
 
 RVec farkas_vector(const ForceControlledPart& part) {
@@ -164,7 +164,8 @@ json claim(const SignedMeasure& m, const char* bound) {
   return c;
 }
 
-json stable_proof(const Model& model, const WrenchData& d, const Polyhedron& P, const StabilityResult& r, json& s) {
+// Fills s (moved, never copied: a stability section holds every witness).
+void stable_proof(const Model& model, const WrenchData& d, const Polyhedron& P, const StabilityResult& r, json& s) {
   const std::size_t n = static_cast<std::size_t>(d.n);
   if (r.z.infinite) {
     s["point"] = combination(d, RVec(n), false);
@@ -174,8 +175,8 @@ json stable_proof(const Model& model, const WrenchData& d, const Polyhedron& P, 
       e[i / 2] = i % 2 ? -1 : 1;
       dirs.push_back(combination(d, e, true));
     }
-    s["directions"] = dirs;
-    return s;
+    s["directions"] = std::move(dirs);
+    return;
   }
   // Cross-polytope: K = the z1 factor when rational (certifies z1), else I.
   const bool certifies_z1 = r.z1_factor.has_value();
@@ -194,7 +195,7 @@ json stable_proof(const Model& model, const WrenchData& d, const Polyhedron& P, 
   for (std::size_t i = 0; i < 2 * n; ++i)
     verts.push_back(combination(d, Rational(i % 2 ? -t : t) * K.column(i / 2), false));
   s["cross_polytope"] = json{{"certifies_z1", certifies_z1}, {"K", exact_matrix(K)}, {"t", to_string(t)},
-                             {"vertices", verts},
+                             {"vertices", std::move(verts)},
                              {"binding_facet", valid_inequality(d, P.facets[binding].a, P.facets[binding].b)}};
   const Facet& nf = P.facets[static_cast<std::size_t>(r.nearest_facet)];
   s["nearest_facet"] = valid_inequality(d, nf.a, nf.b);
@@ -207,7 +208,6 @@ json stable_proof(const Model& model, const WrenchData& d, const Polyhedron& P, 
     s["z"].erase("bound");
   }
   (void)model;
-  return s;
 }
 
 // z1 for non-equilibrium: s with |s|_inf <= 1 maximising min over P of
@@ -303,7 +303,8 @@ json stability_section(const Model& model, const WrenchData& d, const Polyhedron
     case Verdict::stable:
       s["z"] = claim(r.z, "upper");
       s["z1"] = claim(r.z1, nullptr);
-      return stable_proof(model, d, P, r, s);
+      stable_proof(model, d, P, r, s);
+      return s;
     case Verdict::unstable_equilibrium: {
       s["z"] = claim(r.z, nullptr);
       s["z1"] = claim(r.z1, nullptr);
@@ -317,7 +318,7 @@ json stability_section(const Model& model, const WrenchData& d, const Polyhedron
         sup.push_back(valid_inequality(d, a, 0));
         sup.push_back(valid_inequality(d, Rational(-1) * a, 0));
       }
-      s["supporting"] = sup;
+      s["supporting"] = std::move(sup);
       return s;
     }
     case Verdict::non_equilibrium: {
@@ -357,13 +358,13 @@ json make_certificate(const Model& model, const Analysis& a, const std::string& 
     for (const auto& cf : f.forces) {
       json e{{"contact", cf.contact}, {"k", exact_vector(cf.k)}, {"force", exact_vector(cf.force)}};
       if (cf.contact >= 0) e["name"] = model.contacts[static_cast<std::size_t>(cf.contact)].name;
-      by.push_back(e);
+      by.push_back(std::move(e));
     }
-    ij["by_contact"] = by;
+    ij["by_contact"] = std::move(by);
   } else {
     ij["y"] = exact_vector(f.y);
   }
-  c["internal_force"] = ij;
+  c["internal_force"] = std::move(ij);
   if (a.stability && a.polyhedron) c["stability"] = stability_section(model, a.data, *a.polyhedron, *a.stability);
   if (a.quality) c["quality"] = quality_certificate(model, a.data, *a.quality);
 

@@ -4,7 +4,7 @@
 #include "hull/filtered_hull.h"
 #include "hull/origin_in_hull.h"
 #include "hull/float_guidance.h"
-#include "analysis/guided_lp.h"
+#include "hull/guided_lp.h"
 #include "wrenchcert/polyhedron.h"
 
 #include "wrenchcert/error.h"

@@ -1,6 +1,6 @@
 // The certificate's float-guided LPs with a sparse exact basis solve
-// (internal to the analysis layer; docs/notes.md, "Certificate LPs: the
-// same bases, solved sparse").
+// (internal; used by src/analysis/certificate.cpp and internal_force.cpp;
+// docs/notes.md, "Certificate and small-case overhead").
 //
 // guided_minimum / guided_optimum / guided_nonnegative_solution give exactly
 // what float_guided_minimum / float_guided_optimum /

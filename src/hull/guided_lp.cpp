@@ -1,7 +1,7 @@
 // See guided_lp.h.  The GLPK set-up and the verification are copies of
 // src/hull/float_guidance.cpp (kept in step by tests/guided_lp_test.cpp,
 // which compares the two on random programs and on the throughput grasps).
-#include "analysis/guided_lp.h"
+#include "hull/guided_lp.h"
 
 #include "hull/glpk.h"
 
