@@ -2,7 +2,6 @@
 // into a double, and exact rationals read from and written to JSON.
 #include "wrenchcert/exact_json.h"
 
-#include <set>
 #include <sstream>
 #include <string_view>
 
@@ -12,6 +11,9 @@ using nlohmann::json;
 
 namespace {
 
+// No valid case nests deeper than a few levels (see ExactDomBuilder).
+constexpr std::size_t kMaxJsonDepth = 64;
+
 // SAX handler building a DOM in which non-integer numbers keep their text.
 class ExactDomBuilder : public nlohmann::json_sax<json> {
  public:
@@ -19,10 +21,20 @@ class ExactDomBuilder : public nlohmann::json_sax<json> {
   json root;
   std::string error, error_path;
 
-  // JSON pointer of the container being filled (for messages).
+  // JSON pointer of the container being filled (for messages).  Built only
+  // when a message needs it: from the open containers, each the last element
+  // of its array parent or the value of one key of its object parent.
   std::string here() const {
     std::string p;
-    for (const auto& step : path_) p += step;
+    for (std::size_t i = 1; i < stack_.size(); ++i) {
+      const json* parent = stack_[i - 1];
+      if (parent->is_array()) {
+        p += "/" + std::to_string(parent->size() - 1);
+      } else {
+        for (auto it = parent->begin(); it != parent->end(); ++it)
+          if (&it.value() == stack_[i]) p += "/" + it.key();
+      }
+    }
     return p;
   }
 
@@ -31,36 +43,32 @@ class ExactDomBuilder : public nlohmann::json_sax<json> {
   bool number_integer(number_integer_t v) override { return put(json(v)); }
   bool number_unsigned(number_unsigned_t v) override { return put(json(v)); }
   bool number_float(number_float_t, const string_t& s) override { return put(json(s)); }
-  bool string(string_t& s) override { return put(json(s)); }
+  bool string(string_t& s) override { return put(json(std::move(s))); }
   bool binary(binary_t&) override { return fail("binary values are not JSON"); }
   bool start_object(std::size_t) override {
     if (stack_.size() >= kMaxDepth) return too_deep();
-    std::string step = next_step();
     if (!put(json::object())) return false;
-    path_.push_back(step);
     stack_.push_back(last_);
-    keys_.emplace_back();
     return true;
   }
   bool key(string_t& k) override {
-    if (!keys_.back().insert(k).second) {
+    // The open object holds every key read so far (each value is stored as
+    // soon as it is read), so a duplicate is one already present.
+    if (stack_.back()->contains(k)) {
       error_path = here() + "/" + k;
       return fail("duplicate key \"" + k + "\" (each field may appear once)");
     }
-    key_ = k;
+    key_ = std::move(k);
     return true;
   }
-  bool end_object() override { stack_.pop_back(); keys_.pop_back(); path_.pop_back(); return true; }
+  bool end_object() override { stack_.pop_back(); return true; }
   bool start_array(std::size_t) override {
     if (stack_.size() >= kMaxDepth) return too_deep();
-    std::string step = next_step();
     if (!put(json::array())) return false;
-    path_.push_back(step);
     stack_.push_back(last_);
-    keys_.emplace_back();
     return true;
   }
-  bool end_array() override { stack_.pop_back(); keys_.pop_back(); path_.pop_back(); return true; }
+  bool end_array() override { stack_.pop_back(); return true; }
   bool parse_error(std::size_t pos, const std::string&, const nlohmann::detail::exception& ex) override {
     error_path = here();
     std::ostringstream os;
@@ -86,7 +94,7 @@ class ExactDomBuilder : public nlohmann::json_sax<json> {
     }
     json* parent = stack_.back();
     if (parent->is_object()) {
-      last_ = &((*parent)[key_] = std::move(v));
+      last_ = &(*parent->get_ptr<json::object_t*>()->emplace(std::move(key_), std::move(v)).first).second;
     } else {
       parent->push_back(std::move(v));
       last_ = &parent->back();
@@ -95,21 +103,13 @@ class ExactDomBuilder : public nlohmann::json_sax<json> {
   }
   // No valid case nests deeper than a few levels; refusing deep nesting up
   // front keeps every later (recursive) use of the tree within the stack.
-  static constexpr std::size_t kMaxDepth = 64;
+  static constexpr std::size_t kMaxDepth = kMaxJsonDepth;
   bool too_deep() {
     error_path = here();
     return fail("JSON nested deeper than " + std::to_string(kMaxDepth) + " levels");
   }
-  // The pointer step of the next value: "/key" in an object, "/index" in an array.
-  std::string next_step() const {
-    if (stack_.empty()) return "";
-    const json* parent = stack_.back();
-    return parent->is_object() ? "/" + key_ : "/" + std::to_string(parent->size());
-  }
   std::string source_;
-  std::vector<std::string> path_;
   std::vector<json*> stack_;
-  std::vector<std::set<std::string>> keys_;
   json* last_ = nullptr;
   std::string key_;
 };
@@ -193,7 +193,118 @@ std::string quote_number_literals(const std::string& text) {
 }
 
 
+// Well-formed UTF-8 (RFC 3629, Table 3-7 of Unicode: no overlong forms, no
+// surrogates, nothing above U+10FFFF): exactly what dump() accepts; it
+// throws on anything else.  The parser gives the same bytes back.
+bool valid_utf8(const std::string& s) {
+  const auto* p = reinterpret_cast<const unsigned char*>(s.data());
+  const std::size_t n = s.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned char c = p[i];
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    std::size_t len;
+    unsigned char lo = 0x80, hi = 0xBF;  // the range of the second byte
+    if (c >= 0xC2 && c <= 0xDF) len = 2;
+    else if (c == 0xE0) len = 3, lo = 0xA0;
+    else if ((c >= 0xE1 && c <= 0xEC) || c == 0xEE || c == 0xEF) len = 3;
+    else if (c == 0xED) len = 3, hi = 0x9F;
+    else if (c == 0xF0) len = 4, lo = 0x90;
+    else if (c >= 0xF1 && c <= 0xF3) len = 4;
+    else if (c == 0xF4) len = 4, hi = 0x8F;
+    else return false;
+    if (i + len > n) return false;
+    if (p[i + 1] < lo || p[i + 1] > hi) return false;
+    for (std::size_t k = 2; k < len; ++k)
+      if (p[i + k] < 0x80 || p[i + k] > 0xBF) return false;
+    i += len;
+  }
+  return true;
+}
+
+// Iterative (an explicit stack), like the parser's limit: `depth` counts the
+// open containers, the root container being 1.
+bool round_trip_closed(const json& root) {
+  std::vector<std::pair<const json*, std::size_t>> todo{{&root, 0}};
+  while (!todo.empty()) {
+    const auto [v, outer] = todo.back();
+    todo.pop_back();
+    switch (v->type()) {
+      case json::value_t::null:
+      case json::value_t::boolean:
+        break;
+      case json::value_t::string:
+        if (!valid_utf8(v->get_ref<const std::string&>())) return false;
+        break;
+      case json::value_t::number_integer:
+        // quote_number_literals keeps integer tokens of at most 18 characters
+        // (sign included) as integers; longer ones would come back as strings.
+        if (std::to_string(v->get<std::int64_t>()).size() > 18) return false;
+        break;
+      case json::value_t::number_unsigned:
+        if (std::to_string(v->get<std::uint64_t>()).size() > 18) return false;
+        break;
+      case json::value_t::object:
+        if (outer + 1 > kMaxJsonDepth) return false;
+        for (auto it = v->begin(); it != v->end(); ++it) {
+          if (!valid_utf8(it.key())) return false;
+          todo.emplace_back(&it.value(), outer + 1);
+        }
+        break;
+      case json::value_t::array:
+        if (outer + 1 > kMaxJsonDepth) return false;
+        for (const auto& e : *v) todo.emplace_back(&e, outer + 1);
+        break;
+      default:  // number_float (would come back as a string), binary, discarded
+        return false;
+    }
+  }
+  return true;
+}
+
+// A signed integer part of at most 18 digits ("+"/"-" allowed, as in
+// parse_decimal): false for anything else (decimals, exponents, empty).
+bool small_integer_part(std::string_view t, long& out) {
+  std::size_t i = 0;
+  bool negative = false;
+  if (i < t.size() && (t[i] == '+' || t[i] == '-')) negative = t[i++] == '-';
+  if (i == t.size() || t.size() - i > 18) return false;
+  long v = 0;
+  for (; i < t.size(); ++i) {
+    if (t[i] < '0' || t[i] > '9') return false;
+    v = 10 * v + (t[i] - '0');
+  }
+  out = negative ? -v : v;
+  return true;
+}
+
+// "p" or "p/q" with integer parts of at most 18 digits (and within
+// max_digits): the value parse_rational gives (its canonical p/q), without
+// its digit strings and powers of ten.  false: let parse_rational decide
+// (and word any refusal), e.g. for q = 0.
+bool small_rational(const std::string& s, std::size_t max_digits, Rational& out) {
+  const std::string_view t(s);
+  const auto slash = t.find('/');
+  long p = 0, q = 1;
+  auto digits = [](std::string_view part) { return part.size() - (!part.empty() && (part[0] == '+' || part[0] == '-')); };
+  if (slash == std::string_view::npos) {
+    if (!small_integer_part(t, p) || digits(t) > max_digits) return false;
+  } else {
+    const std::string_view a = t.substr(0, slash), b = t.substr(slash + 1);
+    if (!small_integer_part(a, p) || !small_integer_part(b, q) || q == 0) return false;
+    if (digits(a) > max_digits || digits(b) > max_digits) return false;
+  }
+  if (q < 0) p = -p, q = -q;  // |p|, |q| < 10^18: no overflow
+  mpq_set_si(out.get_mpq_t(), p, static_cast<unsigned long>(q));
+  out.canonicalize();
+  return true;
+}
+
 }  // namespace
+
+bool survives_exact_round_trip(const json& v) { return round_trip_closed(v); }
 
 std::string describe_json(const json& v) {
   // Containers are described, not dumped: dump() recurses, and hostile
@@ -244,6 +355,7 @@ Rational read_rational(const json& node, const std::string& source, const std::s
   if (digits > limits.max_number_digits)
     throw InputError(source, path, "number has " + std::to_string(digits) + " digits, more than the limit of " +
                                        std::to_string(limits.max_number_digits) + " (--max-digits)");
+  if (Rational fast; small_rational(s, limits.max_number_digits, fast)) return fast;
   auto q = parse_rational(s, limits.max_number_digits);
   if (!q) throw InputError(source, path, std::string(what) + ", got \"" + s.substr(0, 40) + "\"");
   return *q;
