@@ -63,7 +63,6 @@ add_executable(wrenchcert_tests
   verdict_route_test.cpp
   bracket_test.cpp
   small_lp_test.cpp
-
   exact_json_test.cpp
   guided_lp_test.cpp)
 target_include_directories(wrenchcert_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
