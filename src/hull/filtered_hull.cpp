@@ -275,8 +275,8 @@ int ModVectors::rank() const {
 }
 
 int ModVectors::rank(const std::vector<int>& ids) const {
-  std::vector<std::uint64_t> m;  // ids.size() x dim, row-major
-  m.reserve(ids.size() * dim);
+  thread_local std::vector<std::uint64_t> m;  // ids.size() x dim, row-major; reused (no allocation once grown)
+  m.clear();
   for (int i : ids) m.insert(m.end(), v[static_cast<std::size_t>(i)].begin(), v[static_cast<std::size_t>(i)].end());
   const std::size_t rows = ids.size();
   auto at = [&](std::size_t r, std::size_t c) -> std::uint64_t& { return m[r * dim + c]; };
@@ -307,74 +307,226 @@ int ModVectors::rank(const std::vector<int>& ids) const {
 
 namespace {
 
-bool complete(const std::vector<std::vector<int>>& facets, const ModVectors& g, int dim) {
-  if (dim == 2) return facets.size() == 2;  // a 2-D pointed cone has exactly two extreme rays
-  if (facets.size() < static_cast<std::size_t>(dim)) return false;  // a dim-cone has at least dim facets
-  // Generator -> listed facets through it (generators renumbered densely).
-  std::vector<int> ids;
-  for (const auto& f : facets) ids.insert(ids.end(), f.begin(), f.end());
-  std::sort(ids.begin(), ids.end());
-  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-  auto dense = [&](int i) { return static_cast<std::size_t>(std::lower_bound(ids.begin(), ids.end(), i) - ids.begin()); };
-  std::vector<std::vector<std::size_t>> incident(ids.size());
-  for (std::size_t f = 0; f < facets.size(); ++f)
-    for (int i : facets[f]) incident[dense(i)].push_back(f);
-  // Per other facet G: which positions of F it shares (a bit mask while
-  // |F| <= 64, else a count), so F n G needs no set intersection.
-  std::vector<std::uint64_t> shared_mask(facets.size(), 0);
-  std::vector<int> shared(facets.size(), 0);
-  std::vector<std::size_t> touched;
-  std::vector<std::vector<int>> ridges;
-  std::vector<std::uint64_t> ridge_masks;
-  for (std::size_t f = 0; f < facets.size(); ++f) {
-    const auto& F = facets[f];
-    const bool simplicial = F.size() == static_cast<std::size_t>(dim - 1);
-    const bool masked = F.size() <= 64;
-    ridge_masks.clear();
-    touched.clear();
-    for (std::size_t pos = 0; pos < F.size(); ++pos)
-      for (std::size_t o : incident[dense(F[pos])]) {
-        if (o == f) continue;
-        if (shared[o]++ == 0) touched.push_back(o);
-        if (masked) shared_mask[o] |= std::uint64_t{1} << pos;
+// The ridge-closure proof of facets_complete (docs/theory.md#hull, step 9),
+// on faces stored as bitsets of generator indices.  Every face met is an
+// intersection of listed facets, and its bitset is *all* the generators on
+// it (the tight sets are), so the bitset names the face: faces are interned
+// once, and what is proved about a face holds in every context it is met in.
+//  * proven_[f]: the list of f's facets once complete() has proved it is all
+//    of them.  Met again (as a member of another face's list) f needs no
+//    second proof, only that each of its facets lies in another member.
+//  * rank_[f]: the best proven lower bound on f's rank (-1: none yet).
+// Candidates for the ridges of a member y are its intersections with the
+// other members.  One that is strictly inside another candidate, or equal to
+// one from a second member, is no ridge (a ridge is a maximal proper face and
+// lies on exactly two facets), so no rank is computed for it; if the list is
+// complete every remaining candidate is a ridge, so one whose rank falls
+// short ends the proof (false, as any unproved step does).
+class RidgeClosure {
+ public:
+  using Word = std::uint64_t;
+  RidgeClosure(const ModVectors& g, std::size_t m) : g_(g), m_(m), w_((m + 63) / 64) {}
+
+  /// Interns the face with the given generators; -1 if an index is out of range.
+  int intern_ids(const std::vector<int>& ids) {
+    const std::size_t at = arena_.size();
+    arena_.resize(at + w_, 0);
+    for (int i : ids) {
+      if (i < 0 || static_cast<std::size_t>(i) >= m_) {
+        arena_.resize(at);
+        return -1;
       }
-    ridges.clear();
-    for (std::size_t o : touched) {
-      const int common = shared[o];
-      const std::uint64_t mask = shared_mask[o];
-      shared[o] = 0;
-      shared_mask[o] = 0;
-      if (common < dim - 2) continue;
-      if (simplicial && common != dim - 2) return false;  // a proper face of a simplex has at most dim - 2 vertices
-      if (simplicial && masked) {  // a simplex's ridge is named by the vertex it misses
-        ridge_masks.push_back(mask);
-        continue;
-      }
-      std::vector<int> ridge;
-      ridge.reserve(static_cast<std::size_t>(common));
-      if (masked) {
-        for (std::size_t pos = 0; pos < F.size(); ++pos)
-          if (mask >> pos & 1) ridge.push_back(F[pos]);
-      } else {
-        std::set_intersection(F.begin(), F.end(), facets[o].begin(), facets[o].end(), std::back_inserter(ridge));
-      }
-      // F n G is a proper face of F, so its dimension is at most dim - 2: a
-      // lower bound of dim - 2 on its rank proves it is a ridge.
-      if (simplicial || g.rank(ridge) == dim - 2) ridges.push_back(std::move(ridge));
+      arena_[at + static_cast<std::size_t>(i) / 64] |= Word{1} << (static_cast<std::size_t>(i) % 64);
     }
-    if (simplicial && masked) {
-      std::sort(ridge_masks.begin(), ridge_masks.end());
-      if (std::adjacent_find(ridge_masks.begin(), ridge_masks.end()) != ridge_masks.end()) return false;  // on 3 facets
-      if (ridge_masks.size() != static_cast<std::size_t>(dim - 1)) return false;
+    return intern_last();
+  }
+  /// The face y n z (interned).
+  int intern_meet(int y, int z) {
+    const std::size_t at = arena_.size();
+    arena_.resize(at + w_);
+    const Word* a = bits(y);
+    const Word* b = bits(z);
+    for (std::size_t k = 0; k < w_; ++k) arena_[at + k] = a[k] & b[k];
+    return intern_last();
+  }
+  int count(int f) const { return size_[static_cast<std::size_t>(f)]; }
+  /// |y n z| without interning.
+  int common(int y, int z) const {
+    const Word* a = bits(y);
+    const Word* b = bits(z);
+    int c = 0;
+    for (std::size_t k = 0; k < w_; ++k) c += __builtin_popcountll(a[k] & b[k]);
+    return c;
+  }
+  /// The face x strictly inside y.
+  bool strictly_inside(int x, int y) const {
+    if (x == y) return false;
+    const Word* a = bits(x);
+    const Word* b = bits(y);
+    for (std::size_t k = 0; k < w_; ++k)
+      if (a[k] & ~b[k]) return false;
+    return true;
+  }
+  /// `list`: distinct faces of a k-dimensional face X (k >= 2), each of
+  /// rank k - 1 proven, i.e. facets of X.  True only if they are all of X's
+  /// facets (false may be spurious: a modular rank below the true rank).
+  bool complete(const std::vector<int>& list, int k);
+
+ private:
+  const Word* bits(int f) const { return &arena_[static_cast<std::size_t>(f) * w_]; }
+  std::size_t hash(const Word* x) const {
+    std::size_t h = 0x9e3779b97f4a7c15ull;
+    for (std::size_t k = 0; k < w_; ++k) h = (h ^ x[k]) * 0xff51afd7ed558ccdull;
+    return h ^ (h >> 29);
+  }
+  // The face in the arena's last w_ words: its id, new or earlier.
+  int intern_last();
+  void grow();
+  // rank(f) >= need, proved (the rank modulo a prime is a lower bound).
+  bool rank_at_least(int f, int need);
+
+  const ModVectors& g_;
+  std::size_t m_, w_;
+  std::vector<Word> arena_;
+  std::vector<int> size_, rank_;
+  std::vector<std::vector<int>> proven_;
+  std::vector<char> has_proof_;
+  std::vector<int> slots_;  // open addressing: face id + 1, 0 empty
+  std::vector<int> ids_;    // scratch: a face's generator indices
+  std::vector<unsigned> mark_, twice_;  // per face: the epoch it was last met in (twice: met twice)
+  unsigned epoch_ = 0;
+  // Per recursion level (k): the candidates' scratch, reused across calls.
+  std::vector<std::vector<int>> cand_, keep_;
+  std::vector<std::vector<int>> missing_;
+};
+
+void RidgeClosure::grow() {
+  std::vector<int> old = std::move(slots_);
+  slots_.assign(std::max<std::size_t>(64, old.size() * 2), 0);
+  const std::size_t mask = slots_.size() - 1;
+  for (int e : old)
+    if (e) {
+      std::size_t h = hash(bits(e - 1)) & mask;
+      while (slots_[h]) h = (h + 1) & mask;
+      slots_[h] = e;
+    }
+}
+
+int RidgeClosure::intern_last() {
+  if (2 * (size_.size() + 1) > slots_.size()) grow();
+  const Word* x = &arena_[arena_.size() - w_];
+  const std::size_t mask = slots_.size() - 1;
+  std::size_t h = hash(x) & mask;
+  while (int e = slots_[h]) {
+    if (std::equal(x, x + w_, bits(e - 1))) {
+      arena_.resize(arena_.size() - w_);
+      return e - 1;
+    }
+    h = (h + 1) & mask;
+  }
+  const int id = static_cast<int>(size_.size());
+  slots_[h] = id + 1;
+  int c = 0;
+  for (std::size_t k = 0; k < w_; ++k) c += __builtin_popcountll(x[k]);
+  size_.push_back(c);
+  rank_.push_back(-1);
+  proven_.emplace_back();
+  has_proof_.push_back(0);
+  mark_.push_back(0);
+  twice_.push_back(0);
+  return id;
+}
+
+bool RidgeClosure::rank_at_least(int f, int need) {
+  int& r = rank_[static_cast<std::size_t>(f)];
+  if (r >= need) return true;
+  // Without a computation: one generator is nonzero, two are independent
+  // (the precondition: no two are parallel).
+  const int n = count(f);
+  if (need <= 2 && n >= need) {
+    r = std::max(r, std::min(n, 2));
+    return true;
+  }
+  if (r >= 0) return false;  // computed before, and short
+  ids_.clear();
+  const Word* x = bits(f);
+  for (std::size_t k = 0; k < w_; ++k)
+    for (Word w = x[k]; w; w &= w - 1) ids_.push_back(static_cast<int>(64 * k + static_cast<std::size_t>(__builtin_ctzll(w))));
+  r = g_.rank(ids_);
+  return r >= need;
+}
+
+bool RidgeClosure::complete(const std::vector<int>& list, int k) {
+  if (k == 2) return list.size() == 2;  // a 2-D pointed cone has exactly two extreme rays
+  if (list.size() < static_cast<std::size_t>(k)) return false;  // a k-cone has at least k facets
+  const std::size_t level = static_cast<std::size_t>(k);
+  if (cand_.size() <= level) {
+    cand_.resize(level + 1);
+    keep_.resize(level + 1);
+    missing_.resize(level + 1);
+  }
+  for (int y : list) {
+    if (count(y) == k - 1) {
+      // Simplicial: y's rank k - 1 is proven, so its generators are
+      // independent, its proper faces are the cones of its proper subsets and
+      // its ridges are the k - 1 subsets missing one generator; each must lie
+      // on another member, which then meets y in exactly that subset.
+      auto& missing = missing_[level];
+      missing.clear();
+      for (int z : list) {
+        if (z == y) continue;
+        const int c = common(y, z);
+        if (c < k - 2) continue;
+        if (c != k - 2) return false;  // impossible for distinct faces
+        const Word* a = bits(y);
+        const Word* b = bits(z);
+        for (std::size_t w = 0; w < w_; ++w)
+          if (Word d = a[w] & ~b[w]) {
+            missing.push_back(static_cast<int>(64 * w + static_cast<std::size_t>(__builtin_ctzll(d))));
+            break;
+          }
+      }
+      if (missing.size() != static_cast<std::size_t>(k - 1)) return false;
+      std::sort(missing.begin(), missing.end());
+      if (std::adjacent_find(missing.begin(), missing.end()) != missing.end()) return false;  // a ridge on 3 members
       continue;
     }
-    std::sort(ridges.begin(), ridges.end());
-    if (std::adjacent_find(ridges.begin(), ridges.end()) != ridges.end()) return false;  // a ridge on 3 facets
-    if (simplicial) {
-      if (ridges.size() != static_cast<std::size_t>(dim - 1)) return false;
-    } else if (!complete(ridges, g, dim - 1)) {
-      return false;
+    // y's candidates: its meets with the other members, big enough to be ridges.
+    auto& cand = cand_[level];
+    cand.clear();
+    ++epoch_;
+    for (int z : list) {
+      if (z == y || common(y, z) < k - 2) continue;
+      const int r = intern_meet(y, z);
+      const std::size_t ri = static_cast<std::size_t>(r);
+      if (mark_[ri] == epoch_) {
+        twice_[ri] = epoch_;  // on three members: no ridge
+        continue;
+      }
+      mark_[ri] = epoch_;
+      cand.push_back(r);
     }
+    if (has_proof_[static_cast<std::size_t>(y)]) {
+      // y's facets are known: each must be one of the meets.
+      for (int r : proven_[static_cast<std::size_t>(y)])
+        if (mark_[static_cast<std::size_t>(r)] != epoch_) return false;
+      continue;
+    }
+    auto& keep = keep_[level];
+    keep.clear();
+    for (int r : cand) {
+      bool inside = false;
+      for (std::size_t o = 0; o < cand.size() && !inside; ++o) inside = strictly_inside(r, cand[o]);
+      if (inside) continue;  // inside a larger proper face of y: no ridge
+      // A maximal meet is a ridge if the list is complete; if it is not one
+      // (on three members, or its rank short), the list is not complete.
+      if (twice_[static_cast<std::size_t>(r)] == epoch_ || !rank_at_least(r, k - 2)) return false;
+      keep.push_back(r);
+    }
+    std::vector<int> ridges = keep;  // the recursion reuses the scratch of lower levels only
+    if (!complete(ridges, k - 1)) return false;
+    has_proof_[static_cast<std::size_t>(y)] = 1;
+    proven_[static_cast<std::size_t>(y)] = std::move(ridges);
   }
   return true;
 }
@@ -383,12 +535,18 @@ bool complete(const std::vector<std::vector<int>>& facets, const ModVectors& g, 
 
 bool facets_complete(const std::vector<std::vector<int>>& facets, const ModVectors& g, int dim) {
   if (dim < 2) return false;
-  std::vector<std::vector<int>> sorted = facets;
-  for (auto& f : sorted) std::sort(f.begin(), f.end());
-  std::vector<std::vector<int>> unique = sorted;
-  std::sort(unique.begin(), unique.end());
-  if (std::adjacent_find(unique.begin(), unique.end()) != unique.end()) return false;  // a facet listed twice
-  return complete(sorted, g, dim);
+  RidgeClosure closure(g, g.v.size());
+  std::vector<int> list;
+  list.reserve(facets.size());
+  for (const auto& f : facets) {
+    const int id = closure.intern_ids(f);
+    if (id < 0) return false;
+    list.push_back(id);
+  }
+  std::vector<int> sorted = list;
+  std::sort(sorted.begin(), sorted.end());
+  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) return false;  // a facet listed twice
+  return closure.complete(list, dim);
 }
 
 // --- the filtered route ------------------------------------------------------------
