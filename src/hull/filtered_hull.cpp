@@ -3,6 +3,8 @@
 #include "hull/cgal_hull.h"
 #include "hull/hull_limits.h"
 
+#include "core/small_int.h"
+
 #include "wrenchcert/error.h"
 #include "wrenchcert/linalg.h"
 
@@ -558,10 +560,68 @@ ConeFacetBuilder::ConeFacetBuilder(const std::vector<RVec>& generators, std::vec
     for (const auto& x : r) row.push_back(integer_of(x));
     orthogonal_.push_back(std::move(row));
   }
+  // The int64 copies, when every entry fits (core/small_int.h).
+  const std::size_t cols = gens_.empty() ? 0 : gens_.front().size();
+  small_ = !gens_.empty();
+  small_gens_.assign(gens_.size() * cols, 0);
+  for (std::size_t i = 0; i < gens_.size() && small_; ++i)
+    for (std::size_t k = 0; k < cols && small_; ++k) small_ = to_small(signs_.integers()[i][k], small_gens_[i * cols + k]);
+  small_orthogonal_.assign(orthogonal_.size() * cols, 0);
+  for (std::size_t i = 0; i < orthogonal_.size() && small_; ++i) {
+    if (orthogonal_[i].size() != cols) internal_error("ConeFacetBuilder", "an orthogonal row has the wrong length");
+    for (std::size_t k = 0; k < cols && small_; ++k) small_ = to_small(orthogonal_[i][k], small_orthogonal_[i * cols + k]);
+  }
+  if (!small_) {
+    small_gens_.clear();
+    small_orthogonal_.clear();
+  }
+}
+
+// facet_through on int64 entries: false when a value leaves that range
+// (then the GMP route redoes it); else `result` is facet_through's answer.
+bool ConeFacetBuilder::facet_through_small(const std::vector<std::size_t>& on, std::optional<ConeFacet>& result) const {
+  const std::size_t cols = gens_.front().size(), r = on.size() + orthogonal_.size();
+  thread_local std::vector<i64> m, x;
+  m.clear();
+  for (auto i : on) m.insert(m.end(), small_gens_.begin() + static_cast<std::ptrdiff_t>(i * cols),
+                             small_gens_.begin() + static_cast<std::ptrdiff_t>((i + 1) * cols));
+  m.insert(m.end(), small_orthogonal_.begin(), small_orthogonal_.end());
+  const SmallStatus st = small_integer_kernel(m, r, cols, x);
+  if (st == SmallStatus::overflow) return false;
+  // The work counted as the GMP route counts it (a one-limb normal).
+  const std::size_t normal_limbs = st == SmallStatus::ok ? 1 : signs_.max_limbs() * r;
+  signs_.add_work(static_cast<double>(r * r * cols) * product_work(normal_limbs, signs_.max_limbs()) +
+                  static_cast<double>(cols) * product_work(normal_limbs, normal_limbs));
+  result.reset();
+  if (st != SmallStatus::ok) return true;
+  thread_local std::vector<int> sg;
+  sg.assign(gens_.size(), 0);
+  int orient = 0;
+  for (std::size_t i = 0; i < gens_.size(); ++i) {
+    i128 d;
+    if (!dot_small(x.data(), &small_gens_[i * cols], cols, d)) return false;
+    const int s = (d > 0) - (d < 0);
+    sg[i] = s;
+    if (s == 0) continue;
+    if (orient == 0) orient = s;
+    else if (s != orient) return true;  // generators on both sides: not a facet
+  }
+  if (orient == 0) return true;
+  ConeFacet f;
+  f.a.resize(cols);
+  for (std::size_t k = 0; k < cols; ++k) f.a[k] = Rational(static_cast<long>(orient < 0 ? -x[k] : x[k]));
+  for (std::size_t i = 0; i < sg.size(); ++i)
+    if (sg[i] == 0) f.tight.push_back(static_cast<int>(i));
+  result = std::move(f);
+  return true;
 }
 
 std::optional<ConeFacet> ConeFacetBuilder::facet_through(const std::vector<std::size_t>& on) const {
   if (gens_.empty()) return std::nullopt;
+  if (small_) {
+    std::optional<ConeFacet> f;
+    if (facet_through_small(on, f)) return f;
+  }
   const auto& gz = signs_.integers();
   std::vector<std::vector<Integer>> rows;
   rows.reserve(on.size() + orthogonal_.size());

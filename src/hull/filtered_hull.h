@@ -99,9 +99,14 @@ class ConeFacetBuilder {
   double work() const { return signs_.work(); }
 
  private:
+  bool facet_through_small(const std::vector<std::size_t>& on, std::optional<ConeFacet>& result) const;
   const std::vector<RVec>& gens_;
   std::vector<std::vector<Integer>> orthogonal_;
   FilteredSigns signs_;
+  // Row-major int64 copies of the generators and the orthogonal rows, used
+  // while every entry fits (small_); the GMP route takes over on overflow.
+  bool small_ = false;
+  std::vector<std::int64_t> small_gens_, small_orthogonal_;
 };
 
 /// The filtered route end to end: all facets of the pointed cone generated

@@ -378,12 +378,36 @@ ConeFacets cone_facets(const std::vector<RVec>& hom, const Lineality& lin, const
 std::vector<Facet> polyhedron_facets(std::vector<ConeFacet> cone, const std::vector<Generator>& generators,
                                      const std::vector<Equation>& equations, std::size_t n) {
   std::vector<Facet> facets;
+  facets.reserve(cone.size());
+  Integer g;
   for (auto& cf : cone) {
     RVec& a = cf.a;
     std::vector<int>& tight = cf.tight;
     bool has_point = false;
     for (int t : tight) has_point = has_point || generators[static_cast<std::size_t>(t)].is_point;
     if (!has_point) continue;  // the face at infinity (t >= 0), not a facet of P
+    bool integral = equations.empty();
+    for (const auto& x : a) integral = integral && x.get_den() == 1;
+    if (integral) {
+      // P full-dimensional and a an integer vector (the cone's normals are):
+      // the primitive outward normal is -a_x / g, g = gcd(a_x) > 0 (a_x != 0,
+      // or a point on the facet would force a = 0), and b = a_t / g.  The
+      // same numbers as the general route below, on integers only.
+      g = 0;
+      for (std::size_t k = 0; k < n; ++k) mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), a[k].get_num_mpz_t());
+      Facet f;
+      f.a.resize(n);
+      for (std::size_t k = 0; k < n; ++k) {
+        mpz_divexact(f.a[k].get_num_mpz_t(), a[k].get_num_mpz_t(), g.get_mpz_t());
+        mpz_neg(f.a[k].get_num_mpz_t(), f.a[k].get_num_mpz_t());
+      }
+      mpz_set(f.b.get_num_mpz_t(), a[n].get_num_mpz_t());
+      mpz_set(f.b.get_den_mpz_t(), g.get_mpz_t());
+      f.b.canonicalize();
+      f.tight = std::move(tight);
+      facets.push_back(std::move(f));
+      continue;
+    }
     RVec ax(a.begin(), a.end() - 1);
     RVec out_a = Rational(-1) * ax;  // outward: out_a . w <= a_t
     Rational out_b = a.back();
