@@ -333,33 +333,38 @@ class RidgeClosure {
   int intern_ids(const std::vector<int>& ids) {
     const std::size_t at = arena_.size();
     arena_.resize(at + w_, 0);
+    int size = 0;
     for (int i : ids) {
       if (i < 0 || static_cast<std::size_t>(i) >= m_) {
         arena_.resize(at);
         return -1;
       }
-      arena_[at + static_cast<std::size_t>(i) / 64] |= Word{1} << (static_cast<std::size_t>(i) % 64);
+      Word& w = arena_[at + static_cast<std::size_t>(i) / 64];
+      const Word bit = Word{1} << (static_cast<std::size_t>(i) % 64);
+      size += (w & bit) == 0;
+      w |= bit;
     }
-    return intern_last();
+    return intern_last(size);
   }
-  /// The face y n z (interned).
-  int intern_meet(int y, int z) {
+  /// The face y n z (interned), which has `size` generators.
+  int intern_meet(int y, int z, int size) {
     const std::size_t at = arena_.size();
     arena_.resize(at + w_);
     const Word* a = bits(y);
     const Word* b = bits(z);
     for (std::size_t k = 0; k < w_; ++k) arena_[at + k] = a[k] & b[k];
-    return intern_last();
+    return intern_last(size);
+  }
+  /// The face f without generator i (interned); i must be on f.
+  int intern_without(int f, std::size_t i) {
+    const std::size_t at = arena_.size();
+    arena_.resize(at + w_);
+    const Word* a = bits(f);
+    for (std::size_t k = 0; k < w_; ++k) arena_[at + k] = a[k];
+    arena_[at + i / 64] &= ~(Word{1} << (i % 64));
+    return intern_last(count(f) - 1);
   }
   int count(int f) const { return size_[static_cast<std::size_t>(f)]; }
-  /// |y n z| without interning.
-  int common(int y, int z) const {
-    const Word* a = bits(y);
-    const Word* b = bits(z);
-    int c = 0;
-    for (std::size_t k = 0; k < w_; ++k) c += __builtin_popcountll(a[k] & b[k]);
-    return c;
-  }
   /// The face x strictly inside y.
   bool strictly_inside(int x, int y) const {
     if (x == y) return false;
@@ -381,8 +386,18 @@ class RidgeClosure {
     for (std::size_t k = 0; k < w_; ++k) h = (h ^ x[k]) * 0xff51afd7ed558ccdull;
     return h ^ (h >> 29);
   }
-  // The face in the arena's last w_ words: its id, new or earlier.
-  int intern_last();
+  // The face in the arena's last w_ words (`size` generators): its id, new or earlier.
+  int intern_last(int size);
+  // Scratch of one recursion level, reused across its calls.
+  struct Level {
+    std::vector<int> gens, gstart, used, start, members, fill, shared, touched, nstart, nb, ncount, heavy, my_heavy;
+    std::vector<char> heavy_rows;  // heavy generator x member: on it
+    std::vector<int> cand, keep, contrib, sridges;
+  };
+  // Per member of `list` (position p): the others sharing at least `need`
+  // generators with it (nb[nstart[p]..nstart[p+1]), how many in ncount).
+  // Members with `skip` generators get no walk (their nb range is empty).
+  void neighbours(const std::vector<int>& list, int need, Level& L, int skip);
   void grow();
   // rank(f) >= need, proved (the rank modulo a prime is a lower bound).
   bool rank_at_least(int f, int need);
@@ -395,11 +410,11 @@ class RidgeClosure {
   std::vector<char> has_proof_;
   std::vector<int> slots_;  // open addressing: face id + 1, 0 empty
   std::vector<int> ids_;    // scratch: a face's generator indices
+  std::vector<int> on_;  // per face: members on it (valid where mark_ is the current epoch)
   std::vector<unsigned> mark_, twice_;  // per face: the epoch it was last met in (twice: met twice)
   unsigned epoch_ = 0;
-  // Per recursion level (k): the candidates' scratch, reused across calls.
-  std::vector<std::vector<int>> cand_, keep_;
-  std::vector<std::vector<int>> missing_;
+  std::vector<Level> levels_;  // by k
+  std::vector<int> deg_;       // per generator + 1; zero between calls
 };
 
 void RidgeClosure::grow() {
@@ -414,7 +429,7 @@ void RidgeClosure::grow() {
     }
 }
 
-int RidgeClosure::intern_last() {
+int RidgeClosure::intern_last(int size) {
   if (2 * (size_.size() + 1) > slots_.size()) grow();
   const Word* x = &arena_[arena_.size() - w_];
   const std::size_t mask = slots_.size() - 1;
@@ -428,14 +443,13 @@ int RidgeClosure::intern_last() {
   }
   const int id = static_cast<int>(size_.size());
   slots_[h] = id + 1;
-  int c = 0;
-  for (std::size_t k = 0; k < w_; ++k) c += __builtin_popcountll(x[k]);
-  size_.push_back(c);
+  size_.push_back(size);
   rank_.push_back(-1);
   proven_.emplace_back();
   has_proof_.push_back(0);
   mark_.push_back(0);
   twice_.push_back(0);
+  on_.push_back(0);
   return id;
 }
 
@@ -458,48 +472,121 @@ bool RidgeClosure::rank_at_least(int f, int need) {
   return r >= need;
 }
 
+void RidgeClosure::neighbours(const std::vector<int>& list, int need, Level& L, int skip) {
+  // Each member's generators, then generator -> members (CSR), then per
+  // member the others it shares generators with, counted: the cost is the
+  // sum of the generators' squared degrees, not |list|^2 bitset meets.
+  L.gens.clear();
+  L.gstart.assign(1, 0);
+  for (int f : list) {
+    const Word* x = bits(f);
+    for (std::size_t k = 0; k < w_; ++k)
+      for (Word w = x[k]; w; w &= w - 1) L.gens.push_back(static_cast<int>(64 * k + static_cast<std::size_t>(__builtin_ctzll(w))));
+    L.gstart.push_back(static_cast<int>(L.gens.size()));
+  }
+  if (deg_.size() < m_ + 1) deg_.assign(m_ + 1, 0);
+  for (int i : L.gens) ++deg_[static_cast<std::size_t>(i) + 1];
+  // Prefix sums over the generators met only (deg_ is zero elsewhere).
+  L.used.assign(L.gens.begin(), L.gens.end());
+  std::sort(L.used.begin(), L.used.end());
+  L.used.erase(std::unique(L.used.begin(), L.used.end()), L.used.end());
+  L.start.assign(L.used.size() + 1, 0);
+  for (std::size_t u = 0; u < L.used.size(); ++u) {
+    L.start[u + 1] = L.start[u] + deg_[static_cast<std::size_t>(L.used[u]) + 1];
+    deg_[static_cast<std::size_t>(L.used[u]) + 1] = static_cast<int>(u);  // now: the generator's slot
+  }
+  L.members.assign(static_cast<std::size_t>(L.start.back()), 0);
+  L.fill.assign(L.start.begin(), L.start.end() - 1);
+  for (std::size_t p = 0; p < list.size(); ++p)
+    for (int j = L.gstart[p]; j < L.gstart[p + 1]; ++j) {
+      const std::size_t u = static_cast<std::size_t>(deg_[static_cast<std::size_t>(L.gens[static_cast<std::size_t>(j)]) + 1]);
+      L.members[static_cast<std::size_t>(L.fill[u]++)] = static_cast<int>(p);
+    }
+  for (int i : L.used) deg_[static_cast<std::size_t>(i) + 1] = 0;
+  // Heavy generators (on many members, as the apex of a cone over P is on
+  // all facets but one) would make the count quadratic: for them a member
+  // table replaces the walk, and their pairs are found through the other
+  // generators whenever those must contribute (need > heavy ones on p).
+  const std::size_t heavy_degree = std::max<std::size_t>(32, list.size() / 8);
+  L.heavy.assign(L.used.size(), -1);
+  L.heavy_rows.clear();
+  int heavy_count = 0;
+  for (std::size_t u = 0; u < L.used.size(); ++u)
+    if (static_cast<std::size_t>(L.start[u + 1] - L.start[u]) > heavy_degree) {
+      L.heavy[u] = heavy_count++;
+      L.heavy_rows.resize(static_cast<std::size_t>(heavy_count) * list.size(), 0);
+      for (int q = L.start[u]; q < L.start[u + 1]; ++q)
+        L.heavy_rows[static_cast<std::size_t>(L.heavy[u]) * list.size() + static_cast<std::size_t>(L.members[static_cast<std::size_t>(q)])] = 1;
+    }
+  L.shared.assign(list.size(), 0);
+  L.nstart.assign(1, 0);
+  L.nb.clear();
+  L.ncount.clear();
+  for (std::size_t p = 0; p < list.size(); ++p) {
+    if (count(list[p]) == skip) {
+      L.nstart.push_back(static_cast<int>(L.nb.size()));
+      continue;
+    }
+    L.touched.clear();
+    L.my_heavy.clear();
+    for (int j = L.gstart[p]; j < L.gstart[p + 1]; ++j) {
+      const std::size_t u = static_cast<std::size_t>(
+          std::lower_bound(L.used.begin(), L.used.end(), L.gens[static_cast<std::size_t>(j)]) - L.used.begin());
+      if (L.heavy[u] >= 0) L.my_heavy.push_back(L.heavy[u]);
+    }
+    const bool walk_all = static_cast<int>(L.my_heavy.size()) >= need;  // the light ones need not contribute
+    for (int j = L.gstart[p]; j < L.gstart[p + 1]; ++j) {
+      const std::size_t u = static_cast<std::size_t>(
+          std::lower_bound(L.used.begin(), L.used.end(), L.gens[static_cast<std::size_t>(j)]) - L.used.begin());
+      if (L.heavy[u] >= 0 && !walk_all) continue;
+      for (int q = L.start[u]; q < L.start[u + 1]; ++q) {
+        const int o = L.members[static_cast<std::size_t>(q)];
+        if (static_cast<std::size_t>(o) != p && L.shared[static_cast<std::size_t>(o)]++ == 0) L.touched.push_back(o);
+      }
+    }
+    for (int o : L.touched) {
+      int c = L.shared[static_cast<std::size_t>(o)];
+      L.shared[static_cast<std::size_t>(o)] = 0;
+      if (!walk_all)
+        for (int h : L.my_heavy) c += L.heavy_rows[static_cast<std::size_t>(h) * list.size() + static_cast<std::size_t>(o)];
+      if (c >= need) {
+        L.nb.push_back(o);
+        L.ncount.push_back(c);
+      }
+    }
+    L.nstart.push_back(static_cast<int>(L.nb.size()));
+  }
+}
+
 bool RidgeClosure::complete(const std::vector<int>& list, int k) {
   if (k == 2) return list.size() == 2;  // a 2-D pointed cone has exactly two extreme rays
   if (list.size() < static_cast<std::size_t>(k)) return false;  // a k-cone has at least k facets
   const std::size_t level = static_cast<std::size_t>(k);
-  if (cand_.size() <= level) {
-    cand_.resize(level + 1);
-    keep_.resize(level + 1);
-    missing_.resize(level + 1);
-  }
-  for (int y : list) {
-    if (count(y) == k - 1) {
-      // Simplicial: y's rank k - 1 is proven, so its generators are
-      // independent, its proper faces are the cones of its proper subsets and
-      // its ridges are the k - 1 subsets missing one generator; each must lie
-      // on another member, which then meets y in exactly that subset.
-      auto& missing = missing_[level];
-      missing.clear();
-      for (int z : list) {
-        if (z == y) continue;
-        const int c = common(y, z);
-        if (c < k - 2) continue;
-        if (c != k - 2) return false;  // impossible for distinct faces
-        const Word* a = bits(y);
-        const Word* b = bits(z);
-        for (std::size_t w = 0; w < w_; ++w)
-          if (Word d = a[w] & ~b[w]) {
-            missing.push_back(static_cast<int>(64 * w + static_cast<std::size_t>(__builtin_ctzll(d))));
-            break;
-          }
-      }
-      if (missing.size() != static_cast<std::size_t>(k - 1)) return false;
-      std::sort(missing.begin(), missing.end());
-      if (std::adjacent_find(missing.begin(), missing.end()) != missing.end()) return false;  // a ridge on 3 members
-      continue;
-    }
+  if (levels_.size() <= level) levels_.resize(level + 1);
+  Level& L = levels_[level];  // lower levels use other entries; levels_ is sized at the top call
+  // Simplicial members (k - 1 generators, rank k - 1 proven): independent
+  // generators, so their proper faces are the cones of their proper subsets
+  // and their ridges the k - 1 subsets missing one generator.  Each such
+  // ridge must lie on exactly one other member: a simplicial one has it as
+  // one of its own subsets, another one meets the member in exactly it.  So
+  // these members need no walk of their own: their ridges are counted at the
+  // end (a hash table, the interned faces), together with the meets the
+  // walks of the other members find.
+  neighbours(list, k - 2, L, k - 1);
+  L.contrib.clear();
+  for (std::size_t p = 0; p < list.size(); ++p) {
+    const int y = list[p];
+    if (count(y) == k - 1) continue;
     // y's candidates: its meets with the other members, big enough to be ridges.
-    auto& cand = cand_[level];
+    auto& cand = L.cand;
     cand.clear();
     ++epoch_;
-    for (int z : list) {
-      if (z == y || common(y, z) < k - 2) continue;
-      const int r = intern_meet(y, z);
+    for (int q = L.nstart[p]; q < L.nstart[p + 1]; ++q) {
+      const int z = list[static_cast<std::size_t>(L.nb[static_cast<std::size_t>(q)])];
+      const int c = L.ncount[static_cast<std::size_t>(q)];
+      if (count(z) == k - 1 && c != k - 2) return false;  // a simplicial member's proper faces have <= k - 2
+      const int r = intern_meet(y, z, c);
+      if (count(z) == k - 1) L.contrib.push_back(r);  // a ridge of z on y
       const std::size_t ri = static_cast<std::size_t>(r);
       if (mark_[ri] == epoch_) {
         twice_[ri] = epoch_;  // on three members: no ridge
@@ -514,22 +601,51 @@ bool RidgeClosure::complete(const std::vector<int>& list, int k) {
         if (mark_[static_cast<std::size_t>(r)] != epoch_) return false;
       continue;
     }
-    auto& keep = keep_[level];
+    auto& keep = L.keep;
     keep.clear();
-    for (int r : cand) {
+    // With k - 2 <= 2 every candidate has rank k - 2 (rank_at_least needs no
+    // computation), so each is a ridge and none lies inside another.
+    const bool filter = k - 2 > 2;
+    if (filter) std::sort(cand.begin(), cand.end(), [&](int a, int b) { return count(a) > count(b); });
+    for (std::size_t i = 0; i < cand.size(); ++i) {
+      const int r = cand[i];
       bool inside = false;
-      for (std::size_t o = 0; o < cand.size() && !inside; ++o) inside = strictly_inside(r, cand[o]);
+      for (std::size_t o = 0; filter && o < i && !inside; ++o)
+        inside = count(cand[o]) > count(r) && strictly_inside(r, cand[o]);
       if (inside) continue;  // inside a larger proper face of y: no ridge
       // A maximal meet is a ridge if the list is complete; if it is not one
       // (on three members, or its rank short), the list is not complete.
       if (twice_[static_cast<std::size_t>(r)] == epoch_ || !rank_at_least(r, k - 2)) return false;
       keep.push_back(r);
     }
-    std::vector<int> ridges = keep;  // the recursion reuses the scratch of lower levels only
+    std::vector<int> ridges = keep;  // kept as y's proof
     if (!complete(ridges, k - 1)) return false;
     has_proof_[static_cast<std::size_t>(y)] = 1;
     proven_[static_cast<std::size_t>(y)] = std::move(ridges);
   }
+  // The simplicial members' ridges: each on exactly two members.
+  ++epoch_;
+  auto bump = [&](int r) {
+    const std::size_t ri = static_cast<std::size_t>(r);
+    if (mark_[ri] != epoch_) {
+      mark_[ri] = epoch_;
+      on_[ri] = 0;
+    }
+    ++on_[ri];
+  };
+  for (int r : L.contrib) bump(r);
+  L.sridges.clear();
+  for (int y : list) {
+    if (count(y) != k - 1) continue;
+    for (std::size_t w = 0; w < w_; ++w)
+      for (Word x = bits(y)[w]; x; x &= x - 1) {
+        const int r = intern_without(y, 64 * w + static_cast<std::size_t>(__builtin_ctzll(x)));
+        bump(r);
+        L.sridges.push_back(r);
+      }
+  }
+  for (int r : L.sridges)
+    if (on_[static_cast<std::size_t>(r)] != 2) return false;  // on no other member (or on three)
   return true;
 }
 
