@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <numeric>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -692,6 +693,98 @@ TEST(FilteredHullComplete, JoinOfTwoSquaresInR6) {
   check_data(gens, facets, 8);
   ASSERT_EQ(rank(rows_matrix({gens[4], gens[5], gens[6], gens[7]}, 6)), 3u);  // S' is a 2-face
   expect_complete_and_minimal(gens, facets, 6);
+}
+
+TEST(FilteredHullComplete, TetrahedronPrismMixedFacetsInR5) {
+  // Tetrahedron x segment: generators j (tetrahedron vertex j at w = 0) and
+  // j + 4 (at w = 1).  Facets: the two tetrahedra (simplicial: 4 = dim - 1
+  // generators) and a triangular prism over each triangle of the tetrahedron.
+  // The tetrahedra's ridges (triangles) lie on prisms, found only through the
+  // prisms' meets; the prisms' square ridges are each met from two prisms.
+  const long v[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  std::vector<RVec> gens;
+  for (int w = 0; w < 2; ++w)
+    for (auto& p : v) gens.push_back(iv({p[0], p[1], p[2], w, 1}));
+  std::vector<std::vector<int>> facets{{0, 1, 2, 3}, {4, 5, 6, 7}};
+  for (int omit = 0; omit < 4; ++omit) {
+    std::vector<int> f;
+    for (int j = 0; j < 4; ++j)
+      if (j != omit) f.push_back(j);
+    for (int j = 0; j < 4; ++j)
+      if (j != omit) f.push_back(j + 4);
+    facets.push_back(f);
+  }
+  check_data(gens, facets, 6);
+  expect_complete_and_minimal(gens, facets, 5);
+}
+
+TEST(FilteredHullComplete, JoinOfPentagonAndSquareMeetOnThreeFacets) {
+  // The join P * S of a pentagon and a square (a 5-polytope, cone in R^6):
+  // facets e * S (5, e an edge of P: 6 generators) and P * e' (4: 7
+  // generators).  For e1 * S the meets with e3 * S and e4 * S (the edges
+  // not next to e1) are both S itself: 4 = dim - 2 generators on three
+  // facets, a 2-face inside the ridges v * S.  Dropping e1's two neighbours
+  // leaves S a largest meet on three facets: rejected.
+  const long pent[5][2] = {{2, 0}, {1, 2}, {-1, 2}, {-2, 0}, {0, -2}};
+  const long sq[4][2] = {{1, 1}, {-1, 1}, {-1, -1}, {1, -1}};
+  std::vector<RVec> gens;
+  for (auto& p : pent) gens.push_back(iv({p[0], p[1], 0, 0, 0, 1}));
+  for (auto& s : sq) gens.push_back(iv({0, 0, s[0], s[1], 1, 1}));
+  std::vector<std::vector<int>> facets;
+  for (int e = 0; e < 5; ++e) {
+    std::vector<int> f{e, (e + 1) % 5, 5, 6, 7, 8};
+    std::sort(f.begin(), f.end());
+    facets.push_back(f);
+  }
+  for (int e = 0; e < 4; ++e) {
+    std::vector<int> f{0, 1, 2, 3, 4, 5 + e, 5 + (e + 1) % 4};
+    std::sort(f.begin(), f.end());
+    facets.push_back(f);
+  }
+  check_data(gens, facets, 9);
+  expect_complete_and_minimal(gens, facets, 6);
+  ModVectors g(gens);
+  std::vector<std::vector<int>> without_neighbours;
+  for (std::size_t i = 0; i < facets.size(); ++i)
+    if (i != 1 && i != 4) without_neighbours.push_back(facets[i]);  // e1 = edge {0,1}; neighbours {1,2}, {4,0}
+  EXPECT_FALSE(facets_complete(without_neighbours, g, 6));
+}
+
+TEST(FilteredHullComplete, PyramidOverLargePrismHeavyApex) {
+  // A pyramid over Q x [-1, 1], Q the 40-gon with vertices (t, t^2),
+  // t = -20..19 (in convex position on a parabola).  Generators: 2t' and
+  // 2t' + 1 the vertex t at z = -1 and z = +1 (w = 0), 80 the apex (w = 1):
+  // 81 generators, two bitset words.  Facets: the prism (80 generators) and
+  // the apex over each of the prism's 42 facets.  The apex lies on all
+  // facets but one, so its member list is the large one the incidence
+  // count treats separately.
+  const int n = 40;
+  std::vector<RVec> gens;
+  for (int i = 0; i < n; ++i) {
+    const long t = i - 20;
+    gens.push_back(iv({t, t * t, -1, 0, 1}));
+    gens.push_back(iv({t, t * t, 1, 0, 1}));
+  }
+  gens.push_back(iv({0, 100, 0, 1, 1}));
+  const int apex = 2 * n;
+  std::vector<std::vector<int>> facets;
+  std::vector<int> base(2 * n);
+  std::iota(base.begin(), base.end(), 0);
+  facets.push_back(base);
+  for (int side = 0; side < 2; ++side) {
+    std::vector<int> f;
+    for (int i = 0; i < n; ++i) f.push_back(2 * i + side);
+    f.push_back(apex);
+    facets.push_back(f);
+  }
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    std::vector<int> f{2 * i, 2 * i + 1, 2 * j, 2 * j + 1, apex};
+    std::sort(f.begin(), f.end());
+    facets.push_back(f);
+  }
+  check_data(gens, facets, 43);
+  expect_complete_and_minimal(gens, facets, 5);
 }
 
 TEST(FilteredHullComplete, NonExtremeGeneratorsInTightSets) {
