@@ -14,7 +14,8 @@ add_executable(wrenchcert_core_tests
   core/io_test.cpp
   core/validate_test.cpp
   core/printable_test.cpp
-  core/small_int_test.cpp)
+  core/small_int_test.cpp
+  core/facet_list_check_test.cpp)
 target_link_libraries(wrenchcert_core_tests PRIVATE wrenchcert::core GTest::gtest GTest::gtest_main)
 # io_test reaches the internal I/O layer (src/core/io.h).
 target_include_directories(wrenchcert_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)

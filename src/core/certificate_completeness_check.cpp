@@ -122,11 +122,20 @@ struct Faces {
   const std::vector<int>& lineality;   // their indices in `rows`
   std::size_t first_generator;         // index of generator 0 in `rows`
   std::size_t ell;
+  // What is proved about a face holds wherever it is met: a face is named by
+  // its tight set (every listed generator on it), so its rank_L and, once
+  // complete() has proved it, the list of all its facets are kept.
+  mutable std::map<Face, int> ranks;
+  mutable std::map<Face, std::vector<Face>> facets_of;
 
   int rank_l(const Face& s) const {
+    auto it = ranks.find(s);
+    if (it != ranks.end()) return it->second;
     std::vector<int> ids(s.size());
     for (std::size_t k = 0; k < s.size(); ++k) ids[k] = s[k] + static_cast<int>(first_generator);
-    return static_cast<int>(rows.rank(lineality, ids) - ell);
+    const int r = static_cast<int>(rows.rank(lineality, ids) - ell);
+    ranks.emplace(s, r);
+    return r;
   }
 
   // `list`: distinct tight sets of faces of a face F of quotient dimension k
@@ -143,6 +152,13 @@ struct Faces {
   //    the faces f n g of dimension k - 2 are all of f's facets is the same
   //    question one dimension lower.  (If F has more lineality than L it
   //    has at most one facet, and a nonempty list is again complete.)
+  // Shortcuts, none of which accepts more: a member whose facets were proved
+  // before (met as a member elsewhere) only needs each of them to be f n g
+  // for another member g here; a meet f n g strictly inside another meet, or
+  // equal to the meet with a second member, is no ridge (a ridge is a
+  // maximal proper face of f, on exactly two facets) and needs no rank; and
+  // if the list is complete every remaining meet is a ridge, so one of
+  // another rank refuses the list.
   bool complete(const std::vector<Face>& list, int k, std::size_t size_f) const {
     if (k <= 0) return list.empty();
     if (k == 1) return list.size() == 1;
@@ -164,19 +180,45 @@ struct Faces {
       for (int i : F)
         for (std::size_t o : incident[i])
           if (o != f && shared[o]++ == 0) touched.push_back(o);
-      std::vector<Face> ridges;
+      std::vector<Face> meets;
       for (std::size_t o : touched) {
         const int common = shared[o];
         shared[o] = 0;
         if (common < k - 2) continue;
+        if (simplicial && common != k - 2) continue;  // f n g proper, so |f n g| <= k - 2
         Face r;
         std::set_intersection(F.begin(), F.end(), list[o].begin(), list[o].end(), std::back_inserter(r));
-        // f n g is a proper face of f (distinct facets), so rank_L <= k - 2.
-        if (simplicial ? common == k - 2 : rank_l(r) == k - 2) ridges.push_back(std::move(r));
+        meets.push_back(std::move(r));
       }
-      std::sort(ridges.begin(), ridges.end());
-      ridges.erase(std::unique(ridges.begin(), ridges.end()), ridges.end());
+      std::sort(meets.begin(), meets.end());
+      std::vector<Face> ridges;
+      if (simplicial) {
+        // f n g of rank k - 2: a ridge.
+        ridges = meets;
+        ridges.erase(std::unique(ridges.begin(), ridges.end()), ridges.end());
+      } else {
+        auto known = facets_of.find(F);
+        if (known != facets_of.end()) {
+          for (const Face& r : known->second)
+            if (!std::binary_search(meets.begin(), meets.end(), r)) return false;
+          continue;
+        }
+        for (std::size_t m = 0; m < meets.size();) {
+          std::size_t e = m + 1;
+          while (e < meets.size() && meets[e] == meets[m]) ++e;
+          const Face& r = meets[m];
+          bool inside = false;
+          for (std::size_t o = 0; o < meets.size() && !inside; ++o)
+            inside = meets[o].size() > r.size() && std::includes(meets[o].begin(), meets[o].end(), r.begin(), r.end());
+          if (!inside) {
+            if (e - m > 1 || rank_l(r) != k - 2) return false;  // a largest meet that is no ridge
+            ridges.push_back(r);
+          }
+          m = e;
+        }
+      }
       if (ridges.empty() || !complete(ridges, k - 1, F.size())) return false;
+      if (!simplicial) facets_of.emplace(F, std::move(ridges));
     }
     return true;
   }
@@ -210,7 +252,7 @@ ProvenFacets check_facet_list(const json& fs, const json* face_at_infinity, cons
   }
   const RankRows ranks(rank_rows, N);
   const std::size_t ell = in.lineality.size();
-  const Faces faces{ranks, lin_ids, ell, ell};
+  const Faces faces{ranks, lin_ids, ell, ell, {}, {}};
   std::vector<internal::ScaledVector> g_scaled;
   g_scaled.reserve(g.size());
   for (const auto& v : g) g_scaled.emplace_back(v);
