@@ -134,9 +134,13 @@ std::optional<std::vector<ConeFacet>> filtered_cone_facets(const ConeFacetBuilde
 /// facets); a simplicial facet is complete when all its dim - 1 ridges are
 /// found, any other facet recursively, one dimension lower.  Since the
 /// facet-ridge graph of a polytope is connected, a list closed under crossing
-/// ridges is the whole boundary.  A false answer may be spurious (a modular
-/// rank below the true rank); callers then use another method.
-/// Precondition: the g_i are pairwise non-parallel (no repeated ray).
+/// ridges is the whole boundary.  Faces are interned bitsets, so each face's
+/// facet list is proved once however often it is met, and a meet inside a
+/// larger meet gets no rank (docs/theory.md#hull, step 9).  A false answer
+/// may be spurious (a modular rank below the true rank); callers then use
+/// another method.
+/// Precondition: the g_i are pairwise non-parallel (no repeated ray); the
+/// proof uses it (two distinct generators have rank 2).
 bool facets_complete(const std::vector<std::vector<int>>& facets, const ModVectors& g, int dim);
 
 }  // namespace wrenchcert::internal
