@@ -459,11 +459,8 @@ bool RidgeClosure::rank_at_least(int f, int need) {
   // Without a computation: one generator is nonzero, two are independent
   // (the precondition: no two are parallel).
   const int n = count(f);
-  if (need <= 2 && n >= need) {
-    r = std::max(r, std::min(n, 2));
-    return true;
-  }
-  if (r >= 0) return false;  // computed before, and short
+  if (need <= 2 && n >= need) return true;
+  if (r >= 0) return false;  // computed before (a modular rank is kept only when computed), and short
   ids_.clear();
   const Word* x = bits(f);
   for (std::size_t k = 0; k < w_; ++k)

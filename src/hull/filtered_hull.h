@@ -139,7 +139,7 @@ std::optional<std::vector<ConeFacet>> filtered_cone_facets(const ConeFacetBuilde
 /// larger meet gets no rank (docs/theory.md#hull, step 9).  A false answer
 /// may be spurious (a modular rank below the true rank); callers then use
 /// another method.
-/// Precondition: the g_i are pairwise non-parallel (no repeated ray); the
+/// Precondition: the g_i are nonzero and pairwise non-parallel (no repeated ray); the
 /// proof uses it (two distinct generators have rank 2).
 bool facets_complete(const std::vector<std::vector<int>>& facets, const ModVectors& g, int dim);
 
