@@ -3,6 +3,8 @@
 #include "hull/cgal_hull.h"
 #include "hull/hull_limits.h"
 
+#include "core/small_int.h"
+
 #include "wrenchcert/error.h"
 #include "wrenchcert/linalg.h"
 
@@ -275,8 +277,8 @@ int ModVectors::rank() const {
 }
 
 int ModVectors::rank(const std::vector<int>& ids) const {
-  std::vector<std::uint64_t> m;  // ids.size() x dim, row-major
-  m.reserve(ids.size() * dim);
+  thread_local std::vector<std::uint64_t> m;  // ids.size() x dim, row-major; reused (no allocation once grown)
+  m.clear();
   for (int i : ids) m.insert(m.end(), v[static_cast<std::size_t>(i)].begin(), v[static_cast<std::size_t>(i)].end());
   const std::size_t rows = ids.size();
   auto at = [&](std::size_t r, std::size_t c) -> std::uint64_t& { return m[r * dim + c]; };
@@ -307,75 +309,340 @@ int ModVectors::rank(const std::vector<int>& ids) const {
 
 namespace {
 
-bool complete(const std::vector<std::vector<int>>& facets, const ModVectors& g, int dim) {
-  if (dim == 2) return facets.size() == 2;  // a 2-D pointed cone has exactly two extreme rays
-  if (facets.size() < static_cast<std::size_t>(dim)) return false;  // a dim-cone has at least dim facets
-  // Generator -> listed facets through it (generators renumbered densely).
-  std::vector<int> ids;
-  for (const auto& f : facets) ids.insert(ids.end(), f.begin(), f.end());
-  std::sort(ids.begin(), ids.end());
-  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-  auto dense = [&](int i) { return static_cast<std::size_t>(std::lower_bound(ids.begin(), ids.end(), i) - ids.begin()); };
-  std::vector<std::vector<std::size_t>> incident(ids.size());
-  for (std::size_t f = 0; f < facets.size(); ++f)
-    for (int i : facets[f]) incident[dense(i)].push_back(f);
-  // Per other facet G: which positions of F it shares (a bit mask while
-  // |F| <= 64, else a count), so F n G needs no set intersection.
-  std::vector<std::uint64_t> shared_mask(facets.size(), 0);
-  std::vector<int> shared(facets.size(), 0);
-  std::vector<std::size_t> touched;
-  std::vector<std::vector<int>> ridges;
-  std::vector<std::uint64_t> ridge_masks;
-  for (std::size_t f = 0; f < facets.size(); ++f) {
-    const auto& F = facets[f];
-    const bool simplicial = F.size() == static_cast<std::size_t>(dim - 1);
-    const bool masked = F.size() <= 64;
-    ridge_masks.clear();
-    touched.clear();
-    for (std::size_t pos = 0; pos < F.size(); ++pos)
-      for (std::size_t o : incident[dense(F[pos])]) {
-        if (o == f) continue;
-        if (shared[o]++ == 0) touched.push_back(o);
-        if (masked) shared_mask[o] |= std::uint64_t{1} << pos;
+// The ridge-closure proof of facets_complete (docs/theory.md#hull, step 9),
+// on faces stored as bitsets of generator indices.  Every face met is an
+// intersection of listed facets, and its bitset is *all* the generators on
+// it (the tight sets are), so the bitset names the face: faces are interned
+// once, and what is proved about a face holds in every context it is met in.
+//  * proven_[f]: the list of f's facets once complete() has proved it is all
+//    of them.  Met again (as a member of another face's list) f needs no
+//    second proof, only that each of its facets lies in another member.
+//  * rank_[f]: the best proven lower bound on f's rank (-1: none yet).
+// Candidates for the ridges of a member y are its intersections with the
+// other members.  One that is strictly inside another candidate, or equal to
+// one from a second member, is no ridge (a ridge is a maximal proper face and
+// lies on exactly two facets), so no rank is computed for it; if the list is
+// complete every remaining candidate is a ridge, so one whose rank falls
+// short ends the proof (false, as any unproved step does).
+class RidgeClosure {
+ public:
+  using Word = std::uint64_t;
+  RidgeClosure(const ModVectors& g, std::size_t m) : g_(g), m_(m), w_((m + 63) / 64) {}
+
+  /// Interns the face with the given generators; -1 if an index is out of range.
+  int intern_ids(const std::vector<int>& ids) {
+    const std::size_t at = arena_.size();
+    arena_.resize(at + w_, 0);
+    int size = 0;
+    for (int i : ids) {
+      if (i < 0 || static_cast<std::size_t>(i) >= m_) {
+        arena_.resize(at);
+        return -1;
       }
-    ridges.clear();
-    for (std::size_t o : touched) {
-      const int common = shared[o];
-      const std::uint64_t mask = shared_mask[o];
-      shared[o] = 0;
-      shared_mask[o] = 0;
-      if (common < dim - 2) continue;
-      if (simplicial && common != dim - 2) return false;  // a proper face of a simplex has at most dim - 2 vertices
-      if (simplicial && masked) {  // a simplex's ridge is named by the vertex it misses
-        ridge_masks.push_back(mask);
-        continue;
-      }
-      std::vector<int> ridge;
-      ridge.reserve(static_cast<std::size_t>(common));
-      if (masked) {
-        for (std::size_t pos = 0; pos < F.size(); ++pos)
-          if (mask >> pos & 1) ridge.push_back(F[pos]);
-      } else {
-        std::set_intersection(F.begin(), F.end(), facets[o].begin(), facets[o].end(), std::back_inserter(ridge));
-      }
-      // F n G is a proper face of F, so its dimension is at most dim - 2: a
-      // lower bound of dim - 2 on its rank proves it is a ridge.
-      if (simplicial || g.rank(ridge) == dim - 2) ridges.push_back(std::move(ridge));
+      Word& w = arena_[at + static_cast<std::size_t>(i) / 64];
+      const Word bit = Word{1} << (static_cast<std::size_t>(i) % 64);
+      size += (w & bit) == 0;
+      w |= bit;
     }
-    if (simplicial && masked) {
-      std::sort(ridge_masks.begin(), ridge_masks.end());
-      if (std::adjacent_find(ridge_masks.begin(), ridge_masks.end()) != ridge_masks.end()) return false;  // on 3 facets
-      if (ridge_masks.size() != static_cast<std::size_t>(dim - 1)) return false;
+    return intern_last(size);
+  }
+  /// The face y n z (interned), which has `size` generators.
+  int intern_meet(int y, int z, int size) {
+    const std::size_t at = arena_.size();
+    arena_.resize(at + w_);
+    const Word* a = bits(y);
+    const Word* b = bits(z);
+    for (std::size_t k = 0; k < w_; ++k) arena_[at + k] = a[k] & b[k];
+    return intern_last(size);
+  }
+  /// The face f without generator i (interned); i must be on f.
+  int intern_without(int f, std::size_t i) {
+    const std::size_t at = arena_.size();
+    arena_.resize(at + w_);
+    const Word* a = bits(f);
+    for (std::size_t k = 0; k < w_; ++k) arena_[at + k] = a[k];
+    arena_[at + i / 64] &= ~(Word{1} << (i % 64));
+    return intern_last(count(f) - 1);
+  }
+  int count(int f) const { return size_[static_cast<std::size_t>(f)]; }
+  /// The face x strictly inside y.
+  bool strictly_inside(int x, int y) const {
+    if (x == y) return false;
+    const Word* a = bits(x);
+    const Word* b = bits(y);
+    for (std::size_t k = 0; k < w_; ++k)
+      if (a[k] & ~b[k]) return false;
+    return true;
+  }
+  /// `list`: distinct faces of a k-dimensional face X (k >= 2), each of
+  /// rank k - 1 proven, i.e. facets of X.  True only if they are all of X's
+  /// facets (false may be spurious: a modular rank below the true rank).
+  bool complete(const std::vector<int>& list, int k);
+
+ private:
+  const Word* bits(int f) const { return &arena_[static_cast<std::size_t>(f) * w_]; }
+  std::size_t hash(const Word* x) const {
+    std::size_t h = 0x9e3779b97f4a7c15ull;
+    for (std::size_t k = 0; k < w_; ++k) h = (h ^ x[k]) * 0xff51afd7ed558ccdull;
+    return h ^ (h >> 29);
+  }
+  // The face in the arena's last w_ words (`size` generators): its id, new or earlier.
+  int intern_last(int size);
+  // Scratch of one recursion level, reused across its calls.
+  struct Level {
+    std::vector<int> gens, gstart, used, start, members, fill, shared, touched, nstart, nb, ncount, heavy, my_heavy;
+    std::vector<char> heavy_rows;  // heavy generator x member: on it
+    std::vector<int> cand, keep, contrib, sridges;
+  };
+  // Per member of `list` (position p): the others sharing at least `need`
+  // generators with it (nb[nstart[p]..nstart[p+1]), how many in ncount).
+  // Members with `skip` generators get no walk (their nb range is empty).
+  void neighbours(const std::vector<int>& list, int need, Level& L, int skip);
+  void grow();
+  // rank(f) >= need, proved (the rank modulo a prime is a lower bound).
+  bool rank_at_least(int f, int need);
+
+  const ModVectors& g_;
+  std::size_t m_, w_;
+  std::vector<Word> arena_;
+  std::vector<int> size_, rank_;
+  std::vector<std::vector<int>> proven_;
+  std::vector<char> has_proof_;
+  std::vector<int> slots_;  // open addressing: face id + 1, 0 empty
+  std::vector<int> ids_;    // scratch: a face's generator indices
+  std::vector<int> on_;  // per face: members on it (valid where mark_ is the current epoch)
+  std::vector<unsigned> mark_, twice_;  // per face: the epoch it was last met in (twice: met twice)
+  unsigned epoch_ = 0;
+  std::vector<Level> levels_;  // by k
+  std::vector<int> deg_;       // per generator + 1; zero between calls
+};
+
+void RidgeClosure::grow() {
+  std::vector<int> old = std::move(slots_);
+  slots_.assign(std::max<std::size_t>(64, old.size() * 2), 0);
+  const std::size_t mask = slots_.size() - 1;
+  for (int e : old)
+    if (e) {
+      std::size_t h = hash(bits(e - 1)) & mask;
+      while (slots_[h]) h = (h + 1) & mask;
+      slots_[h] = e;
+    }
+}
+
+int RidgeClosure::intern_last(int size) {
+  if (2 * (size_.size() + 1) > slots_.size()) grow();
+  const Word* x = &arena_[arena_.size() - w_];
+  const std::size_t mask = slots_.size() - 1;
+  std::size_t h = hash(x) & mask;
+  while (int e = slots_[h]) {
+    if (std::equal(x, x + w_, bits(e - 1))) {
+      arena_.resize(arena_.size() - w_);
+      return e - 1;
+    }
+    h = (h + 1) & mask;
+  }
+  const int id = static_cast<int>(size_.size());
+  slots_[h] = id + 1;
+  size_.push_back(size);
+  rank_.push_back(-1);
+  proven_.emplace_back();
+  has_proof_.push_back(0);
+  mark_.push_back(0);
+  twice_.push_back(0);
+  on_.push_back(0);
+  return id;
+}
+
+bool RidgeClosure::rank_at_least(int f, int need) {
+  int& r = rank_[static_cast<std::size_t>(f)];
+  if (r >= need) return true;
+  // Without a computation: one generator is nonzero, two are independent
+  // (the precondition: no two are parallel).
+  const int n = count(f);
+  if (need <= 2 && n >= need) return true;
+  if (r >= 0) return false;  // computed before (a modular rank is kept only when computed), and short
+  ids_.clear();
+  const Word* x = bits(f);
+  for (std::size_t k = 0; k < w_; ++k)
+    for (Word w = x[k]; w; w &= w - 1) ids_.push_back(static_cast<int>(64 * k + static_cast<std::size_t>(__builtin_ctzll(w))));
+  r = g_.rank(ids_);
+  return r >= need;
+}
+
+void RidgeClosure::neighbours(const std::vector<int>& list, int need, Level& L, int skip) {
+  // Each member's generators, then generator -> members (CSR), then per
+  // member the others it shares generators with, counted: the cost is the
+  // sum of the generators' squared degrees, not |list|^2 bitset meets.
+  L.gens.clear();
+  L.gstart.assign(1, 0);
+  for (int f : list) {
+    const Word* x = bits(f);
+    for (std::size_t k = 0; k < w_; ++k)
+      for (Word w = x[k]; w; w &= w - 1) L.gens.push_back(static_cast<int>(64 * k + static_cast<std::size_t>(__builtin_ctzll(w))));
+    L.gstart.push_back(static_cast<int>(L.gens.size()));
+  }
+  if (deg_.size() < m_ + 1) deg_.assign(m_ + 1, 0);
+  for (int i : L.gens) ++deg_[static_cast<std::size_t>(i) + 1];
+  // Prefix sums over the generators met only (deg_ is zero elsewhere).
+  L.used.assign(L.gens.begin(), L.gens.end());
+  std::sort(L.used.begin(), L.used.end());
+  L.used.erase(std::unique(L.used.begin(), L.used.end()), L.used.end());
+  L.start.assign(L.used.size() + 1, 0);
+  for (std::size_t u = 0; u < L.used.size(); ++u) {
+    L.start[u + 1] = L.start[u] + deg_[static_cast<std::size_t>(L.used[u]) + 1];
+    deg_[static_cast<std::size_t>(L.used[u]) + 1] = static_cast<int>(u);  // now: the generator's slot
+  }
+  L.members.assign(static_cast<std::size_t>(L.start.back()), 0);
+  L.fill.assign(L.start.begin(), L.start.end() - 1);
+  for (std::size_t p = 0; p < list.size(); ++p)
+    for (int j = L.gstart[p]; j < L.gstart[p + 1]; ++j) {
+      const std::size_t u = static_cast<std::size_t>(deg_[static_cast<std::size_t>(L.gens[static_cast<std::size_t>(j)]) + 1]);
+      L.members[static_cast<std::size_t>(L.fill[u]++)] = static_cast<int>(p);
+    }
+  for (int i : L.used) deg_[static_cast<std::size_t>(i) + 1] = 0;
+  // Heavy generators (on many members, as the apex of a cone over P is on
+  // all facets but one) would make the count quadratic: for them a member
+  // table replaces the walk, and their pairs are found through the other
+  // generators whenever those must contribute (need > heavy ones on p).
+  const std::size_t heavy_degree = std::max<std::size_t>(32, list.size() / 8);
+  L.heavy.assign(L.used.size(), -1);
+  L.heavy_rows.clear();
+  int heavy_count = 0;
+  for (std::size_t u = 0; u < L.used.size(); ++u)
+    if (static_cast<std::size_t>(L.start[u + 1] - L.start[u]) > heavy_degree) {
+      L.heavy[u] = heavy_count++;
+      L.heavy_rows.resize(static_cast<std::size_t>(heavy_count) * list.size(), 0);
+      for (int q = L.start[u]; q < L.start[u + 1]; ++q)
+        L.heavy_rows[static_cast<std::size_t>(L.heavy[u]) * list.size() + static_cast<std::size_t>(L.members[static_cast<std::size_t>(q)])] = 1;
+    }
+  L.shared.assign(list.size(), 0);
+  L.nstart.assign(1, 0);
+  L.nb.clear();
+  L.ncount.clear();
+  for (std::size_t p = 0; p < list.size(); ++p) {
+    if (count(list[p]) == skip) {
+      L.nstart.push_back(static_cast<int>(L.nb.size()));
       continue;
     }
-    std::sort(ridges.begin(), ridges.end());
-    if (std::adjacent_find(ridges.begin(), ridges.end()) != ridges.end()) return false;  // a ridge on 3 facets
-    if (simplicial) {
-      if (ridges.size() != static_cast<std::size_t>(dim - 1)) return false;
-    } else if (!complete(ridges, g, dim - 1)) {
-      return false;
+    L.touched.clear();
+    L.my_heavy.clear();
+    for (int j = L.gstart[p]; j < L.gstart[p + 1]; ++j) {
+      const std::size_t u = static_cast<std::size_t>(
+          std::lower_bound(L.used.begin(), L.used.end(), L.gens[static_cast<std::size_t>(j)]) - L.used.begin());
+      if (L.heavy[u] >= 0) L.my_heavy.push_back(L.heavy[u]);
     }
+    const bool walk_all = static_cast<int>(L.my_heavy.size()) >= need;  // the light ones need not contribute
+    for (int j = L.gstart[p]; j < L.gstart[p + 1]; ++j) {
+      const std::size_t u = static_cast<std::size_t>(
+          std::lower_bound(L.used.begin(), L.used.end(), L.gens[static_cast<std::size_t>(j)]) - L.used.begin());
+      if (L.heavy[u] >= 0 && !walk_all) continue;
+      for (int q = L.start[u]; q < L.start[u + 1]; ++q) {
+        const int o = L.members[static_cast<std::size_t>(q)];
+        if (static_cast<std::size_t>(o) != p && L.shared[static_cast<std::size_t>(o)]++ == 0) L.touched.push_back(o);
+      }
+    }
+    for (int o : L.touched) {
+      int c = L.shared[static_cast<std::size_t>(o)];
+      L.shared[static_cast<std::size_t>(o)] = 0;
+      if (!walk_all)
+        for (int h : L.my_heavy) c += L.heavy_rows[static_cast<std::size_t>(h) * list.size() + static_cast<std::size_t>(o)];
+      if (c >= need) {
+        L.nb.push_back(o);
+        L.ncount.push_back(c);
+      }
+    }
+    L.nstart.push_back(static_cast<int>(L.nb.size()));
   }
+}
+
+bool RidgeClosure::complete(const std::vector<int>& list, int k) {
+  if (k == 2) return list.size() == 2;  // a 2-D pointed cone has exactly two extreme rays
+  if (list.size() < static_cast<std::size_t>(k)) return false;  // a k-cone has at least k facets
+  const std::size_t level = static_cast<std::size_t>(k);
+  if (levels_.size() <= level) levels_.resize(level + 1);
+  Level& L = levels_[level];  // lower levels use other entries; levels_ is sized at the top call
+  // Simplicial members (k - 1 generators, rank k - 1 proven): independent
+  // generators, so their proper faces are the cones of their proper subsets
+  // and their ridges the k - 1 subsets missing one generator.  Each such
+  // ridge must lie on exactly one other member: a simplicial one has it as
+  // one of its own subsets, another one meets the member in exactly it.  So
+  // these members need no walk of their own: their ridges are counted at the
+  // end (a hash table, the interned faces), together with the meets the
+  // walks of the other members find.
+  neighbours(list, k - 2, L, k - 1);
+  L.contrib.clear();
+  for (std::size_t p = 0; p < list.size(); ++p) {
+    const int y = list[p];
+    if (count(y) == k - 1) continue;
+    // y's candidates: its meets with the other members, big enough to be ridges.
+    auto& cand = L.cand;
+    cand.clear();
+    ++epoch_;
+    for (int q = L.nstart[p]; q < L.nstart[p + 1]; ++q) {
+      const int z = list[static_cast<std::size_t>(L.nb[static_cast<std::size_t>(q)])];
+      const int c = L.ncount[static_cast<std::size_t>(q)];
+      if (count(z) == k - 1 && c != k - 2) return false;  // a simplicial member's proper faces have <= k - 2
+      const int r = intern_meet(y, z, c);
+      if (count(z) == k - 1) L.contrib.push_back(r);  // a ridge of z on y
+      const std::size_t ri = static_cast<std::size_t>(r);
+      if (mark_[ri] == epoch_) {
+        twice_[ri] = epoch_;  // on three members: no ridge
+        continue;
+      }
+      mark_[ri] = epoch_;
+      cand.push_back(r);
+    }
+    if (has_proof_[static_cast<std::size_t>(y)]) {
+      // y's facets are known: each must be one of the meets.
+      for (int r : proven_[static_cast<std::size_t>(y)])
+        if (mark_[static_cast<std::size_t>(r)] != epoch_) return false;
+      continue;
+    }
+    auto& keep = L.keep;
+    keep.clear();
+    // With k - 2 <= 2 every candidate has rank k - 2 (rank_at_least needs no
+    // computation), so each is a ridge and none lies inside another.
+    const bool filter = k - 2 > 2;
+    if (filter) std::sort(cand.begin(), cand.end(), [&](int a, int b) { return count(a) > count(b); });
+    for (std::size_t i = 0; i < cand.size(); ++i) {
+      const int r = cand[i];
+      bool inside = false;
+      for (std::size_t o = 0; filter && o < i && !inside; ++o)
+        inside = count(cand[o]) > count(r) && strictly_inside(r, cand[o]);
+      if (inside) continue;  // inside a larger proper face of y: no ridge
+      // A maximal meet is a ridge if the list is complete; if it is not one
+      // (on three members, or its rank short), the list is not complete.
+      if (twice_[static_cast<std::size_t>(r)] == epoch_ || !rank_at_least(r, k - 2)) return false;
+      keep.push_back(r);
+    }
+    std::vector<int> ridges = keep;  // kept as y's proof
+    if (!complete(ridges, k - 1)) return false;
+    has_proof_[static_cast<std::size_t>(y)] = 1;
+    proven_[static_cast<std::size_t>(y)] = std::move(ridges);
+  }
+  // The simplicial members' ridges: each on exactly two members.
+  ++epoch_;
+  auto bump = [&](int r) {
+    const std::size_t ri = static_cast<std::size_t>(r);
+    if (mark_[ri] != epoch_) {
+      mark_[ri] = epoch_;
+      on_[ri] = 0;
+    }
+    ++on_[ri];
+  };
+  for (int r : L.contrib) bump(r);
+  L.sridges.clear();
+  for (int y : list) {
+    if (count(y) != k - 1) continue;
+    for (std::size_t w = 0; w < w_; ++w)
+      for (Word x = bits(y)[w]; x; x &= x - 1) {
+        const int r = intern_without(y, 64 * w + static_cast<std::size_t>(__builtin_ctzll(x)));
+        bump(r);
+        L.sridges.push_back(r);
+      }
+  }
+  for (int r : L.sridges)
+    if (on_[static_cast<std::size_t>(r)] != 2) return false;  // on no other member (or on three)
   return true;
 }
 
@@ -383,12 +650,18 @@ bool complete(const std::vector<std::vector<int>>& facets, const ModVectors& g, 
 
 bool facets_complete(const std::vector<std::vector<int>>& facets, const ModVectors& g, int dim) {
   if (dim < 2) return false;
-  std::vector<std::vector<int>> sorted = facets;
-  for (auto& f : sorted) std::sort(f.begin(), f.end());
-  std::vector<std::vector<int>> unique = sorted;
-  std::sort(unique.begin(), unique.end());
-  if (std::adjacent_find(unique.begin(), unique.end()) != unique.end()) return false;  // a facet listed twice
-  return complete(sorted, g, dim);
+  RidgeClosure closure(g, g.v.size());
+  std::vector<int> list;
+  list.reserve(facets.size());
+  for (const auto& f : facets) {
+    const int id = closure.intern_ids(f);
+    if (id < 0) return false;
+    list.push_back(id);
+  }
+  std::vector<int> sorted = list;
+  std::sort(sorted.begin(), sorted.end());
+  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) return false;  // a facet listed twice
+  return closure.complete(list, dim);
 }
 
 // --- the filtered route ------------------------------------------------------------
@@ -400,10 +673,68 @@ ConeFacetBuilder::ConeFacetBuilder(const std::vector<RVec>& generators, std::vec
     for (const auto& x : r) row.push_back(integer_of(x));
     orthogonal_.push_back(std::move(row));
   }
+  // The int64 copies, when every entry fits (core/small_int.h).
+  const std::size_t cols = gens_.empty() ? 0 : gens_.front().size();
+  small_ = !gens_.empty();
+  small_gens_.assign(gens_.size() * cols, 0);
+  for (std::size_t i = 0; i < gens_.size() && small_; ++i)
+    for (std::size_t k = 0; k < cols && small_; ++k) small_ = to_small(signs_.integers()[i][k], small_gens_[i * cols + k]);
+  small_orthogonal_.assign(orthogonal_.size() * cols, 0);
+  for (std::size_t i = 0; i < orthogonal_.size() && small_; ++i) {
+    if (orthogonal_[i].size() != cols) internal_error("ConeFacetBuilder", "an orthogonal row has the wrong length");
+    for (std::size_t k = 0; k < cols && small_; ++k) small_ = to_small(orthogonal_[i][k], small_orthogonal_[i * cols + k]);
+  }
+  if (!small_) {
+    small_gens_.clear();
+    small_orthogonal_.clear();
+  }
+}
+
+// facet_through on int64 entries: false when a value leaves that range
+// (then the GMP route redoes it); else `result` is facet_through's answer.
+bool ConeFacetBuilder::facet_through_small(const std::vector<std::size_t>& on, std::optional<ConeFacet>& result) const {
+  const std::size_t cols = gens_.front().size(), r = on.size() + orthogonal_.size();
+  thread_local std::vector<i64> m, x;
+  m.clear();
+  for (auto i : on) m.insert(m.end(), small_gens_.begin() + static_cast<std::ptrdiff_t>(i * cols),
+                             small_gens_.begin() + static_cast<std::ptrdiff_t>((i + 1) * cols));
+  m.insert(m.end(), small_orthogonal_.begin(), small_orthogonal_.end());
+  const SmallStatus st = small_integer_kernel(m, r, cols, x);
+  if (st == SmallStatus::overflow) return false;
+  // The work counted as the GMP route counts it (a one-limb normal).
+  const std::size_t normal_limbs = st == SmallStatus::ok ? 1 : signs_.max_limbs() * r;
+  signs_.add_work(static_cast<double>(r * r * cols) * product_work(normal_limbs, signs_.max_limbs()) +
+                  static_cast<double>(cols) * product_work(normal_limbs, normal_limbs));
+  result.reset();
+  if (st != SmallStatus::ok) return true;
+  thread_local std::vector<int> sg;
+  sg.assign(gens_.size(), 0);
+  int orient = 0;
+  for (std::size_t i = 0; i < gens_.size(); ++i) {
+    i128 d;
+    if (!dot_small(x.data(), &small_gens_[i * cols], cols, d)) return false;
+    const int s = (d > 0) - (d < 0);
+    sg[i] = s;
+    if (s == 0) continue;
+    if (orient == 0) orient = s;
+    else if (s != orient) return true;  // generators on both sides: not a facet
+  }
+  if (orient == 0) return true;
+  ConeFacet f;
+  f.a.resize(cols);
+  for (std::size_t k = 0; k < cols; ++k) f.a[k] = Rational(static_cast<long>(orient < 0 ? -x[k] : x[k]));
+  for (std::size_t i = 0; i < sg.size(); ++i)
+    if (sg[i] == 0) f.tight.push_back(static_cast<int>(i));
+  result = std::move(f);
+  return true;
 }
 
 std::optional<ConeFacet> ConeFacetBuilder::facet_through(const std::vector<std::size_t>& on) const {
   if (gens_.empty()) return std::nullopt;
+  if (small_) {
+    std::optional<ConeFacet> f;
+    if (facet_through_small(on, f)) return f;
+  }
   const auto& gz = signs_.integers();
   std::vector<std::vector<Integer>> rows;
   rows.reserve(on.size() + orthogonal_.size());
