@@ -79,7 +79,8 @@ add_library(wrenchcert_core STATIC
   src/core/certificate_completeness_check.cpp
   src/core/quality_certificate_check.cpp
   src/core/validate.cpp
-  src/core/small_int.cpp)
+  src/core/small_int.cpp
+  src/core/number_work.cpp)
 wrenchcert_layer(wrenchcert_core)
 target_link_libraries(wrenchcert_core PUBLIC nlohmann_json::nlohmann_json wrenchcert::internal_gmpxx)
 add_library(wrenchcert::core ALIAS wrenchcert_core)

@@ -146,6 +146,69 @@ TEST(ResourceLimits, FileSizeAndGenerators) {
   expect_refused(two, "/contacts", {"--max-generators"}, g);
 }
 
+// The long-number work bound (core/number_work.h, docs/robustness.md#long-numbers).
+// A rational whose numerator and denominator have `digits` digits each.
+std::string long_rational(int digits, int salt) {
+  std::string num(static_cast<std::size_t>(digits), '1'), den(static_cast<std::size_t>(digits), '3');
+  num[0] = static_cast<char>('1' + salt % 8);
+  den.back() = static_cast<char>('1' + (salt * 7) % 9);
+  return "\"" + num + "/" + den + "\"";
+}
+
+// `count` spatial contacts round a ball, every coordinate a long rational.
+std::string long_digit_ball(int count, int digits, int edges) {
+  std::string cs;
+  for (int i = 0; i < count; ++i) {
+    const int sx = i % 2 ? 1 : -1, sy = (i / 2) % 2 ? 1 : -1;
+    std::string p = "[" + std::string(sx < 0 ? "\"-" : "\"") + long_rational(digits, i).substr(1) + ", " +
+                    (sy < 0 ? "\"-" : "\"") + long_rational(digits, i + 1).substr(1) + ", " + long_rational(digits, i + 2) + "]";
+    std::string nrm = "[" + std::string(sx > 0 ? "\"-" : "\"") + long_rational(digits, i + 3).substr(1) + ", " +
+                      (sy > 0 ? "\"-" : "\"") + long_rational(digits, i + 4).substr(1) + ", \"-" +
+                      long_rational(digits, i + 5).substr(1) + "]";
+    cs += std::string(i ? "," : "") + "{\"name\": \"c" + std::to_string(i) +
+          "\", \"kind\": \"environment\", \"position\": " + p + ", \"normal\": " + nrm + "}";
+  }
+  return "{\"dimension\": 3, \"friction\": {\"mu\": \"1/3\", \"edges\": " + std::to_string(edges) +
+         "}, \"contacts\": [" + cs + "]}";
+}
+
+TEST(ResourceLimits, LongNumberWorkOfManyContactsIsRefusedWhileReading) {
+  // Each contact has six rationals of 400 + 400 digits (about 2658 bits
+  // each, 15 950 in all with mu = 1/3 and the reference point 0): L = 250
+  // limbs, so 8 edges cost 8 * 6^2 * 250^1.5 = 1.14e6 units.  Summed with
+  // the exact bit counts (docs/derivations.md, "The long-number work
+  // bound", in Python), the default budget of 1e8 is passed at contact 90,
+  // before the last ten contacts (and their pyramids) are built.
+  expect_refused(long_digit_ball(100, 400, 8), "/contacts/90", {"--max-number-work", "100000000 units"});
+  InputLimits raised;
+  raised.max_number_work = 1'000'000'000;
+  EXPECT_NO_THROW(parse_case(long_digit_ball(100, 400, 8), kFile, raised));
+}
+
+TEST(ResourceLimits, LongNumberWorkCountsEdges) {
+  // 1000 + 1000-digit rationals: L = 623 limbs, 6^2 * 623^1.5 = 5.6e5 units
+  // per edge.  24 contacts of 4 edges (5.1e7) are read; with 8 edges the
+  // budget is passed at the 24th contact (1.01e8).
+  EXPECT_NO_THROW(parse_case(long_digit_ball(24, 1000, 4), kFile));
+  expect_refused(long_digit_ball(24, 1000, 8), "/contacts/23", {"--max-number-work"});
+  // A zero budget refuses the first contact.
+  InputLimits none;
+  none.max_number_work = 0;
+  expect_refused(planar_with(""), "/contacts/0", {"--max-number-work", " 0 units"}, none);
+}
+
+TEST(ResourceLimits, LongNumberWorkOfMatrixColumns) {
+  // Matrix mode: each column is one generator of its own numbers.  Six rows
+  // of 1000-digit integers: L = 6 * 3322 / 64 + 1 = 312, so a column costs
+  // 36 * 312^1.5 = 198 000 units; 600 columns (1.2e8) exceed 1e8.
+  std::string row, big(1000, '9');
+  for (int j = 0; j < 600; ++j) row += std::string(j ? "," : "") + "\"" + big + "\"";
+  std::string w = "[";
+  for (int i = 0; i < 6; ++i) w += std::string(i ? "," : "") + "[" + row + "]";
+  w += "]";
+  expect_refused("{\"matrix\": {\"W0\": " + w + "}}", "/matrix/W0", {"--max-number-work"});
+}
+
 // ------------------------------------------------------------- battery
 
 TEST(BadInput, WrongVectorLengths) {

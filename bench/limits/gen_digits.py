@@ -15,7 +15,7 @@ def sphere_pt(lower=True):
         v=[random.gauss(0,1) for _ in range(3)]
         r=math.sqrt(sum(x*x for x in v)); v=[x/r for x in v]
         if not lower or v[2] < -0.2: return v
-for digits in [50,100,200,400]:
+for digits in [int(x) for x in (sys.argv[2].split(",") if len(sys.argv)>2 else ["50","100","200","400"])]:
     cs=[]
     for i in range(255):
         a=random.uniform(math.pi*1.1, math.pi*1.9); p=[math.cos(a), math.sin(a)]

@@ -18,6 +18,12 @@ struct InputLimits {
   /// while the hull is built: a few contacts with 64-edge pyramids already
   /// give thousands (docs/robustness.md#input-limits).
   std::size_t max_facets = 20000;
+  /// The long-number work of the case, estimated while it is read (about
+  /// n^2 L^1.5 units per generator whose numbers have L 64-bit limbs in all);
+  /// reading stops once the estimate is over.  Short numbers never come near
+  /// it; many contacts with numbers of hundreds of digits do
+  /// (docs/robustness.md#long-numbers).
+  std::size_t max_number_work = 100'000'000;
 };
 
 }  // namespace wrenchcert

@@ -115,16 +115,19 @@ void bind_case(py::module_& m) {
   py::class_<InputLimits>(m, "Limits", R"doc(Bounds on the input (docs/robustness.md#input-limits), as the CLI's --max-* options.
 
 Defaults are the CLI's: max_file_bytes=16 MiB, max_number_digits=1000,
-max_contacts=256, max_edges=64, max_generators=1024, max_joints=16, max_facets=20000.)doc")
+max_contacts=256, max_edges=64, max_generators=1024, max_joints=16, max_facets=20000,
+max_number_work=100000000.)doc")
       .def(py::init([](std::size_t max_file_bytes, std::size_t max_number_digits, std::size_t max_contacts, int max_edges,
-                       std::size_t max_generators, std::size_t max_joints, std::size_t max_facets) {
+                       std::size_t max_generators, std::size_t max_joints, std::size_t max_facets,
+                       std::size_t max_number_work) {
              return InputLimits{max_file_bytes, max_number_digits, max_contacts, max_edges, max_generators, max_joints,
-                                max_facets};
+                                max_facets, max_number_work};
            }),
            py::kw_only(), "max_file_bytes"_a = InputLimits{}.max_file_bytes,
            "max_number_digits"_a = InputLimits{}.max_number_digits, "max_contacts"_a = InputLimits{}.max_contacts,
            "max_edges"_a = InputLimits{}.max_edges, "max_generators"_a = InputLimits{}.max_generators,
-           "max_joints"_a = InputLimits{}.max_joints, "max_facets"_a = InputLimits{}.max_facets)
+           "max_joints"_a = InputLimits{}.max_joints, "max_facets"_a = InputLimits{}.max_facets,
+           "max_number_work"_a = InputLimits{}.max_number_work)
       .def_readwrite("max_file_bytes", &InputLimits::max_file_bytes)
       .def_readwrite("max_number_digits", &InputLimits::max_number_digits)
       .def_readwrite("max_contacts", &InputLimits::max_contacts)
@@ -132,11 +135,13 @@ max_contacts=256, max_edges=64, max_generators=1024, max_joints=16, max_facets=2
       .def_readwrite("max_generators", &InputLimits::max_generators)
       .def_readwrite("max_joints", &InputLimits::max_joints)
       .def_readwrite("max_facets", &InputLimits::max_facets)
+      .def_readwrite("max_number_work", &InputLimits::max_number_work)
       .def("__repr__", [](const InputLimits& l) {
         return "Limits(max_file_bytes=" + std::to_string(l.max_file_bytes) + ", max_number_digits=" +
                std::to_string(l.max_number_digits) + ", max_contacts=" + std::to_string(l.max_contacts) +
                ", max_edges=" + std::to_string(l.max_edges) + ", max_generators=" + std::to_string(l.max_generators) +
-               ", max_joints=" + std::to_string(l.max_joints) + ", max_facets=" + std::to_string(l.max_facets) + ")";
+               ", max_joints=" + std::to_string(l.max_joints) + ", max_facets=" + std::to_string(l.max_facets) +
+               ", max_number_work=" + std::to_string(l.max_number_work) + ")";
       });
 
   py::class_<PyCase>(m, "Case", R"doc(A parsed and validated case (docs/case-format.md); immutable.

@@ -18,9 +18,10 @@ class Limits:
     max_generators: int
     max_joints: int
     max_facets: int
+    max_number_work: int
     def __init__(self, *, max_file_bytes: int = ..., max_number_digits: int = ..., max_contacts: int = ...,
                  max_edges: int = ..., max_generators: int = ..., max_joints: int = ...,
-                 max_facets: int = ...) -> None: ...
+                 max_facets: int = ..., max_number_work: int = ...) -> None: ...
 
 class Case:
     @property

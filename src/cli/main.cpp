@@ -103,6 +103,7 @@ void Common::add_limit_options(CLI::App* sub) {
   sub->add_option("--max-digits", limits.max_number_digits, "refuse numbers with more digits")->check(non_negative_integer(big))->capture_default_str();
   sub->add_option("--max-file-bytes", limits.max_file_bytes, "refuse larger files")->check(non_negative_integer(big))->capture_default_str();
   sub->add_option("--max-facets", limits.max_facets, "stop the exact hull past this many facets of P")->check(non_negative_integer(big))->capture_default_str();
+  sub->add_option("--max-number-work", limits.max_number_work, "stop reading a case whose long numbers would cost more exact work")->check(non_negative_integer(big))->capture_default_str();
   sub->add_option("--max-joints", limits.max_joints, "refuse Jacobians with more joints")->check(non_negative_integer(big))->capture_default_str();
 }
 

@@ -1,6 +1,7 @@
 #include "wrenchcert/case_io.h"
 
 #include "core/io.h"
+#include "core/number_work.h"
 #include "wrenchcert/pyramid.h"
 
 #include <set>
@@ -8,6 +9,10 @@
 namespace wrenchcert {
 
 using nlohmann::json;
+using internal::NumberWorkMeter;
+using internal::generator_work;
+using internal::number_bits;
+using internal::vector_bits;
 
 namespace {
 
@@ -121,8 +126,21 @@ void read_contact_force_control(const Reader& c, Contact& ct, int d, const Input
   ct.torque = c.at("torque").vector(ct.jacobian.cols);
 }
 
+// Charges one contact's long-number work (core/number_work.h) and stops the
+// reading before its pyramid is built once the case's total is over budget.
+void charge_number_work(NumberWorkMeter& meter, const Reader& at, std::size_t generators, std::size_t bits, std::size_t n) {
+  if (meter.charge(generator_work(generators, bits, n))) return;
+  at.fail("the case's numbers are too long for its size: its exact work is estimated above " +
+          std::to_string(meter.budget()) +
+          " units (--max-number-work; about n^2 L^1.5 per generator, whose numbers have L 64-bit limbs); "
+          "give the numbers with fewer digits, or use fewer contacts or edges, or raise --max-number-work");
+}
+
+// `meter` counts the work of the case's long numbers; `object_bits` are the
+// bits of the reference point, which enters every contact's moment.
 Contact read_contact(const Reader& c, int d, const Rational& default_mu, int default_edges, PyramidFit fit,
-                     const InputLimits& limits) {
+                     const InputLimits& limits, NumberWorkMeter& meter, std::size_t object_bits) {
+  const std::size_t n = d == 2 ? 3 : 6;
   c.expect_object({"name", "kind", "position", "normal", "mu", "edges", "edge_vectors", "force", "jacobian", "torque"});
   Contact ct;
   ct.json_path = c.path();
@@ -142,12 +160,15 @@ Contact read_contact(const Reader& c, int d, const Rational& default_mu, int def
     if (s == 0) ev.fail("expected at least one edge vector");
     if (s > static_cast<std::size_t>(limits.max_edges))
       ev.fail("at most " + std::to_string(limits.max_edges) + " edges per contact (--max-edges)");
+    std::size_t edge_bits = 0;
     for (std::size_t i = 0; i < s; ++i) {
       RVec e = ev.at(i).vector(static_cast<std::size_t>(d));
+      edge_bits = std::max(edge_bits, vector_bits(e));
       if (dot(e, ct.normal) <= 0)
         ev.at(i).fail("expected an edge vector with a positive component along the normal (a contact can only push)");
       ct.edge_vectors.push_back(std::move(e));
     }
+    charge_number_work(meter, c, s, vector_bits(ct.position) + object_bits + edge_bits, n);
     ct.explicit_edges = true;
     ct.edges = static_cast<int>(s);
     ct.mu = -1;  // not defined for explicit edges; never used
@@ -157,11 +178,19 @@ Contact read_contact(const Reader& c, int d, const Rational& default_mu, int def
     ct.edges = c.has("edges") ? read_edges(c.at("edges"), limits) : default_edges;
     if (d == 2 && ct.edges != 2) (c.has("edges") ? c.at("edges") : c).fail("planar friction cones have exactly 2 edges");
     if (d == 3 && ct.edges < 3) (c.has("edges") ? c.at("edges") : c).fail("spatial friction pyramids need at least 3 edges");
+    charge_number_work(meter, c, static_cast<std::size_t>(ct.edges),
+                       vector_bits(ct.position) + object_bits + vector_bits(ct.normal) + number_bits(ct.mu), n);
     PyramidEdges pe = friction_pyramid(ct.normal, ct.mu, ct.edges, fit);
     ct.edge_vectors = std::move(pe.edges);
     ct.edge_construction = std::move(pe.construction);
   }
   read_contact_force_control(c, ct, d, limits);
+  if (ct.kind == ContactKind::force_controlled) {
+    // The joint data enter every point this contact adds to P.
+    std::size_t joint_bits = vector_bits(ct.torque);
+    for (const auto& x : ct.jacobian.data) joint_bits += number_bits(x);
+    charge_number_work(meter, c, ct.edge_vectors.size(), joint_bits, n);
+  }
   return ct;
 }
 
@@ -178,6 +207,17 @@ void read_matrix_mode(const Reader& root, Model& m) {
     m.matrix_W = mx.at("W").matrix(rows, 0);
     if (m.matrix_W->cols > root.limits().max_generators) mx.at("W").fail("more than " + std::to_string(root.limits().max_generators) + " columns (--max-generators)");
   }
+  // Each column is a generator made from its own numbers.
+  NumberWorkMeter meter(root.limits().max_number_work);
+  auto charge_columns = [&](const RMat& w, const Reader& at) {
+    for (std::size_t j = 0; j < w.cols; ++j) {
+      std::size_t bits = 0;
+      for (std::size_t i = 0; i < w.rows; ++i) bits += number_bits(w(i, j));
+      charge_number_work(meter, at, 1, bits, rows);
+    }
+  };
+  charge_columns(m.matrix_W0, w0);
+  if (m.matrix_W) charge_columns(*m.matrix_W, mx.at("W"));
   RVec q(rows);
   if (mx.has("Q_known")) q = mx.at("Q_known").vector(rows);
   m.known_wrenches.push_back({"Q_known", q});
@@ -303,8 +343,10 @@ Model parse_case(const std::string& text, const std::string& source, const Input
     cs.fail("at most " + std::to_string(limits.max_contacts) + " contacts are supported (--max-contacts)");
   std::size_t generators = 0;
   std::set<std::string> names;
+  NumberWorkMeter meter(limits.max_number_work);
+  const std::size_t object_bits = vector_bits(m.reference_point);
   for (std::size_t i = 0; i < count; ++i) {
-    Contact ct = read_contact(cs.at(i), m.dimension, mu, edges, m.pyramid_fit, limits);
+    Contact ct = read_contact(cs.at(i), m.dimension, mu, edges, m.pyramid_fit, limits, meter, object_bits);
     if (!names.insert(ct.name).second) cs.at(i).at("name").fail("contact names must be unique; \"" + ct.name + "\" repeats");
     generators += ct.edge_vectors.size();
     if (generators > limits.max_generators)

@@ -191,7 +191,14 @@ struct Checker {
     w_rows.clear();
     w0_scaled.clear();
     for (const auto& c : data.free) free_scaled.emplace_back(c.wrench);
-    for (std::size_t r = 0; r < n(); ++r) {
+    // W's rows as single vectors (one dot product per row of W k) only when
+    // every column is in machine integers: a row's common denominator is the
+    // lcm over all its columns, which for unrelated long-digit contacts is
+    // the product of their denominators.  combination() falls back to a sum
+    // over the nonzero k.
+    bool columns_small = true;
+    for (const auto& c : free_scaled) columns_small = columns_small && c.small();
+    for (std::size_t r = 0; r < n() && columns_small; ++r) {
       RVec row(data.free.size());
       for (std::size_t i = 0; i < data.free.size(); ++i) row[i] = data.free[i].wrench[r];
       w_rows.emplace_back(row);
@@ -214,9 +221,13 @@ struct Checker {
                 std::to_string(data.force_controlled.size()) + ")");
     require_nonnegative(k, path + "/k", "k");
     RVec sum = homogeneous ? RVec(n()) : data.q_known;
-    if (!k.empty()) {  // (W k)_r as one exact dot product per row
+    if (!k.empty() && w_rows.size() == n()) {  // (W k)_r as one exact dot product per row
       const ScaledVector ks(k);
       for (std::size_t r = 0; r < n(); ++r) sum[r] += internal::dot_exact(w_rows[r], ks);
+    } else {
+      for (std::size_t i = 0; i < k.size(); ++i)
+        if (k[i] != 0)
+          for (std::size_t r = 0; r < n(); ++r) sum[r] += k[i] * data.free[i].wrench[r];
     }
     for (std::size_t j = 0; j < parts.size(); ++j) {
       const ForceControlledPart& fc = data.force_controlled[j];

@@ -40,16 +40,24 @@ std::optional<RVec> float_guided_nonnegative_solution(const std::vector<RVec>& r
   for (int j = 0; j < nv; ++j)
     if (glp_get_col_stat(lp.get(), j + 1) == GLP_BS) basic.push_back(static_cast<std::size_t>(j));
   // Exact: A_B x_B = b (any solution of the consistent system), then x >= 0.
+  // Each basic column is scaled to integers by the lcm s_k of its own
+  // denominators (A_B S y = b, x_B = S y, s_k > 0): the elimination would
+  // otherwise scale each row by the lcm over every basic column, and columns
+  // from unrelated long-digit contacts multiply their denominators up.
   RMat ab(rows.size(), basic.size());
-  for (std::size_t i = 0; i < rows.size(); ++i)
-    for (std::size_t k = 0; k < basic.size(); ++k) ab(i, k) = rows[i][basic[k]];
+  std::vector<Integer> column_scale(basic.size(), Integer(1));
+  for (std::size_t k = 0; k < basic.size(); ++k) {
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      mpz_lcm(column_scale[k].get_mpz_t(), column_scale[k].get_mpz_t(), rows[i][basic[k]].get_den().get_mpz_t());
+    for (std::size_t i = 0; i < rows.size(); ++i) ab(i, k) = rows[i][basic[k]] * column_scale[k];
+  }
   RVec x(variables);
   if (!basic.empty()) {
-    auto xb = solve(ab, b);
-    if (!xb) return std::nullopt;
+    auto yb = solve(ab, b);
+    if (!yb) return std::nullopt;
     for (std::size_t k = 0; k < basic.size(); ++k) {
-      if ((*xb)[k] < 0) return std::nullopt;
-      x[basic[k]] = (*xb)[k];
+      if ((*yb)[k] < 0) return std::nullopt;
+      x[basic[k]] = (*yb)[k] * column_scale[k];
     }
   }
   for (std::size_t i = 0; i < rows.size(); ++i)

@@ -2,6 +2,7 @@
 
 #include "hull/float_guidance.h"
 #include "hull/exact_lp.h"
+#include "hull/filtered_hull.h"
 #include "hull/glpk.h"
 
 #include "wrenchcert/error.h"
@@ -212,7 +213,9 @@ bool spanning_dependency_holds(const std::vector<RVec>& rays, const SpanningDepe
     sum = sum + proof.lambda[k] * rays[i];
     used.push_back(rays[i]);
   }
-  return is_zero(sum) && rank(RMat::from_columns(used, n)) == n;
+  // Full rank modulo a prime proves full rank (a nonzero minor mod p is a
+  // nonzero minor) without the rational elimination long digits make slow.
+  return is_zero(sum) && (ModVectors(used).rank() == static_cast<int>(n) || rank(RMat::from_columns(used, n)) == n);
 }
 
 std::optional<SpanningDependency> float_guided_spanning_dependency(const std::vector<RVec>& rays) {

@@ -172,9 +172,40 @@ void lineality_basis(Lineality& lin, const std::vector<RVec>& hom, std::size_t N
   for (std::size_t i = 0; i < hom.size(); ++i)
     if (lin.in_lineality[i]) lin_rays.push_back(hom[i]);
   if (lin_rays.empty()) return;
+  // Rays of full rank n modulo a prime span every wrench (t = 0): the reduced
+  // row echelon basis is then e_1 .. e_n, without an elimination over every
+  // ray, which long-digit rays make expensive (force-closure grasps).
+  if (ModVectors(lin_rays).rank() == static_cast<int>(N) - 1) {
+    for (std::size_t i = 0; i + 1 < N; ++i) {
+      RVec e(N);
+      e[i] = 1;
+      lin.basis.push_back(std::move(e));
+    }
+    return;
+  }
   RMat m = RMat::from_columns(lin_rays, N).transposed();
   auto piv = rref(m);
   for (std::size_t i = 0; i < piv.size(); ++i) lin.basis.push_back(primitive_integer(m.row(i)));
+}
+
+// The rays scaled by powers of two: each primitive integer ray (hom's wrench
+// part, t = 0) divided by 2^e, with 2^e above its largest entry.  Which rays
+// lie in the lineality space is invariant under positive scaling; the
+// entries stay within double range for the float proposals; and the proofs'
+// sums over many rays have powers of two as denominators.  The rational
+// rays from unrelated long-digit contacts would make the sum over hundreds
+// of them carry the product of all their denominators.
+std::vector<RVec> dyadic_rays(const std::vector<RVec>& hom, std::size_t first_ray, std::size_t n) {
+  std::vector<RVec> rays;
+  rays.reserve(hom.size() - first_ray);
+  for (std::size_t i = first_ray; i < hom.size(); ++i) {
+    std::size_t e = 0;
+    for (std::size_t k = 0; k < n; ++k) e = std::max(e, mpz_sizeinbase(hom[i][k].get_num_mpz_t(), 2));
+    RVec r(n);
+    for (std::size_t k = 0; k < n; ++k) mpq_div_2exp(r[k].get_mpq_t(), hom[i][k].get_mpq_t(), static_cast<mp_bitcnt_t>(e));
+    rays.push_back(std::move(r));
+  }
+  return rays;
 }
 
 // Floats propose first (hull/lineality.h: GLPK's support with an exact
@@ -185,9 +216,7 @@ Lineality lineality_space(const VRepresentation& v, const std::vector<RVec>& hom
   Lineality lin;
   lin.in_lineality.assign(hom.size(), false);
   {
-    std::vector<RVec> ray_w;
-    ray_w.reserve(R);
-    for (const auto& r : v.rays) ray_w.push_back(r.w);
+    const std::vector<RVec> ray_w = dyadic_rays(hom, first_ray, n);
     if (auto proof = float_guided_lineality(ray_w)) {
       for (std::size_t i = 0; i < R; ++i) lin.in_lineality[first_ray + i] = proof->in_lineality[i];
       lineality_basis(lin, hom, N);
@@ -196,10 +225,7 @@ Lineality lineality_space(const VRepresentation& v, const std::vector<RVec>& hom
     }
   }
   route = LinealityRoute::exact_lp;
-  std::vector<RVec> ray_w;
-  ray_w.reserve(R);
-  for (const auto& r : v.rays) ray_w.push_back(r.w);
-  const std::vector<bool> S = exact_lineality_support(ray_w);
+  const std::vector<bool> S = exact_lineality_support(dyadic_rays(hom, first_ray, n));
   for (std::size_t i = 0; i < R; ++i) lin.in_lineality[first_ray + i] = S[i];
   lineality_basis(lin, hom, N);
   return lin;
@@ -525,8 +551,7 @@ Polyhedron polyhedron_of(int dim, const VRepresentation& v, const HullOptions& o
   lin.in_lineality.assign(hom.size(), false);
   LinealityRoute lineality_route = v.rays.empty() ? LinealityRoute::no_rays : LinealityRoute::pointed;
   if (!v.rays.empty() && !c_hat) {
-    std::vector<RVec> ray_w;
-    for (const auto& r : v.rays) ray_w.push_back(r.w);
+    const std::vector<RVec> ray_w = dyadic_rays(hom, v.points.size(), n);
     if (float_guided_spanning_dependency(ray_w)) {
       // cone(rays) = R^n: every ray is in the lineality space, whose basis
       // (the reduced echelon form of the rays, t = 0) is e_1, ..., e_n.

@@ -34,7 +34,7 @@ json limits_json(const InputLimits& l) {
   return {{"max_file_bytes", l.max_file_bytes}, {"max_number_digits", l.max_number_digits},
           {"max_contacts", l.max_contacts},     {"max_edges", l.max_edges},
           {"max_generators", l.max_generators}, {"max_joints", l.max_joints},
-          {"max_facets", l.max_facets}};
+          {"max_facets", l.max_facets},         {"max_number_work", l.max_number_work}};
 }
 
 std::string to_string(const Shard& s) { return std::to_string(s.k) + "/" + std::to_string(s.n); }
