@@ -13,7 +13,6 @@
 #include "analysis/certificate_witness.h"
 #include "analysis/quality_certificate.h"
 #include "hull/float_guidance.h"
-#include "hull/guided_lp.h"
 #include "core/io.h"
 
 #include <limits>
@@ -76,7 +75,7 @@ json membership_witness(const WrenchData& d, const RVec& target, bool homogeneou
   }
   // GLPK guesses a basis, verified exactly; the exact LP only if that fails.
   ProgramSolution s;
-  if (auto x = guided_nonnegative_solution(p.rows, p.rhs, nv)) {
+  if (auto x = float_guided_nonnegative_solution(p.rows, p.rhs, nv)) {
     s.status = ProgramStatus::optimal;
     s.x = std::move(*x);
   } else {
@@ -258,7 +257,7 @@ json z1_non_equilibrium(const WrenchData& d, const Polyhedron& P, const Stabilit
     cost[n] = 1;
     std::vector<bool> free(cols, false);
     for (std::size_t i = 0; i <= n; ++i) free[i] = true;
-    if (auto opt = guided_optimum(rows, b, cost, free)) {
+    if (auto opt = float_guided_optimum(rows, b, cost, free)) {
       for (std::size_t i = 0; i < n; ++i) sv[i] = opt->x[i];
       v = opt->x[n];
     } else {
@@ -376,6 +375,7 @@ json make_certificate(const Model& model, const Analysis& a, const std::string& 
   unlimited.max_number_digits = std::numeric_limits<std::size_t>::max() / 32;
   unlimited.max_joints = std::numeric_limits<std::size_t>::max() / 32;
   unlimited.max_edges = std::numeric_limits<int>::max() / 32;
+  unlimited.max_number_work = std::numeric_limits<std::size_t>::max() / 32;
   // What is checked is what is written: the file's bytes are c.dump(2), and
   // when c is closed under the exact round trip (exact_json.h: no floats, no
   // long integers, ASCII strings, nesting within the parser's limit) those

@@ -4,7 +4,6 @@
 #include "hull/filtered_hull.h"
 #include "hull/origin_in_hull.h"
 #include "hull/float_guidance.h"
-#include "hull/guided_lp.h"
 #include "wrenchcert/polyhedron.h"
 
 #include "wrenchcert/error.h"
@@ -101,7 +100,7 @@ InternalForceResult judge(const Model& model, const WrenchData& data, const Poly
     rows[n] = RVec(m, Rational(1));
     RVec rhs(n + 1);
     rhs[n] = 1;
-    if (auto x = guided_nonnegative_solution(rows, rhs, m)) {
+    if (auto x = float_guided_nonnegative_solution(rows, rhs, m)) {
       a_feasible = true;
       k = std::move(*x);
       r.lp_route = InternalForceLpRoute::float_dependency;

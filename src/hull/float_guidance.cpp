@@ -1,6 +1,7 @@
 #include "hull/float_guidance.h"
 
 #include "hull/glpk.h"
+#include "hull/guided_lp.h"
 
 #include <algorithm>
 #include <cmath>
@@ -53,7 +54,7 @@ std::optional<RVec> float_guided_nonnegative_solution(const std::vector<RVec>& r
   }
   RVec x(variables);
   if (!basic.empty()) {
-    auto yb = solve(ab, b);
+    auto yb = sparse_solve(ab, b);
     if (!yb) return std::nullopt;
     for (std::size_t k = 0; k < basic.size(); ++k) {
       if ((*yb)[k] < 0) return std::nullopt;
@@ -164,7 +165,7 @@ std::optional<VerifiedOptimum> float_guided_minimum(const std::vector<RVec>& row
     RMat ab(m, basic.size());
     for (std::size_t i = 0; i < m; ++i)
       for (std::size_t k = 0; k < basic.size(); ++k) ab(i, k) = rows[i][basic[k]];
-    auto xb = solve(ab, b);
+    auto xb = sparse_solve(ab, b);
     if (!xb) return std::nullopt;
     for (std::size_t k = 0; k < basic.size(); ++k) out.x[basic[k]] = (*xb)[k];
   }
@@ -184,7 +185,7 @@ std::optional<VerifiedOptimum> float_guided_minimum(const std::vector<RVec>& row
   if (tight.empty() && basic_rows.empty()) {
     out.y.assign(m, Rational(0));
   } else {
-    auto y = solve(at, ct);
+    auto y = sparse_solve(at, ct);
     if (!y) return std::nullopt;
     out.y = std::move(*y);
   }
