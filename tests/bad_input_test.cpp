@@ -146,7 +146,7 @@ TEST(ResourceLimits, FileSizeAndGenerators) {
   expect_refused(two, "/contacts", {"--max-generators"}, g);
 }
 
-// The long-number work bound (core/number_work.h, docs/robustness.md#long-numbers).
+// The long-number work bound (core/number_work.h, docs/robustness.md, "Long numbers without a hull").
 // A rational whose numerator and denominator have `digits` digits each.
 std::string long_rational(int digits, int salt) {
   std::string num(static_cast<std::size_t>(digits), '1'), den(static_cast<std::size_t>(digits), '3');

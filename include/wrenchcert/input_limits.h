@@ -22,7 +22,7 @@ struct InputLimits {
   /// n^2 L^1.5 units per generator whose numbers have L 64-bit limbs in all);
   /// reading stops once the estimate is over.  Short numbers never come near
   /// it; many contacts with numbers of hundreds of digits do
-  /// (docs/robustness.md#long-numbers).
+  /// (docs/robustness.md, "Long numbers without a hull").
   std::size_t max_number_work = 100'000'000;
 };
 

@@ -110,7 +110,10 @@ std::optional<json> completeness_proof(const WrenchData& d, const Polyhedron& P,
     if (!fresh) continue;
     auto w = direct_witness(d, pw, g);
     gens.push_back(w ? std::move(*w) : combination(g.w, !g.is_point));
-    if (!g.is_point) ray_rows.push_back(g.w);
+    // The ray's primitive integer multiple: the rank below is scale-invariant,
+    // and rational rays from unrelated long-digit contacts would have each
+    // row of the elimination scaled by the product of their denominators.
+    if (!g.is_point) ray_rows.emplace_back(it->first.begin(), it->first.end() - 1);
   }
   json lin = json::array();
   for (const auto& l : P.lineality) {

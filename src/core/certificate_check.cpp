@@ -42,7 +42,7 @@ std::string sha256_hex(const std::string& data) {
   const std::uint64_t bits = static_cast<std::uint64_t>(data.size()) * 8;
   const std::size_t whole = data.size() / 64 * 64;
   unsigned char tail[128] = {};
-  const std::size_t rest = data.size() - whole;
+  const std::size_t rest = data.size() % 64;  // = data.size() - whole, visibly < 64
   for (std::size_t i = 0; i < rest; ++i) tail[i] = static_cast<unsigned char>(data[whole + i]);
   tail[rest] = 0x80;
   const std::size_t tail_size = rest + 1 + 8 <= 64 ? 64 : 128;

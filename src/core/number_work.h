@@ -1,8 +1,8 @@
 // The long-number work bound (InputLimits::max_number_work, --max-number-work):
 // an estimate, made while the case is read and before any pyramid or wrench
 // is built, of the exact work that long numbers will cost.
-// docs/robustness.md#long-numbers explains the model and how its default was
-// measured.
+// docs/robustness.md ("Long numbers without a hull") explains the model and
+// how its default was measured.
 #pragma once
 
 #include "wrenchcert/rational.h"
