@@ -26,11 +26,6 @@ bool same(const std::optional<RVec>& a, const std::optional<RVec>& b) {
   return !a || *a == *b;
 }
 
-bool same(const std::optional<VerifiedOptimum>& a, const std::optional<VerifiedOptimum>& b) {
-  if (a.has_value() != b.has_value()) return false;
-  return !a || (a->x == b->x && a->y == b->y && a->value == b->value);
-}
-
 std::string show(const RVec& v) {
   std::string s;
   for (const auto& x : v) s += to_string(x) + " ";
