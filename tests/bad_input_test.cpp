@@ -197,18 +197,6 @@ TEST(ResourceLimits, LongNumberWorkCountsEdges) {
   expect_refused(planar_with(""), "/contacts/0", {"--max-number-work", " 0 units"}, none);
 }
 
-TEST(ResourceLimits, LongNumberWorkOfMatrixColumns) {
-  // Matrix mode: each column is one generator of its own numbers.  Six rows
-  // of 1000-digit integers: L = 6 * 3322 / 64 + 1 = 312, so a column costs
-  // 36 * 312^1.5 = 198 000 units; 600 columns (1.2e8) exceed 1e8.
-  std::string row, big(1000, '9');
-  for (int j = 0; j < 600; ++j) row += std::string(j ? "," : "") + "\"" + big + "\"";
-  std::string w = "[";
-  for (int i = 0; i < 6; ++i) w += std::string(i ? "," : "") + "[" + row + "]";
-  w += "]";
-  expect_refused("{\"matrix\": {\"W0\": " + w + "}}", "/matrix/W0", {"--max-number-work"});
-}
-
 // ------------------------------------------------------------- battery
 
 TEST(BadInput, WrongVectorLengths) {

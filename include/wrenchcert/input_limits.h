@@ -18,8 +18,9 @@ struct InputLimits {
   /// while the hull is built: a few contacts with 64-edge pyramids already
   /// give thousands (docs/robustness.md#input-limits).
   std::size_t max_facets = 20000;
-  /// The long-number work of the case, estimated while it is read (about
-  /// n^2 L^1.5 units per generator whose numbers have L 64-bit limbs in all);
+  /// The long-number work of a contact case, estimated while it is read
+  /// (about n^2 L^1.5 units per pyramid edge whose numbers have L 64-bit
+  /// limbs in all; matrix cases are bounded by their hull's budget instead);
   /// reading stops once the estimate is over.  Short numbers never come near
   /// it; many contacts with numbers of hundreds of digits do
   /// (docs/robustness.md, "Long numbers without a hull").

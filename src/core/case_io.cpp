@@ -210,17 +210,10 @@ void read_matrix_mode(const Reader& root, Model& m) {
     m.matrix_W = mx.at("W").matrix(rows, 0);
     if (m.matrix_W->cols > root.limits().max_generators) mx.at("W").fail("more than " + std::to_string(root.limits().max_generators) + " columns (--max-generators)");
   }
-  // Each column is a generator made from its own numbers.
-  NumberWorkMeter meter(root.limits().max_number_work);
-  auto charge_columns = [&](const RMat& w, const Reader& at) {
-    for (std::size_t j = 0; j < w.cols; ++j) {
-      std::size_t bits = 0;
-      for (std::size_t i = 0; i < w.rows; ++i) bits += number_bits(w(i, j));
-      charge_number_work(meter, at, 1, bits, rows);
-    }
-  };
-  charge_columns(m.matrix_W0, w0);
-  if (m.matrix_W) charge_columns(*m.matrix_W, mx.at("W"));
+  // No long-number work bound here (core/number_work.h): matrix mode builds
+  // no pyramids and no wrenches, and its hull has its own exact-work budget
+  // (6 x 600 columns of 1000-digit integers: stopped by it in 1.4 s, or
+  // decided in 0.5 s as force closure).
   RVec q(rows);
   if (mx.has("Q_known")) q = mx.at("Q_known").vector(rows);
   m.known_wrenches.push_back({"Q_known", q});
