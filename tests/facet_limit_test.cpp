@@ -7,6 +7,7 @@
 // C(n - 3, 2) + C(n - 3, 2) = (n - 3)(n - 4) facets (McMullen).
 #include "wrenchcert/analyze.h"
 #include "wrenchcert/case_io.h"
+#include "hull/hull_limits.h"
 
 #include "test_support.h"
 
@@ -135,4 +136,37 @@ TEST(ExactWorkBudget, LongNumbersStopWhereSmallOnesFit) {
   }
   const Analysis b = analyze(longer);
   EXPECT_EQ(b.polyhedron->facets.size(), cyclic_facets_5d(10));
+}
+
+// The CGAL fallback's exact work (hull_limits.h: triangulation_cell_limit):
+// the moment-curve cone's qhull proposals do not verify (near-degenerate), so
+// it takes the exact dD triangulation, whose cells each cost h x bits units.
+// The cell limit by hand: 320 units per facet, per cell h x max(bits, 64).
+TEST(ResourceLimits, CgalTriangulationCellLimitByHand) {
+  using internal::triangulation_cell_budget;
+  using internal::triangulation_cell_limit;
+  EXPECT_EQ(triangulation_cell_limit(20000, 6, 106), 10062u);  // 6400000 / 636 = 10062.9
+  EXPECT_EQ(triangulation_cell_limit(20000, 5, 10), 20000u);   // short numbers count 64 bits: 6400000 / 320
+  EXPECT_EQ(triangulation_cell_limit(100, 24, 261), 5u);       // 32000 / 6264 = 5.1: below a start, refused at once
+  // Unlimited --max-facets: the cell budget (saturated), not the work, decides.
+  const std::size_t all = static_cast<std::size_t>(-1);
+  EXPECT_EQ(triangulation_cell_limit(all, 5, 100), triangulation_cell_budget(all, 5));
+}
+
+// The 6-row moment curve with 48 columns: C(48, 5) has (48 - 3)(48 - 4) = 1980
+// facets, so --max-facets 2000 is no bound on its facets; the triangulation
+// (h = 6, coordinates of 72 bits, 8072 cells by the end) needs about
+// 8072 x 6 x 72 = 3.5 x 10^6 units, more than 2000 x 320 = 6.4 x 10^5, and
+// stops with the message (under the cell budget alone, 37925 cells at
+// h = 6, it finished); at 12000 (3.8 x 10^6 units) it finishes by the same route.
+TEST(ResourceLimits, CgalFallbackStopsOnWorkAndFinishesJustWithin) {
+  const Model m = parse_case(moment_curve_case(6, 48), "cyclic.json");
+  AnalyzeOptions o;
+  o.hull.max_facets = 2000;
+  expect_facet_limit(m, o, "/matrix/W");
+  o.hull.max_facets = 12000;
+  const Analysis a = analyze(m, o);
+  ASSERT_TRUE(a.polyhedron);
+  EXPECT_EQ(a.polyhedron->construction.route, HullRoute::cgal_triangulation_dd);
+  EXPECT_EQ(a.polyhedron->facets.size(), cyclic_facets_5d(48));
 }

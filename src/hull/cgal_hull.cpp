@@ -28,10 +28,17 @@ using Mesh3 = CGAL::Surface_mesh<Epeck3::Point_3>;
 // neighbours whose opposite vertex is coplanar (exact orientation) belong to
 // the same facet.
 std::vector<std::vector<std::size_t>> facet_simplices_dd(const std::vector<RVec>& pts, int h, std::size_t max_facets) {
-  const std::size_t cell_budget = triangulation_cell_budget(max_facets, h);
+  // The exact work per cell grows with h and with the coordinates' length
+  // (the fallback runs on near-degenerate inputs, where the interval filter
+  // fails and each orientation test is exact): hull_limits.h.
+  std::size_t bits = 0;
+  for (const auto& p : pts)
+    for (const auto& v : p)
+      bits = std::max(bits, mpz_sizeinbase(v.get_num_mpz_t(), 2) + mpz_sizeinbase(v.get_den_mpz_t(), 2));
+  const std::size_t cell_limit = triangulation_cell_limit(max_facets, h, bits);
   // Too few cells even for a start (in high dimension each costs h^3 exact
   // operations): refuse before the first insertion.
-  if (cell_budget < 4 * static_cast<std::size_t>(h + 1)) facet_limit_exceeded(max_facets);
+  if (cell_limit < 4 * static_cast<std::size_t>(h + 1)) facet_limit_exceeded(max_facets);
   Triangulation tri(h);
   std::unordered_map<const void*, std::size_t> index_of;  // first point at each vertex
   std::vector<KPoint> kp;
@@ -42,11 +49,18 @@ std::vector<std::vector<std::size_t>> facet_simplices_dd(const std::vector<RVec>
   // does, but we must keep the point -> generator correspondence).
   std::vector<std::size_t> order = spatial_order(kp);
   Triangulation::Full_cell_handle hint;
+  std::size_t left = order.size();
   for (std::size_t i : order) {
+    const std::size_t before = tri.number_of_full_cells();
     auto vh = hint == Triangulation::Full_cell_handle() ? tri.insert(kp[i]) : tri.insert(kp[i], hint);
     index_of.emplace(static_cast<const void*>(&*vh), i);
     hint = vh->full_cell();
-    if (tri.number_of_full_cells() > cell_budget) facet_limit_exceeded(max_facets);
+    --left;
+    // One insertion can add thousands of cells in high dimension: stop also
+    // when the next one, growing as much as this one did, would pass the limit.
+    const std::size_t now = tri.number_of_full_cells();
+    const std::size_t grew = now > before ? now - before : 0;
+    if (now > cell_limit || (left > 0 && grew > cell_limit - now)) facet_limit_exceeded(max_facets);
   }
   if (tri.current_dimension() != h) internal_error("facet_simplices_dd", "the slice is not full-dimensional");
   std::map<const void*, std::size_t> id;
@@ -75,7 +89,10 @@ std::vector<std::vector<std::size_t>> facet_simplices_dd(const std::vector<RVec>
       if (j == inf_index) continue;
       auto nb = ch->neighbor(j);
       std::size_t ni = id.at(static_cast<const void*>(&*nb));
-      if (find(ni) == find(ci)) continue;
+      // Each ridge once: the test is symmetric (both cells' points with the
+      // other's opposite vertex are the same h + 1 points), and on a
+      // simplicial hull no pair merges, so testing both ways doubled the cost.
+      if (ni < ci || find(ni) == find(ci)) continue;
       auto q = nb->vertex(ch->mirror_index(j));
       if (tri.is_infinite(q)) internal_error("facet_simplices_dd", "a neighbouring hull cell's opposite vertex is infinite");
       std::vector<KPoint> pts4 = simplex;

@@ -40,4 +40,14 @@ std::size_t qhull_facet_budget(std::size_t max_facets, int h) { return scaled_bu
 
 std::size_t triangulation_cell_budget(std::size_t max_facets, int h) { return scaled_budget(max_facets, 8, 1u << 16, h); }
 
+double triangulation_work_budget(std::size_t max_facets) { return static_cast<double>(max_facets) * 320.0; }
+
+std::size_t triangulation_cell_limit(std::size_t max_facets, int h, std::size_t bits) {
+  const double per_cell = static_cast<double>(std::max(h, 1)) * static_cast<double>(std::max<std::size_t>(bits, 64));
+  const double by_work = triangulation_work_budget(max_facets) / per_cell;
+  const std::size_t cells = triangulation_cell_budget(max_facets, h);
+  // Compared in double: by_work may exceed size_t for an unlimited max_facets.
+  return by_work >= static_cast<double>(cells) ? cells : std::max<std::size_t>(static_cast<std::size_t>(by_work), 1);
+}
+
 }  // namespace wrenchcert::internal

@@ -25,6 +25,20 @@ std::size_t qhull_facet_budget(std::size_t max_facets, int h);
 /// 2^16) at h = 5, scaled by (5 / h)^3.
 std::size_t triangulation_cell_budget(std::size_t max_facets, int h);
 
+/// The exact work a dD triangulation may spend, in cells x h x bits (bits:
+/// the longest coordinate's numerator plus denominator bit length, at least
+/// 64): 320 units per facet of max_facets.  The CGAL route is the fallback
+/// for near-degenerate inputs, where the interval filter fails and the
+/// orientation tests are exact: measured on moment curves (h = 5..24), a unit
+/// costs 1.5-8 x 10^-7 s, so the default budget (6.4 x 10^6) stops within
+/// about 5 s, half the 10 s target (docs/robustness.md#input-limits).
+double triangulation_work_budget(std::size_t max_facets);
+
+/// The cells a dD triangulation in dimension h of points whose longest
+/// coordinate has `bits` bits may hold: the smaller of
+/// triangulation_cell_budget and triangulation_work_budget / (h x max(bits, 64)).
+std::size_t triangulation_cell_limit(std::size_t max_facets, int h, std::size_t bits);
+
 /// The exact integer work (FilteredSigns::work units: one product of x- and
 /// y-limb integers counts max(x, y) sqrt(min(x, y))) the filtered hull may
 /// spend before it gives up: 2^14 units per facet of max_facets.  Numbers of
