@@ -141,13 +141,16 @@ TEST(ExactWorkBudget, LongNumbersStopWhereSmallOnesFit) {
 // The CGAL fallback's exact work (hull_limits.h: triangulation_cell_limit):
 // the moment-curve cone's qhull proposals do not verify (near-degenerate), so
 // it takes the exact dD triangulation, whose cells each cost h x bits units.
-// The cell limit by hand: 320 units per facet, per cell h x max(bits, 64).
+// The cell limit by hand: 320 units per facet (at least 2^21), per cell
+// h x max(bits, 64), at most the cell budget.
 TEST(ResourceLimits, CgalTriangulationCellLimitByHand) {
   using internal::triangulation_cell_budget;
   using internal::triangulation_cell_limit;
   EXPECT_EQ(triangulation_cell_limit(20000, 6, 106), 10062u);  // 6400000 / 636 = 10062.9
   EXPECT_EQ(triangulation_cell_limit(20000, 5, 10), 20000u);   // short numbers count 64 bits: 6400000 / 320
-  EXPECT_EQ(triangulation_cell_limit(100, 24, 261), 5u);       // 32000 / 6264 = 5.1: below a start, refused at once
+  EXPECT_EQ(triangulation_cell_limit(100, 24, 261), 334u);     // the floor: 2097152 / 6264 = 334.8
+  EXPECT_EQ(triangulation_cell_limit(100, 5, 64), 6553u);      // 2097152 / 320 = 6553.6, below the 2^16-cell floor
+  EXPECT_EQ(triangulation_cell_limit(20000, 24, 64), 1446u);   // 6400000 / 1536 = 4166: the cell budget 160000 x 125 / 13824 = 1446.8
   // Unlimited --max-facets: the cell budget (saturated), not the work, decides.
   const std::size_t all = static_cast<std::size_t>(-1);
   EXPECT_EQ(triangulation_cell_limit(all, 5, 100), triangulation_cell_budget(all, 5));
@@ -156,7 +159,7 @@ TEST(ResourceLimits, CgalTriangulationCellLimitByHand) {
 // The 6-row moment curve with 48 columns: C(48, 5) has (48 - 3)(48 - 4) = 1980
 // facets, so --max-facets 2000 is no bound on its facets; the triangulation
 // (h = 6, coordinates of 72 bits, 8072 cells by the end) needs about
-// 8072 x 6 x 72 = 3.5 x 10^6 units, more than 2000 x 320 = 6.4 x 10^5, and
+// 8072 x 6 x 72 = 3.5 x 10^6 units, more than max(2000 x 320, 2^21) = 2.1 x 10^6, and
 // stops with the message (under the cell budget alone, 37925 cells at
 // h = 6, it finished); at 12000 (3.8 x 10^6 units) it finishes by the same route.
 TEST(ResourceLimits, CgalFallbackStopsOnWorkAndFinishesJustWithin) {

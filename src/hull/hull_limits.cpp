@@ -40,7 +40,11 @@ std::size_t qhull_facet_budget(std::size_t max_facets, int h) { return scaled_bu
 
 std::size_t triangulation_cell_budget(std::size_t max_facets, int h) { return scaled_budget(max_facets, 8, 1u << 16, h); }
 
-double triangulation_work_budget(std::size_t max_facets) { return static_cast<double>(max_facets) * 320.0; }
+// The floor (2^21 units, about 1.6 s at the dearest measured unit) keeps a
+// small --max-facets a bound on the facets, as in scaled_budget.
+double triangulation_work_budget(std::size_t max_facets) {
+  return std::max(static_cast<double>(max_facets) * 320.0, 2097152.0);
+}
 
 std::size_t triangulation_cell_limit(std::size_t max_facets, int h, std::size_t bits) {
   const double per_cell = static_cast<double>(std::max(h, 1)) * static_cast<double>(std::max<std::size_t>(bits, 64));

@@ -27,7 +27,7 @@ std::size_t triangulation_cell_budget(std::size_t max_facets, int h);
 
 /// The exact work a dD triangulation may spend, in cells x h x bits (bits:
 /// the longest coordinate's numerator plus denominator bit length, at least
-/// 64): 320 units per facet of max_facets.  The CGAL route is the fallback
+/// 64): 320 units per facet of max_facets, at least 2^21.  The CGAL route is the fallback
 /// for near-degenerate inputs, where the interval filter fails and the
 /// orientation tests are exact: measured on moment curves (h = 5..24), a unit
 /// costs 1.5-8 x 10^-7 s, so the default budget (6.4 x 10^6) stops within
