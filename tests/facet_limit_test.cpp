@@ -151,9 +151,11 @@ TEST(ResourceLimits, CgalTriangulationCellLimitByHand) {
   EXPECT_EQ(triangulation_cell_limit(100, 24, 261), 334u);     // the floor: 2097152 / 6264 = 334.8
   EXPECT_EQ(triangulation_cell_limit(100, 5, 64), 6553u);      // 2097152 / 320 = 6553.6, below the 2^16-cell floor
   EXPECT_EQ(triangulation_cell_limit(20000, 24, 64), 1446u);   // 6400000 / 1536 = 4166: the cell budget 160000 x 125 / 13824 = 1446.8
-  // Unlimited --max-facets: the cell budget (saturated), not the work, decides.
+  // Unlimited --max-facets (the repair's local hulls): no practical bound,
+  // (2^64 - 1) x 320 / 500 = 1.18 x 10^19 cells.
   const std::size_t all = static_cast<std::size_t>(-1);
-  EXPECT_EQ(triangulation_cell_limit(all, 5, 100), triangulation_cell_budget(all, 5));
+  EXPECT_GT(triangulation_cell_limit(all, 5, 100), std::size_t{1} << 63);
+  EXPECT_EQ(triangulation_cell_budget(all, 5), all);
 }
 
 // The 6-row moment curve with 48 columns: C(48, 5) has (48 - 3)(48 - 4) = 1980
