@@ -181,6 +181,146 @@ std::string random_planar_case(const FamilySpec& f) {
   return doc.dump();
 }
 
+// --- long numbers (mirroring bench/limits/gen_digits.py, gen_tables.py) ---
+
+// A random denominator of exactly `digits` digits in [10^(digits-1),
+// 2 10^(digits-1)), like the scripts' 10**(d-1) + randrange(10**(d-1)).
+wrenchcert::Integer random_denominator(int digits, std::mt19937& rng) {
+  std::string s = "1";
+  for (int i = 1; i < digits; ++i) s += static_cast<char>('0' + rng() % 10);
+  return wrenchcert::Integer(s);
+}
+
+// floor(x d) / d for a fresh random `digits`-digit d: the scripts' bigfr(),
+// from an exact x instead of a double.  |x| <= 1.1 keeps the numerator
+// within `digits` digits (the --max-digits limit counts each part).
+Rational bigfr(const Rational& x, int digits, std::mt19937& rng) {
+  const wrenchcert::Integer d = random_denominator(digits, rng);
+  const Rational xd = x * Rational(d);
+  wrenchcert::Integer n;
+  mpz_fdiv_q(n.get_mpz_t(), xd.get_num_mpz_t(), xd.get_den_mpz_t());
+  return Rational(n, d);
+}
+
+json big_vector(const std::vector<Rational>& v, int digits, std::mt19937& rng) {
+  json out = json::array();
+  for (const auto& x : v) out.push_back(num(bigfr(x, digits, rng)));
+  return out;
+}
+
+// gen_digits.py's ball: N contacts all round a unit ball (directions from
+// the primitive Pythagorean quadruples with d <= 25, shuffled with
+// std::mt19937 seed 11, each shifted by r/1009 per coordinate, r in
+// [-20, 20] \ {0}, so that no coordinate is zero), position -v and inward
+// normal v, both rounded to `digits`-digit rationals (so the normals' lengths
+// are irrational: their pyramids are fitted), mu = 1/3: force closure.
+std::string ball_digits_case(const FamilySpec& f) {
+  std::vector<Quad> q = upward_quadruples(true);
+  std::mt19937 rng(11u);
+  for (std::size_t i = q.size() - 1; i > 0; --i) std::swap(q[i], q[static_cast<std::size_t>(rng() % (i + 1))]);
+  json contacts = json::array();
+  for (int i = 0; i < f.contacts; ++i) {
+    const Quad& u = q[static_cast<std::size_t>(i)];
+    std::vector<Rational> v{Rational(u.a, u.d), Rational(u.b, u.d), Rational(u.c, u.d)};
+    for (auto& x : v) {
+      long r = static_cast<long>(rng() % 40) - 20;
+      x += Rational(r >= 0 ? r + 1 : r, 1009);
+    }
+    std::vector<Rational> minus_v{-v[0], -v[1], -v[2]};
+    contacts.push_back({{"name", "c" + std::to_string(i)},
+                        {"kind", "environment"},
+                        {"position", big_vector(minus_v, f.digits, rng)},
+                        {"normal", big_vector(v, f.digits, rng)}});
+  }
+  json doc = {{"name", f.name},
+              {"description", "benchmark family (bench/families.cpp): force-closure ball, long rationals"},
+              {"dimension", 3},
+              {"object", {{"center_of_mass", {0, 0, 0}}, {"weight", 1}, {"gravity_direction", {0, 0, -1}}}},
+              {"friction", {{"mu", "1/3"}, {"edges", f.edges}}},
+              {"contacts", contacts}};
+  return doc.dump();
+}
+
+// gen_tables.py's resting grasp: N contacts under a table-like object at
+// (x, y, -1) with 3/10 <= |(x, y)| <= 1, normals (s, t, 1) with |(s, t)| <=
+// 3/10 (within 17 degrees of vertical), x, y, s, t multiples of 1/1000 drawn
+// by rejection from std::mt19937 seed 5; every coordinate then rounded to a
+// `digits`-digit rational (the -1 and 1 stay integers, as in the script).
+// mu = 1/3, 8 edges: the wrench cone is pointed and P has about 10^3 facets.
+std::string table_digits_case(const FamilySpec& f) {
+  std::mt19937 rng(5u);
+  auto draw = [&rng](long lo2, long hi2, long range) {
+    for (;;) {
+      long a = static_cast<long>(rng() % static_cast<unsigned long>(2 * range + 1)) - range;
+      long b = static_cast<long>(rng() % static_cast<unsigned long>(2 * range + 1)) - range;
+      if (a * a + b * b >= lo2 && a * a + b * b <= hi2) return std::make_pair(a, b);
+    }
+  };
+  json contacts = json::array();
+  for (int i = 0; i < f.contacts; ++i) {
+    auto [x, y] = draw(300L * 300L, 1000L * 1000L, 1000);
+    auto [s, t] = draw(0, 300L * 300L, 300);
+    contacts.push_back({{"name", "c" + std::to_string(i)},
+                        {"kind", "environment"},
+                        {"position", big_vector({Rational(x, 1000), Rational(y, 1000), Rational(-1)}, f.digits, rng)},
+                        {"normal", big_vector({Rational(s, 1000), Rational(t, 1000), Rational(1)}, f.digits, rng)}});
+  }
+  json doc = {{"name", f.name},
+              {"description", "benchmark family (bench/families.cpp): resting grasp under a table, long rationals"},
+              {"dimension", 3},
+              {"object", {{"center_of_mass", {0, 0, 0}}, {"weight", 1}, {"gravity_direction", {0, 0, -1}}}},
+              {"friction", {{"mu", "1/3"}, {"edges", f.edges}}},
+              {"contacts", contacts}};
+  return doc.dump();
+}
+
+// gen_digits.py's planar task: N contacts on the lower arc of the unit
+// circle (angles between 1.1 pi and 1.9 pi), inward normals -p, mu = 1/3.
+// The points are exact rational points ((1 - t^2), 2t) / (1 + t^2) with
+// t = -k/1000, k in [159, 6313] (tan of half those angles) from
+// std::mt19937 seed 11, then rounded to `digits`-digit rationals.
+std::string arc_digits_case(const FamilySpec& f) {
+  std::mt19937 rng(11u);
+  json contacts = json::array();
+  for (int i = 0; i < f.contacts; ++i) {
+    const Rational t(-(159 + static_cast<long>(rng() % (6313 - 159 + 1))), 1000);
+    const Rational px = (1 - t * t) / (1 + t * t), py = 2 * t / (1 + t * t);
+    contacts.push_back({{"name", "c" + std::to_string(i)},
+                        {"kind", "environment"},
+                        {"position", big_vector({px, py}, f.digits, rng)},
+                        {"normal", big_vector({-px, -py}, f.digits, rng)}});
+  }
+  json doc = {{"name", f.name},
+              {"description", "benchmark family (bench/families.cpp): planar contacts on an arc, long rationals"},
+              {"dimension", 2},
+              {"object", {{"center_of_mass", {0, 0}}, {"weight", 1}, {"gravity_direction", {0, -1}}}},
+              {"friction", {{"mu", "1/3"}}},
+              {"contacts", contacts}};
+  return doc.dump();
+}
+
+// gen_limits.py's cyclic matrices: W0 = W with column t = (1, t, ..., t^(n-1)),
+// t = 1..c, as decimal strings.  P = cone(W) is the cone over the cyclic
+// polytope C(c, n-1): every n-1 columns are affinely independent, and the
+// facets (2 C(c - 3, 2) = 9312 for 6 x 100, 2 C(36, 3) = 14280 for 8 x 40 by
+// Gale's evenness condition) meet at angles too flat for double precision.
+std::string cyclic_case(const FamilySpec& f) {
+  json w = json::array();
+  for (int i = 0; i < f.matrix_rows; ++i) {
+    json row = json::array();
+    for (int t = 1; t <= f.contacts; ++t) {
+      wrenchcert::Integer v;
+      mpz_ui_pow_ui(v.get_mpz_t(), static_cast<unsigned long>(t), static_cast<unsigned long>(i));
+      row.push_back(v.get_str());
+    }
+    w.push_back(std::move(row));
+  }
+  json doc = {{"name", f.name},
+              {"description", "benchmark family (bench/families.cpp): cyclic-polytope matrix (moment curve)"},
+              {"matrix", {{"W0", w}, {"W", w}}}};
+  return doc.dump();
+}
+
 }  // namespace
 
 std::vector<std::string> throughput_cases(int contacts, int count, unsigned seed) {
@@ -275,11 +415,42 @@ std::vector<FamilySpec> all_families() {
     g.digits = 200;
     out.push_back(g);
   }
+  // Long numbers within the default limits (gen_digits.py, gen_tables.py;
+  // docs/robustness.md "Long numbers"): no exact anchors (minutes each).
+  auto long_digits = [&out](std::string name, int dimension, int n, int s, Shape shape, int digits) {
+    FamilySpec f{std::move(name), "big digits", dimension, n, s, 0, ForceMode::normal_joint};
+    f.shape = shape;
+    f.digits = digits;
+    f.anchors = false;
+    f.heavy = true;
+    out.push_back(f);
+  };
+  for (int n : {32, 127})
+    for (int d : {100, 400})
+      long_digits("ball_" + std::to_string(n) + "x8_digits" + std::to_string(d), 3, n, 8, Shape::ball_digits, d);
+  for (int d : {50, 100}) long_digits("table_12x8_digits" + std::to_string(d), 3, 12, 8, Shape::table_digits, d);
+  long_digits("planar_arc_255_digits1000", 2, 255, 2, Shape::arc_digits, 1000);
+  // Near-degenerate matrices (gen_limits.py): the exact anchors do run.
+  for (auto [rows, cols] : std::vector<std::pair<int, int>>{{6, 100}, {8, 40}}) {
+    FamilySpec f{"cyclic_" + std::to_string(rows) + "x" + std::to_string(cols), "near-degenerate matrices", rows, cols,
+                 1, 0, ForceMode::normal_joint};
+    f.shape = Shape::cyclic_matrix;
+    f.matrix_rows = rows;
+    f.heavy = true;
+    out.push_back(f);
+  }
   return out;
 }
 
 std::string case_json(const FamilySpec& f) {
-  if (f.shape == Shape::random_planar) return random_planar_case(f);
+  switch (f.shape) {
+    case Shape::random_planar: return random_planar_case(f);
+    case Shape::ball_digits: return ball_digits_case(f);
+    case Shape::table_digits: return table_digits_case(f);
+    case Shape::arc_digits: return arc_digits_case(f);
+    case Shape::cyclic_matrix: return cyclic_case(f);
+    default: break;
+  }
   return f.dimension == 2 ? planar_case(f) : spatial_case(f);
 }
 
