@@ -20,8 +20,11 @@
 //                                               --collect-atstart=no
 //
 // Benchmark names are METHOD/FAMILY with METHOD one of parse, analyze, full,
+// verdict_first (analyze with measures verdict,z1,internal_force: no hull),
 // hull, glpk_z1, qhull, cddlib, lrs, normaliz, and quality (analyze with the
-// grasp and balance measures; not in the RESULTS.md tables).  Any facet-count
+// grasp and balance measures; not in the RESULTS.md tables).  A family that
+// a limit refuses (an InputError naming a --max-* option) is a row too: its
+// methods measure the time until the refusal, which is what the user waits.  Any facet-count
 // disagreement among wrenchcert, qhull, cddlib, lrs and Normaliz is printed
 // as "FACET COUNT MISMATCH" and makes the exit status 3; --results then stops
 // before any timing (RESULTS.md is not rewritten).  The same holds for a
@@ -65,6 +68,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -77,9 +81,10 @@ namespace wc = wrenchcert;
 
 namespace {
 
-enum class Method { parse, analyze, full, hull, glpk_z1, qhull, cddlib, lrs, normaliz, quality };
-const std::vector<Method> kMethods{Method::parse, Method::analyze, Method::full,  Method::hull,    Method::glpk_z1,
-                                   Method::qhull, Method::cddlib,  Method::lrs,   Method::normaliz};
+enum class Method { parse, analyze, full, verdict_first, hull, glpk_z1, qhull, cddlib, lrs, normaliz, quality };
+const std::vector<Method> kMethods{Method::parse,   Method::analyze, Method::full,   Method::verdict_first,
+                                   Method::hull,    Method::glpk_z1, Method::qhull,  Method::cddlib,
+                                   Method::lrs,     Method::normaliz};
 // The exact facet enumerations (anchors): run first in a child process with
 // a time limit, since one of them can take minutes on the larger families.
 const std::vector<Method> kAnchors{Method::cddlib, Method::lrs, Method::normaliz};
@@ -89,6 +94,7 @@ const char* name_of(Method m) {
     case Method::parse: return "parse";
     case Method::analyze: return "analyze";
     case Method::full: return "full";
+    case Method::verdict_first: return "verdict_first";
     case Method::hull: return "hull";
     case Method::glpk_z1: return "glpk_z1";
     case Method::qhull: return "qhull";
@@ -104,6 +110,10 @@ const char* name_of(Method m) {
 struct Prepared {
   wb::FamilySpec spec;
   std::string json;
+  /// parse_case refused the text (a limit, e.g. --max-number-work): only
+  /// `parse` runs (its time is the time to the refusal); the rest is empty.
+  bool refused_at_parse = false;
+  std::string parse_refusal;  ///< InputError::expected() of that refusal
   wc::Model model;
   wc::WrenchData data;
   wb::VRep vrep;
@@ -119,7 +129,32 @@ wc::InputLimits limits_of(const wb::FamilySpec& f) {
     l.max_contacts = 1u << 16;
     l.max_generators = 1u << 17;
   }
+  if (f.max_facets > 0) l.max_facets = f.max_facets;
   return l;
+}
+
+// The verdict-first route's options (measures.h): no hull, no z.
+wc::AnalyzeOptions verdict_first_options(const wb::FamilySpec& f) {
+  wc::AnalyzeOptions o = wc::analyze_options(limits_of(f));
+  o.measures = wc::parse_measures("verdict,z1,internal_force");
+  return o;
+}
+
+// A limit's refusal as the tables show it: the option it names (the first
+// "--max-..." in the message; written generically, so that a new limit needs
+// no change here) and the message's first 60 characters (UTF-8 safe).
+struct Refusal {
+  std::string option, text;
+};
+Refusal refusal_of(const std::string& message) {
+  Refusal r;
+  static const std::regex option_re("--max-[a-z]+(-[a-z]+)*");
+  std::smatch m;
+  if (std::regex_search(message, m, option_re)) r.option = m.str();
+  std::size_t cut = std::min<std::size_t>(message.size(), 60);
+  while (cut > 0 && cut < message.size() && (static_cast<unsigned char>(message[cut]) & 0xC0) == 0x80) --cut;
+  r.text = message.substr(0, cut) + (cut < message.size() ? "…" : "");
+  return r;
 }
 
 // The analysis options that go with those limits (--max-generators).
@@ -132,7 +167,13 @@ Prepared& prepared(const wb::FamilySpec& f) {
     slot = std::make_unique<Prepared>();
     slot->spec = f;
     slot->json = wb::case_json(f);
-    slot->model = wc::parse_case(slot->json, f.name + ".json", limits_of(f));
+    try {
+      slot->model = wc::parse_case(slot->json, f.name + ".json", limits_of(f));
+    } catch (const wc::InputError& e) {
+      slot->refused_at_parse = true;
+      slot->parse_refusal = e.expected();
+      return *slot;
+    }
     slot->data = wc::wrench_data(slot->model);
     slot->vrep = wb::v_representation(slot->data);
     slot->dvrep = wb::to_double(slot->vrep);
@@ -143,7 +184,7 @@ Prepared& prepared(const wb::FamilySpec& f) {
 
 // One execution of a method; returns a number that depends on the result so
 // that nothing is optimised away.
-long run_once(const Prepared& p, Method m) {
+long run_method(const Prepared& p, Method m) {
   switch (m) {
     case Method::parse: {
       wc::Model model = wc::parse_case(p.json, p.spec.name + ".json", limits_of(p.spec));
@@ -157,6 +198,11 @@ long run_once(const Prepared& p, Method m) {
       wc::Analysis a = wc::analyze(p.model, options_of(p.spec));
       nlohmann::json cert = wc::make_certificate(p.model, a, p.json);
       return static_cast<long>(a.polyhedron->facets.size() + cert.size());
+    }
+    case Method::verdict_first: {
+      wc::Analysis a = wc::analyze(p.model, verdict_first_options(p.spec));
+      return static_cast<long>(a.stability ? a.stability->verdict : wc::Verdict::infeasible) +
+             static_cast<long>(a.internal_force.verdict);
     }
     case Method::hull: {
       wc::Polyhedron P = wc::build_polyhedron(p.data, options_of(p.spec).hull);
@@ -180,19 +226,33 @@ long run_once(const Prepared& p, Method m) {
   return 0;
 }
 
-double seconds_of(const Prepared& p, Method m) {
-  auto t0 = std::chrono::steady_clock::now();
-  long r = run_once(p, m);
-  benchmark::DoNotOptimize(r);
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+// A refusal by a limit ends the run like a result does (the time until it
+// is the user's wait); check_family records it, so the tables show it.
+long run_once(const Prepared& p, Method m) {
+  if (p.refused_at_parse && m != Method::parse) return 0;  // nothing was read
+  try {
+    return run_method(p, m);
+  } catch (const wc::InputError&) {
+    return -1;
+  }
 }
 
-// --- exact anchors in a child process ------------------------------------
+// CPU time of the calling thread: what Google Benchmark's medians report, so
+// that a first run can stand as a measurement (results_mode).
 double thread_cpu_seconds() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
+
+double seconds_of(const Prepared& p, Method m) {
+  const double c0 = thread_cpu_seconds();
+  long r = run_once(p, m);
+  benchmark::DoNotOptimize(r);
+  return thread_cpu_seconds() - c0;
+}
+
+// --- exact anchors in a child process ------------------------------------
 
 wb::HullCount anchor_count(const Prepared& p, Method m, bool canonical) {
   switch (m) {
@@ -285,9 +345,13 @@ struct CheckRow {
   int exact = -1, qhull = -1;
   std::map<Method, int> anchor;  ///< facet count per anchor that ran (-1: failed)
   std::string verdict, z1_exact, z1_glpk, note;
+  /// The option that stopped the exact hull route (or the reading), e.g.
+  /// "--max-facets"; empty when it finished.  `refused` says it stopped.
+  bool refused = false;
+  std::string stopped;
   bool glpk_optimal = false;  ///< GLPK answered (optimal, infeasible, unbounded); a failure's time is no comparison
   bool mismatch = false;
-  std::map<Method, double> first_seconds;  // one untimed run, for calibration
+  std::map<Method, double> first_seconds;  // one untimed run (thread CPU seconds), for calibration
 };
 
 // Anchors are skipped on a family when, in the same group, they already
@@ -297,32 +361,92 @@ struct AnchorLimits {
   std::map<std::pair<std::string, Method>, int> skip_from;  ///< (group, anchor) -> generators
 };
 
+std::string z1_text(const wc::Analysis& a) {
+  if (!a.stability) return "";
+  const auto& z1 = a.stability->z1;
+  if (z1.infinite) return "inf";
+  return z1.squared ? wc::measure_decimal(z1, 7) : "";
+}
+
+// The facets of the cyclic polytope C(c, d) (Gale's evenness condition):
+// 2 C(c - m - 1, m) for d = 2m + 1, C(c - m, m) + C(c - m - 1, m - 1) for
+// d = 2m; the cone over it (the cyclic matrix's P) has as many.
+long cyclic_facets(long c, long d) {
+  auto binom = [](long n, long k) {
+    long r = 1;
+    for (long i = 1; i <= k; ++i) r = r * (n - k + i) / i;
+    return r;
+  };
+  const long m = d / 2;
+  return d % 2 ? 2 * binom(c - m - 1, m) : binom(c - m, m) + binom(c - m - 1, m - 1);
+}
+
 CheckRow check_family(const wb::FamilySpec& f, bool canonical, bool time_all, AnchorLimits& limits) {
   Prepared& p = prepared(f);
   CheckRow row;
   row.family = f.name;
+  row.generators = f.generators();
+  auto refuse = [&row](const std::string& where, const std::string& message) {
+    Refusal r = refusal_of(message);
+    row.refused = true;
+    row.stopped = r.option;
+    row.note += where + " stopped by a limit: \"" + r.text + "\"; ";
+  };
+  if (p.refused_at_parse) {
+    refuse("reading", p.parse_refusal);
+    row.first_seconds[Method::parse] = seconds_of(p, Method::parse);  // the time to the refusal
+    return row;
+  }
   row.points = static_cast<int>(p.vrep.points.size());
   row.rays = static_cast<int>(p.vrep.rays.size());
   row.generators = row.points + row.rays;
-  auto t0 = std::chrono::steady_clock::now();
-  wc::Analysis a = wc::analyze(p.model, options_of(f));
-  row.first_seconds[Method::analyze] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  row.exact = static_cast<int>(a.polyhedron->facets.size());
-  row.verdict = wc::to_string(a.stability->verdict);
-  const auto& z1 = a.stability->z1;
-  if (z1.infinite) row.z1_exact = "inf";
-  else if (z1.squared) row.z1_exact = wc::measure_decimal(z1, 7);
 
-  t0 = std::chrono::steady_clock::now();
+  // The hull route; a refusal is a result (its time is the time to it).
+  std::optional<wc::Analysis> a;
+  double c0 = thread_cpu_seconds();
+  try {
+    a = wc::analyze(p.model, options_of(f));
+  } catch (const wc::InputError& e) {
+    refuse("the exact hull route", e.expected());
+  }
+  row.first_seconds[Method::analyze] = thread_cpu_seconds() - c0;
+
+  // The verdict-first route must agree with it exactly (verdict, z1,
+  // internal-force verdict); where the hull stops it is the only answer.
+  std::optional<wc::Analysis> vf;
+  c0 = thread_cpu_seconds();
+  try {
+    vf = wc::analyze(p.model, verdict_first_options(f));
+  } catch (const wc::InputError& e) {
+    Refusal r = refusal_of(e.expected());
+    row.note += "verdict-first route stopped by a limit: \"" + r.text + "\"; ";
+  }
+  row.first_seconds[Method::verdict_first] = thread_cpu_seconds() - c0;
+  const bool route_mismatch = a && vf && !(wb::route_outcome(*a) == wb::route_outcome(*vf));
+  if (route_mismatch) {
+    row.note += "ROUTE DISAGREEMENT (verdict-first vs hull route); ";
+    std::fprintf(stderr, "\n!!!!!!!!!! ROUTE DISAGREEMENT on %s: verdict-first %s / %s, hull route %s / %s (or z1) !!!!!!!!!!\n\n",
+                 f.name.c_str(), wc::to_string(wb::route_outcome(*vf).verdict),
+                 wc::to_string(wb::route_outcome(*vf).internal_force), wc::to_string(wb::route_outcome(*a).verdict),
+                 wc::to_string(wb::route_outcome(*a).internal_force));
+  }
+  const wc::Analysis* answer = a ? &*a : vf ? &*vf : nullptr;
+  if (a) row.exact = static_cast<int>(a->polyhedron->facets.size());
+  if (answer && answer->stability)
+    row.verdict = std::string(wc::to_string(answer->stability->verdict)) + (a ? "" : " (verdict-first)");
+  if (answer) row.z1_exact = z1_text(*answer);
+
+  c0 = thread_cpu_seconds();
   wc::FloatLpResult lp = wc::internal::float_z1(p.fdata);
-  row.first_seconds[Method::glpk_z1] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  row.first_seconds[Method::glpk_z1] = thread_cpu_seconds() - c0;
   row.glpk_optimal = lp.status != wc::FloatStatus::failed;
   if (lp.status == wc::FloatStatus::optimal) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.7g", lp.value);
     row.z1_glpk = buf;
-    if (z1.squared && !z1.infinite) {
-      double ze = z1.sign * std::sqrt(wc::to_double(*z1.squared));
+    const auto* z1 = answer && answer->stability ? &answer->stability->z1 : nullptr;
+    if (z1 && z1->squared && !z1->infinite) {
+      double ze = z1->sign * std::sqrt(wc::to_double(*z1->squared));
       if (std::fabs(ze - lp.value) > 1e-6 * std::max(1.0, std::fabs(ze)))
         row.note += "z1 differs from GLPK by " + std::to_string(ze - lp.value) + "; ";
     }
@@ -335,23 +459,27 @@ CheckRow check_family(const wb::FamilySpec& f, bool canonical, bool time_all, An
   // P of lower dimension (two contacts: no moment about the line through
   // them): qhull needs a full-dimensional input; the anchors work in P's
   // affine hull like wrenchcert.
-  const bool whole = a.polyhedron->whole_space();
-  const bool flat = !a.polyhedron->equations.empty();
-  if (whole) {
+  const bool whole = a && a->polyhedron->whole_space();
+  const bool flat = a && !a->polyhedron->equations.empty();
+  if (!a) {
+    row.note += "qhull not run (the exact hull stopped: whether P is full-dimensional and pointed is not known); ";
+  } else if (whole) {
     row.note += "P = R^n (force closure): qhull baseline not applicable; ";
   } else if (flat) {
-    row.note += "P has dimension " + std::to_string(a.polyhedron->dimension) +
+    row.note += "P has dimension " + std::to_string(a->polyhedron->dimension) +
                 " < n: the sliced-cone qhull baseline needs a full-dimensional P; ";
   } else {
-    t0 = std::chrono::steady_clock::now();
+    c0 = thread_cpu_seconds();
     wb::HullCount q = wb::qhull_facets(p.dvrep);
-    row.first_seconds[Method::qhull] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    row.first_seconds[Method::qhull] = thread_cpu_seconds() - c0;
     if (q.ok) row.qhull = q.facets;
     else row.note += "qhull: " + q.note + "; ";
   }
 
   bool anchor_failed = false;
+  if (!f.anchors) row.note += "exact anchors not run on this family (minutes each: bench/run's time); ";
   for (Method m : kAnchors) {
+    if (!f.anchors) break;
     auto key = std::make_pair(f.group, m);
     if (auto it = limits.skip_from.find(key); it != limits.skip_from.end() && row.generators >= it->second) {
       row.note += std::string(name_of(m)) + " skipped (did not finish within " +
@@ -375,20 +503,36 @@ CheckRow check_family(const wb::FamilySpec& f, bool canonical, bool time_all, An
   if (time_all)
     for (Method m : {Method::parse, Method::full, Method::hull}) row.first_seconds[m] = seconds_of(p, m);
 
-  // qhull rounds the input to double: on many-digit inputs its merged facet
-  // count is reported, not counted as a mismatch (the exact anchors decide).
-  const bool float_can_merge = f.digits > 17;
-  const bool qhull_applies = !whole && !flat;
-  if (float_can_merge && qhull_applies && row.qhull != row.exact)
-    row.note += "qhull (double input) finds " + std::to_string(row.qhull) + " facets; ";
-  row.mismatch = (qhull_applies && !float_can_merge && row.qhull != row.exact) || anchor_failed;
-  for (const auto& [m, c] : row.anchor) row.mismatch = row.mismatch || c != row.exact;
-  if (row.mismatch) {
+  // qhull rounds the input to double, or meets angles too flat for it: on
+  // many-digit and near-degenerate inputs its merged facet count is
+  // reported, not counted as a mismatch (the exact anchors decide).
+  const bool qhull_applies = a && !whole && !flat;
+  if (f.qhull_unreliable() && qhull_applies && row.qhull != row.exact)
+    row.note += "qhull (double arithmetic) finds " + std::to_string(row.qhull) + " facets; ";
+  row.mismatch = (qhull_applies && !f.qhull_unreliable() && row.qhull != row.exact) || anchor_failed;
+  if (a)
+    for (const auto& [m, c] : row.anchor) row.mismatch = row.mismatch || c != row.exact;
+  else if (!row.anchor.empty())
+    row.note += "the anchors' counts are not compared (the exact hull stopped); ";
+  // The cyclic matrices' facet count is known in closed form.
+  if (a && f.shape == wb::Shape::cyclic_matrix && row.exact != cyclic_facets(f.contacts, f.matrix_rows - 1)) {
+    row.mismatch = true;
+    row.note += "Gale's evenness condition gives " + std::to_string(cyclic_facets(f.contacts, f.matrix_rows - 1)) +
+                " facets; ";
+  }
+  if (row.mismatch) {  // the facet counts
     std::string counts = "wrenchcert " + std::to_string(row.exact) + ", qhull " + std::to_string(row.qhull);
     for (const auto& [m, c] : row.anchor) counts += std::string(", ") + name_of(m) + " " + std::to_string(c);
     std::fprintf(stderr, "\n!!!!!!!!!! FACET COUNT MISMATCH on %s: %s !!!!!!!!!!\n\n", f.name.c_str(), counts.c_str());
   }
+  row.mismatch = row.mismatch || route_mismatch;
   return row;
+}
+
+// The exact hull's facet count, or what stopped it.
+std::string exact_text(const CheckRow& r) {
+  if (!r.refused) return std::to_string(r.exact);
+  return "stopped: " + (r.stopped.empty() ? std::string("refused (see the notes)") : r.stopped);
 }
 
 std::string anchor_text(const CheckRow& r, Method m) {
@@ -400,8 +544,8 @@ void print_check(const std::vector<CheckRow>& rows) {
   std::printf("%-28s %6s %7s %7s %7s %7s %8s  %-22s %-12s %-12s %s\n", "family", "gens", "exact", "qhull", "cddlib",
               "lrs", "normaliz", "verdict", "z1 exact", "z1 GLPK", "note");
   for (const auto& r : rows)
-    std::printf("%-28s %6d %7d %7d %7s %7s %8s  %-22s %-12s %-12s %s%s\n", r.family.c_str(), r.generators, r.exact,
-                r.qhull, anchor_text(r, Method::cddlib).c_str(), anchor_text(r, Method::lrs).c_str(),
+    std::printf("%-28s %6d %7s %7d %7s %7s %8s  %-22s %-12s %-12s %s%s\n", r.family.c_str(), r.generators,
+                exact_text(r).c_str(), r.qhull, anchor_text(r, Method::cddlib).c_str(), anchor_text(r, Method::lrs).c_str(),
                 anchor_text(r, Method::normaliz).c_str(), r.verdict.c_str(), r.z1_exact.c_str(), r.z1_glpk.c_str(),
                 r.mismatch ? "MISMATCH " : "", r.note.c_str());
   std::fflush(stdout);
@@ -612,24 +756,29 @@ int results_mode(const ResultsOptions& opt) {
       }
     }
 
-  // Repetitions from the first run's time: about `budget` seconds of
-  // measurement per benchmark.  An anchor whose first run (in its child)
-  // took over 10 s is not run again: that run is its one measurement.
+  // Repetitions from the first run's time (thread CPU seconds): about
+  // `budget` seconds of measurement per benchmark.  A method whose first
+  // run (an anchor's in its child) took over 10 s is not run again: that run
+  // is its one measurement; runs over 2 s get 3 repetitions (1 with
+  // --quick).  This bounds the slow families (long numbers, cyclic
+  // matrices, the anchors on the large ones) to a few runs each.
   for (std::size_t i = 0; i < families.size(); ++i)
     for (Method m : kMethods) {
       if (!rows[i].first_seconds.count(m)) continue;  // not applicable, or skipped
       double t = rows[i].first_seconds.at(m);
       const std::string key = std::string(name_of(m)) + "/" + families[i].name;
-      if (is_anchor(m) && t > 10) {
+      if (t > 10) {
         timings()[key].cpu_us.push_back(1e6 * t);
         continue;
       }
       auto* b = register_one(families[i], m);
       if (t < 0.005) {
         b->MinTime(std::max(0.02, opt.budget / 15))->Repetitions(9);
+      } else if (t > 2) {
+        b->Iterations(1)->Repetitions(opt.quick ? 1 : 3);
       } else {
         int reps = static_cast<int>(std::lround(opt.budget / t));
-        reps = std::clamp(reps, t > 10 ? (opt.quick ? 1 : 3) : (opt.quick ? 3 : 5), 15);
+        reps = std::clamp(reps, opt.quick ? 3 : 5, 15);
         b->Iterations(1)->Repetitions(reps);
       }
     }
@@ -662,19 +811,25 @@ int results_mode(const ResultsOptions& opt) {
      << " (one thread). Build: Release (-O3 -DNDEBUG).\n"
      << "* Times are **medians of per-iteration CPU time** of the measuring thread over the repetitions (Google "
      << "Benchmark; fast cases run many iterations per repetition, slow ones one). Repetitions per benchmark: "
-     << (opt.quick ? "3–15 (9 for the fast ones), 1 for runs over 10 s (--quick)"
-                   : "5–15 (9 for the fast ones), 3 for runs over 10 s")
-     << "; a cell says when there were fewer. An exact anchor whose first run took over 10 s has that run as its "
-     << "one measurement (`1 run`); one that did not finish within " << static_cast<int>(opt.anchor_timeout)
+     << (opt.quick ? "3–15 (9 for the fast ones), 1 for runs over 2 s (--quick)"
+                   : "5–15 (9 for the fast ones), 3 for runs over 2 s")
+     << "; a cell says when there were fewer. A method whose first run took over 10 s (CPU) has that run as its "
+     << "one measurement (`1 run`). An exact anchor that did not finish within " << static_cast<int>(opt.anchor_timeout)
      << " s is killed, and not run on the larger families of its table (`—`, see the notes).\n"
      << "* Columns: `parse` = parse_case of the generated JSON; `analyze` = wrenchcert::analyze (wrench data, "
      << "exact hull, stability, internal force); **`full`** = analyze + make_certificate (the full exact "
-     << "analysis with its certificate and the certificate's self-check); `hull` = build_polyhedron alone; "
+     << "analysis with its certificate and the certificate's self-check); `verdict-first` = analyze with measures "
+     << "`verdict,z1,internal_force` (include/wrenchcert/measures.h: exact LPs, no hull; its verdict, exact z1 and "
+     << "internal-force verdict were checked equal to the hull route's); `hull` = build_polyhedron alone; "
      << "`GLPK z1` = float_z1 (src/tools/seed_float_lp.h) on pre-converted data; `qhull` (double), and the exact "
      << "anchors `cddlib` (GMP), `lrs` (GMP), `normaliz` (mpz) = facet enumeration of P from its V-representation "
      << "(see below).\n"
      << "* Facets: wrenchcert / qhull / cddlib / lrs / Normaliz; every family was checked to agree before the "
-     << "timings (the benchmark stops on a disagreement).\n"
+     << "timings (the benchmark stops on a disagreement; qhull's count is only reported on inputs of over 17 digits "
+     << "and on the cyclic matrices, where double precision merges facets).\n"
+     << "* A family that a limit refuses is a row too: `stopped: --max-…` in the facets column names the option "
+     << "(the message's first 60 characters are in the notes), and `analyze`, `full` and `hull` are the times "
+     << "until the refusal, which is what a user waits for it; the verdict is then the verdict-first route's.\n"
      << "* Ratios: full/qhull, full/GLPK (above 1: wrenchcert is slower), lrs/full, normaliz/full, cddlib/full "
      << "(above 1: wrenchcert is faster). Peak RSS: ru_maxrss of a fresh child process that prepares the family "
      << "and runs one full analysis (a child that does nothing peaks at " << baseline_kb / 1024.0 << " MiB).\n\n";
@@ -686,19 +841,22 @@ int results_mode(const ResultsOptions& opt) {
     if (f.group != group) {
       group = f.group;
       md << "\n## " << group << "\n\n"
-         << "| family | points+rays | facets | verdict | parse | analyze | **full** | hull | GLPK z1 | qhull | cddlib "
-            "| lrs | normaliz | full/qhull | full/GLPK | lrs/full | normaliz/full | cddlib/full | peak RSS |\n"
-         << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+         << "| family | points+rays | facets | verdict | parse | analyze | **full** | verdict-first | hull | GLPK z1 "
+            "| qhull | cddlib | lrs | normaliz | full/qhull | full/GLPK | lrs/full | normaliz/full | cddlib/full "
+            "| peak RSS |\n"
+         << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     }
     const double full = med(Method::full, f.name);
     char rss[32];
     std::snprintf(rss, sizeof rss, "%.1f MiB", rss_kb[f.name] / 1024.0);
-    md << "| " << f.name << " | " << r.points << "+" << r.rays << " | " << r.exact << " / "
+    const int full_reps = reps_of(Method::full, f.name);
+    md << "| " << f.name << " | " << r.points << "+" << r.rays << " | " << exact_text(r) << " / "
        << (r.qhull >= 0 ? std::to_string(r.qhull) : "—") << " / " << anchor_text(r, Method::cddlib) << " / "
        << anchor_text(r, Method::lrs) << " / " << anchor_text(r, Method::normaliz) << " | " << r.verdict << " | "
        << cell(Method::parse, f.name) << " | " << cell(Method::analyze, f.name) << " | **"
-       << fmt_time(full) << "**" << (reps_of(Method::full, f.name) < 5 ? " (" + std::to_string(reps_of(Method::full, f.name)) + " reps)" : "")
-       << " | " << cell(Method::hull, f.name) << " | "
+       << fmt_time(full) << "**"
+       << (full_reps > 0 && full_reps < 5 ? " (" + std::to_string(full_reps) + (full_reps == 1 ? " run)" : " reps)") : "")
+       << " | " << cell(Method::verdict_first, f.name) << " | " << cell(Method::hull, f.name) << " | "
        << (r.glpk_optimal ? cell(Method::glpk_z1, f.name) : "GLPK " + r.z1_glpk) << " | "
        << cell(Method::qhull, f.name) << " | " << cell(Method::cddlib, f.name) << " | " << cell(Method::lrs, f.name)
        << " | " << cell(Method::normaliz, f.name) << " | " << fmt_ratio(full / med(Method::qhull, f.name)) << " | "
@@ -947,22 +1105,40 @@ int main(int argc, char** argv) {
           return 3;
         }
       }
+    if (smoke) {  // a row stopped by a limit: the 6x8 bowl (403 facets) with --max-facets 50
+      std::vector<wb::FamilySpec> all = wb::all_families();
+      auto it = std::find_if(all.begin(), all.end(), [](const wb::FamilySpec& f) { return f.name == "spatial_6x8"; });
+      if (it == all.end()) return 1;
+      wb::FamilySpec f = *it;
+      f.name += "_max_facets50";
+      f.max_facets = 50;
+      f.anchors = false;
+      CheckRow r = check_family(f, false, false, limits);
+      print_check({r});
+      if (!r.refused || r.stopped != "--max-facets" || r.verdict != "stable (verdict-first)" || r.mismatch ||
+          run_once(prepared(f), Method::full) != -1) {
+        std::fprintf(stderr, "wrenchcert_bench: the stopped row of %s is not reported as stopped by --max-facets\n",
+                     f.name.c_str());
+        return 1;
+      }
+    }
     int gb_argc = static_cast<int>(gb_argv.size());
     benchmark::Initialize(&gb_argc, gb_argv.data());
     bool mismatch = false;
     // Smoke: families up to 40 generators (every method stays within a few
-    // seconds there); each benchmark once.
+    // seconds there; not the slow-by-design ones); each benchmark once.
     for (const auto& f : wb::all_families()) {
-      if (smoke && f.generators() > 40) continue;
+      if (smoke && (f.generators() > 40 || f.heavy)) continue;
       if (smoke) {
         CheckRow r = check_family(f, false, false, limits);
         mismatch = mismatch || r.mismatch;
       }
       for (Method m : kMethods) {
+        if (is_anchor(m) && !f.anchors) continue;  // minutes each, without the results mode's time limit
         auto* b = register_one(f, m);
         if (smoke) b->Iterations(1)->Repetitions(1);
       }
-      if (!f.raised_limits) {
+      if (!f.raised_limits && !f.heavy && f.shape != wb::Shape::cyclic_matrix) {  // matrix mode has no quality
         auto* b = register_one(f, Method::quality);
         if (smoke) b->Iterations(1)->Repetitions(1);
       }

@@ -33,30 +33,7 @@ double thread_cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-// What both routes must agree on, exactly.
-struct Outcome {
-  wc::Verdict verdict = wc::Verdict::infeasible;
-  int z1_sign = 0;
-  bool z1_infinite = false;
-  std::optional<wc::Rational> z1_squared;
-  wc::InternalForceVerdict internal_force = wc::InternalForceVerdict::never;
-  bool operator==(const Outcome& o) const {
-    return verdict == o.verdict && z1_sign == o.z1_sign && z1_infinite == o.z1_infinite &&
-           z1_squared == o.z1_squared && internal_force == o.internal_force;
-  }
-};
-
-Outcome outcome_of(const wc::Analysis& a) {
-  Outcome o;
-  if (a.stability) {
-    o.verdict = a.stability->verdict;
-    o.z1_sign = a.stability->z1.sign;
-    o.z1_infinite = a.stability->z1.infinite;
-    o.z1_squared = a.stability->z1.squared;
-  }
-  o.internal_force = a.internal_force.verdict;
-  return o;
-}
+using Outcome = RouteOutcome;
 
 ThroughputRoute timed(const std::vector<std::string>& cases, const std::function<long(std::size_t)>& body) {
   ThroughputRoute r;
@@ -145,6 +122,18 @@ ThroughputRoute timed_watched(const std::vector<std::string>& cases, const std::
 
 }  // namespace
 
+RouteOutcome route_outcome(const wc::Analysis& a) {
+  RouteOutcome o;
+  if (a.stability) {
+    o.verdict = a.stability->verdict;
+    o.z1_sign = a.stability->z1.sign;
+    o.z1_infinite = a.stability->z1.infinite;
+    o.z1_squared = a.stability->z1.squared;
+  }
+  o.internal_force = a.internal_force.verdict;
+  return o;
+}
+
 ThroughputResult run_throughput(int contacts, int count, double stall_seconds) {
   ThroughputResult out;
   out.contacts = contacts;
@@ -166,14 +155,14 @@ ThroughputResult run_throughput(int contacts, int count, double stall_seconds) {
   out.verdict_first = timed(cases, [&](std::size_t i) {
     wc::Model m = wc::parse_case(cases[i], name(i));
     wc::Analysis a = wc::analyze(m, verdict_first);
-    first[i] = outcome_of(a);
+    first[i] = route_outcome(a);
     return static_cast<long>(a.internal_force.verdict);
   });
   std::vector<Outcome> hull(cases.size());
   out.analyze = timed(cases, [&](std::size_t i) {
     wc::Model m = wc::parse_case(cases[i], name(i));
     wc::Analysis a = wc::analyze(m);
-    hull[i] = outcome_of(a);
+    hull[i] = route_outcome(a);
     return static_cast<long>(a.polyhedron ? a.polyhedron->facets.size() : 0);
   });
   out.full = timed_watched(cases, [&](std::size_t i) {

@@ -3,11 +3,30 @@
 // cases per second per core (CPU time of the calling thread).
 #pragma once
 
+#include "wrenchcert/analyze.h"
+
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace wrenchcert_bench {
+
+/// What the verdict-first and the hull route must agree on, exactly: the
+/// stability verdict, z1 (sign, infinity, exact square) and the
+/// internal-force verdict.
+struct RouteOutcome {
+  wrenchcert::Verdict verdict = wrenchcert::Verdict::infeasible;
+  int z1_sign = 0;
+  bool z1_infinite = false;
+  std::optional<wrenchcert::Rational> z1_squared;
+  wrenchcert::InternalForceVerdict internal_force = wrenchcert::InternalForceVerdict::never;
+  bool operator==(const RouteOutcome& o) const {
+    return verdict == o.verdict && z1_sign == o.z1_sign && z1_infinite == o.z1_infinite &&
+           z1_squared == o.z1_squared && internal_force == o.internal_force;
+  }
+};
+RouteOutcome route_outcome(const wrenchcert::Analysis& a);
 
 struct ThroughputRoute {
   double cpu_seconds = 0;   ///< thread CPU time of the whole loop (the cases that finished)
