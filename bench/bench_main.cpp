@@ -507,7 +507,7 @@ CheckRow check_family(const wb::FamilySpec& f, bool canonical, bool time_all, An
   // many-digit and near-degenerate inputs its merged facet count is
   // reported, not counted as a mismatch (the exact anchors decide).
   const bool qhull_applies = a && !whole && !flat;
-  if (f.qhull_unreliable() && qhull_applies && row.qhull != row.exact)
+  if (f.qhull_unreliable() && qhull_applies && row.qhull >= 0 && row.qhull != row.exact)
     row.note += "qhull (double arithmetic) finds " + std::to_string(row.qhull) + " facets; ";
   row.mismatch = (qhull_applies && !f.qhull_unreliable() && row.qhull != row.exact) || anchor_failed;
   if (a)
@@ -1059,9 +1059,11 @@ int main(int argc, char** argv) {
           rows.push_back(check_family(f, has("--canonical"), false, limits));
           mismatch = mismatch || rows.back().mismatch;
           auto& t = rows.back().first_seconds;
-          std::fprintf(stderr, "%s: analyze %.3g s, qhull %.3g s, cddlib %.3g s, lrs %.3g s, normaliz %.3g s, glpk %.3g s\n",
-                       f.name.c_str(), t[Method::analyze], t[Method::qhull], t[Method::cddlib], t[Method::lrs],
-                       t[Method::normaliz], t[Method::glpk_z1]);
+          std::fprintf(stderr,
+                       "%s: analyze %.3g s, verdict-first %.3g s, qhull %.3g s, cddlib %.3g s, lrs %.3g s, normaliz "
+                       "%.3g s, glpk %.3g s\n",
+                       f.name.c_str(), t[Method::analyze], t[Method::verdict_first], t[Method::qhull], t[Method::cddlib],
+                       t[Method::lrs], t[Method::normaliz], t[Method::glpk_z1]);
         }
       print_check(rows);
       return mismatch ? 3 : 0;
