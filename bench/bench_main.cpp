@@ -965,6 +965,29 @@ int results_mode(const ResultsOptions& opt) {
       md << "* " << name << " full analysis within " << fmt_time(limit_us) << " (issue 12): **" << met(t <= limit_us)
          << "** (" << fmt_time(t) << ").\n";
     }
+  {
+    // Issue 12: every input within the default limits finishes (full
+    // analysis) in <= 10 s and <= 1 GiB, or stops early naming a --max-*
+    // option.  A stopped row's time is its time to the refusal.
+    bool all = true, any = false;
+    double slowest = 0;
+    std::string where, stopped;
+    for (std::size_t i = 0; i < families.size(); ++i) {
+      const auto& f = families[i];
+      const auto& r = rows[i];
+      if (f.raised_limits || f.max_facets > 0) continue;
+      const double t = med(prepared(f).refused_at_parse ? Method::parse : Method::full, f.name);
+      if (std::isnan(t)) continue;
+      any = true;
+      if (t > slowest) { slowest = t; where = f.name; }
+      all = all && t <= 10e6 && rss_kb[f.name] <= (1L << 20) && (!r.refused || !r.stopped.empty());
+      if (r.refused) stopped += (stopped.empty() ? "" : ", ") + f.name + " (" + (r.stopped.empty() ? "?" : r.stopped) + ")";
+    }
+    if (any)
+      md << "* Every family within the default limits finishes its full analysis within 10 s and 1 GiB, or stops "
+            "naming the `--max-*` option that bounds it (issue 12): **" << met(all) << "** (slowest " << where << ", "
+         << fmt_time(slowest) << "; stopped: " << (stopped.empty() ? "none" : stopped) << ").\n";
+  }
   for (Method m : kAnchors)
     if (rss_kb.count(std::string(name_of(m)) + "/spatial_12x8"))
       md << "* For comparison, " << name_of(m) << "'s peak RSS at spatial_12x8: "
