@@ -33,9 +33,11 @@ target_link_libraries(wrenchcert_bench PRIVATE wrenchcert::wrenchcert benchmark:
                       ${GLPK_LIBRARY} ${GMP_LIBRARY})
 target_compile_options(wrenchcert_bench PRIVATE -Wall -Wextra)
 
-# One iteration of every benchmark on the families up to 40 generators, and
-# the facet-count check of all five methods on them (exit status 3 on a
-# mismatch), and the throughput family on 200 cases.
+# One iteration of every benchmark on the families up to 40 generators (not
+# the slow-by-design long-number and cyclic ones), the facet-count check of
+# all five methods and the verdict-first route's agreement on them (exit
+# status 3 on a mismatch), the throughput family on 200 cases, and a row
+# stopped by a limit (the 6 x 8 bowl with --max-facets 50).
 add_test(NAME bench_smoke COMMAND wrenchcert_bench --smoke --benchmark_min_time=0)
 set_tests_properties(bench_smoke PROPERTIES TIMEOUT 120)
 

@@ -3,7 +3,9 @@
 //
 //   wrenchcert_bench [google-benchmark flags]   every benchmark, GB defaults
 //   wrenchcert_bench --smoke [GB flags]         facet check + one iteration
-//                                               of each benchmark (<= 40 generators)
+//                                               of each benchmark (<= 40 generators,
+//                                               not the heavy families), a row
+//                                               stopped by --max-facets
 //   wrenchcert_bench --check [--canonical]      facet counts of the five hull
 //                                               methods, z1 vs GLPK, one run each
 //   wrenchcert_bench --results FILE [--budget S] [--only REGEX] [--quick]
