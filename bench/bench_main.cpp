@@ -132,6 +132,7 @@ wc::InputLimits limits_of(const wb::FamilySpec& f) {
     l.max_generators = 1u << 17;
   }
   if (f.max_facets > 0) l.max_facets = f.max_facets;
+  if (f.max_contacts > 0) l.max_contacts = f.max_contacts;
   return l;
 }
 
@@ -849,10 +850,14 @@ int results_mode(const ResultsOptions& opt) {
          << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     }
     const double full = med(Method::full, f.name);
+    // On a stopped row `full` is the time to the refusal: no ratio.
+    const double full_ratio = r.refused ? NAN : full;
     char rss[32];
     std::snprintf(rss, sizeof rss, "%.1f MiB", rss_kb[f.name] / 1024.0);
     const int full_reps = reps_of(Method::full, f.name);
-    md << "| " << f.name << " | " << r.points << "+" << r.rays << " | " << exact_text(r) << " / "
+    const std::string generators =
+        prepared(f).refused_at_parse ? "—" : std::to_string(r.points) + "+" + std::to_string(r.rays);
+    md << "| " << f.name << " | " << generators << " | " << exact_text(r) << " / "
        << (r.qhull >= 0 ? std::to_string(r.qhull) : "—") << " / " << anchor_text(r, Method::cddlib) << " / "
        << anchor_text(r, Method::lrs) << " / " << anchor_text(r, Method::normaliz) << " | " << r.verdict << " | "
        << cell(Method::parse, f.name) << " | " << cell(Method::analyze, f.name) << " | **"
@@ -861,10 +866,10 @@ int results_mode(const ResultsOptions& opt) {
        << " | " << cell(Method::verdict_first, f.name) << " | " << cell(Method::hull, f.name) << " | "
        << (r.glpk_optimal ? cell(Method::glpk_z1, f.name) : "GLPK " + r.z1_glpk) << " | "
        << cell(Method::qhull, f.name) << " | " << cell(Method::cddlib, f.name) << " | " << cell(Method::lrs, f.name)
-       << " | " << cell(Method::normaliz, f.name) << " | " << fmt_ratio(full / med(Method::qhull, f.name)) << " | "
-       << (r.glpk_optimal ? fmt_ratio(full / med(Method::glpk_z1, f.name)) : std::string("—")) << " | " << fmt_ratio(med(Method::lrs, f.name) / full)
-       << " | " << fmt_ratio(med(Method::normaliz, f.name) / full) << " | "
-       << fmt_ratio(med(Method::cddlib, f.name) / full) << " | " << rss << " |\n";
+       << " | " << cell(Method::normaliz, f.name) << " | " << fmt_ratio(full_ratio / med(Method::qhull, f.name)) << " | "
+       << (r.glpk_optimal ? fmt_ratio(full_ratio / med(Method::glpk_z1, f.name)) : std::string("—")) << " | " << fmt_ratio(med(Method::lrs, f.name) / full_ratio)
+       << " | " << fmt_ratio(med(Method::normaliz, f.name) / full_ratio) << " | "
+       << fmt_ratio(med(Method::cddlib, f.name) / full_ratio) << " | " << rss << " |\n";
   }
 
   // Throughput.
@@ -1132,7 +1137,7 @@ int main(int argc, char** argv) {
           return 3;
         }
       }
-    if (smoke) {  // a row stopped by a limit: the 6x8 bowl (403 facets) with --max-facets 50
+    if (smoke) {  // rows stopped by a limit: the 6x8 bowl (403 facets) with --max-facets 50, --max-contacts 2
       std::vector<wb::FamilySpec> all = wb::all_families();
       auto it = std::find_if(all.begin(), all.end(), [](const wb::FamilySpec& f) { return f.name == "spatial_6x8"; });
       if (it == all.end()) return 1;
@@ -1146,6 +1151,18 @@ int main(int argc, char** argv) {
           run_once(prepared(f), Method::full) != -1) {
         std::fprintf(stderr, "wrenchcert_bench: the stopped row of %s is not reported as stopped by --max-facets\n",
                      f.name.c_str());
+        return 1;
+      }
+      // A row refused while reading (as --max-number-work refuses long numbers).
+      wb::FamilySpec g = *it;
+      g.name += "_max_contacts2";
+      g.max_contacts = 2;
+      CheckRow q = check_family(g, false, false, limits);
+      print_check({q});
+      if (!q.refused || q.stopped != "--max-contacts" || run_once(prepared(g), Method::parse) != -1 ||
+          run_once(prepared(g), Method::full) != 0) {
+        std::fprintf(stderr, "wrenchcert_bench: the row of %s is not reported as stopped by --max-contacts\n",
+                     g.name.c_str());
         return 1;
       }
     }

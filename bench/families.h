@@ -58,8 +58,10 @@ struct FamilySpec {
   /// Slow by design (long numbers, near-degenerate): left out of --smoke.
   bool heavy = false;
   /// > 0: parse and analyse with this --max-facets instead of the default
-  /// (bench --smoke uses it to exercise a refused row).
+  /// (bench --smoke: a row refused by the hull).
   std::size_t max_facets = 0;
+  /// > 0: parse with this --max-contacts (bench --smoke: a row refused at reading).
+  std::size_t max_contacts = 0;
   int generators() const { return contacts * edges; }
   /// qhull's facet count is reported, not checked against the exact one:
   /// its input is rounded (over 17 digits) or near-degenerate (cyclic).
