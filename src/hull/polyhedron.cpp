@@ -166,6 +166,18 @@ struct Lineality {
 // One exact LP: maximise sum t_i, sum lambda_i r_i = 0, 0 <= t_i <= min(lambda_i, 1).
 // Because the feasible lambdas form a cone, the optimum has t_i = 1 exactly on
 // the rays that lie in the lineality space and 0 elsewhere.
+// The lineality space of a cone whose rays span every wrench: e_1 .. e_n in
+// R^N (t = 0), which is also the reduced row echelon form of those rays.
+std::vector<RVec> full_lineality_basis(std::size_t N) {
+  std::vector<RVec> basis;
+  for (std::size_t k = 0; k + 1 < N; ++k) {
+    RVec e(N);
+    e[k] = 1;
+    basis.push_back(std::move(e));
+  }
+  return basis;
+}
+
 // The basis of the lineality space spanned by the indicated rays.
 void lineality_basis(Lineality& lin, const std::vector<RVec>& hom, std::size_t N) {
   std::vector<RVec> lin_rays;
@@ -176,11 +188,7 @@ void lineality_basis(Lineality& lin, const std::vector<RVec>& hom, std::size_t N
   // row echelon basis is then e_1 .. e_n, without an elimination over every
   // ray, which long-digit rays make expensive (force-closure grasps).
   if (ModVectors(lin_rays).rank() == static_cast<int>(N) - 1) {
-    for (std::size_t i = 0; i + 1 < N; ++i) {
-      RVec e(N);
-      e[i] = 1;
-      lin.basis.push_back(std::move(e));
-    }
+    lin.basis = full_lineality_basis(N);
     return;
   }
   RMat m = RMat::from_columns(lin_rays, N).transposed();
@@ -210,22 +218,20 @@ std::vector<RVec> dyadic_rays(const std::vector<RVec>& hom, std::size_t first_ra
 
 // Floats propose first (hull/lineality.h: GLPK's support with an exact
 // two-sided proof); the exact LP runs only when that proof does not verify.
-Lineality lineality_space(const VRepresentation& v, const std::vector<RVec>& hom, std::size_t n,
-                          LinealityRoute& route) {
+// `ray_w`: the rays as dyadic_rays gives them.
+Lineality lineality_space(const VRepresentation& v, const std::vector<RVec>& hom, const std::vector<RVec>& ray_w,
+                          std::size_t n, LinealityRoute& route) {
   const std::size_t R = v.rays.size(), first_ray = v.points.size(), N = n + 1;
   Lineality lin;
   lin.in_lineality.assign(hom.size(), false);
-  {
-    const std::vector<RVec> ray_w = dyadic_rays(hom, first_ray, n);
-    if (auto proof = float_guided_lineality(ray_w)) {
-      for (std::size_t i = 0; i < R; ++i) lin.in_lineality[first_ray + i] = proof->in_lineality[i];
-      lineality_basis(lin, hom, N);
-      route = LinealityRoute::float_verified;
-      return lin;
-    }
+  if (auto proof = float_guided_lineality(ray_w)) {
+    for (std::size_t i = 0; i < R; ++i) lin.in_lineality[first_ray + i] = proof->in_lineality[i];
+    lineality_basis(lin, hom, N);
+    route = LinealityRoute::float_verified;
+    return lin;
   }
   route = LinealityRoute::exact_lp;
-  const std::vector<bool> S = exact_lineality_support(dyadic_rays(hom, first_ray, n));
+  const std::vector<bool> S = exact_lineality_support(ray_w);
   for (std::size_t i = 0; i < R; ++i) lin.in_lineality[first_ray + i] = S[i];
   lineality_basis(lin, hom, N);
   return lin;
@@ -580,18 +586,14 @@ Polyhedron polyhedron_of(int dim, const VRepresentation& v, const HullOptions& o
       // cone(rays) = R^n: every ray is in the lineality space, whose basis
       // (the reduced echelon form of the rays, t = 0) is e_1, ..., e_n.
       for (std::size_t i = 0; i < v.rays.size(); ++i) lin.in_lineality[v.points.size() + i] = true;
-      for (std::size_t k = 0; k < n; ++k) {
-        RVec e(N);
-        e[k] = 1;
-        lin.basis.push_back(std::move(e));
-      }
+      lin.basis = full_lineality_basis(N);
       lineality_route = LinealityRoute::float_verified;
     } else if (float_guided_full_lineality(ray_w)) {
       for (std::size_t i = 0; i < v.rays.size(); ++i) lin.in_lineality[v.points.size() + i] = true;
       lineality_basis(lin, hom, N);
       lineality_route = LinealityRoute::float_verified;
     } else if (!(c_hat = pointed_slicing_candidate(v, true))) {
-      lin = lineality_space(v, hom, n, lineality_route);
+      lin = lineality_space(v, hom, ray_w, n, lineality_route);
     }
   }
   for (const auto& l : lin.basis) P.lineality.push_back(RVec(l.begin(), l.end() - 1));
