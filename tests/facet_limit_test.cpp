@@ -158,6 +158,29 @@ TEST(ResourceLimits, CgalTriangulationCellLimitByHand) {
   EXPECT_EQ(triangulation_cell_budget(all, 5), all);
 }
 
+// qhull's limits by hand (hull_limits.h: qhull_limits): created facets
+// max(32 x max_facets, 2^18) x (5 / h)^3; work 3 x max_facets^2, at least
+// 2^28; a look every max(1, min(created / 10, max_facets / 8)) facets.
+TEST(ResourceLimits, QhullLimitsByHand) {
+  using internal::qhull_limits;
+  auto l = qhull_limits(20000, 5);
+  EXPECT_EQ(l.created_facets, 640000u);
+  EXPECT_EQ(l.facet_work, 1.2e9);
+  EXPECT_EQ(l.report_interval, 2500u);
+  l = qhull_limits(20000, 7);  // 640000 x 125 / 343 = 233236.9
+  EXPECT_EQ(l.created_facets, 233236u);
+  EXPECT_EQ(l.facet_work, 1.2e9);
+  l = qhull_limits(100, 5);  // the floors: 2^18 facets, 2^28 units; a look every 12 facets
+  EXPECT_EQ(l.created_facets, 262144u);
+  EXPECT_EQ(l.facet_work, 268435456.0);
+  EXPECT_EQ(l.report_interval, 12u);
+  l = qhull_limits(3, 5);
+  EXPECT_EQ(l.report_interval, 1u);
+  const std::size_t all = static_cast<std::size_t>(-1);  // unlimited --max-facets: no practical bound
+  l = qhull_limits(all, 5);
+  EXPECT_GT(l.facet_work, 1e38);
+}
+
 // The 6-row moment curve with 48 columns: C(48, 5) has (48 - 3)(48 - 4) = 1980
 // facets, so --max-facets 2000 is no bound on its facets; the triangulation
 // (h = 6, coordinates of 72 bits, 8072 cells by the end) needs about

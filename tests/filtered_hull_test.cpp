@@ -878,6 +878,58 @@ TEST(FilteredHullQhull, ConcurrentCallsAgree) {
   for (int t = 0; t < 4; ++t) EXPECT_EQ(ok[static_cast<std::size_t>(t)], 20) << "thread " << t;
 }
 
+// qhull's work limits (QhullLimits, hull_limits.h).  150 points on the unit
+// sphere S^4 of R^5, rounded to two decimals: near-degenerate, so qhull's
+// merged route creates some 20 000 facets and merges most of them (its
+// created x held work is about 3 x 10^7, docs/robustness.md#input-limits).
+// The points come from mt19937 (its output is fixed by the standard) through
+// Box-Muller, so every platform sees the same input.
+std::vector<std::vector<double>> rounded_sphere_points(int dim, int count) {
+  std::mt19937 gen(12);
+  auto uniform = [&] { return (static_cast<double>(gen()) + 0.5) / 4294967296.0; };
+  std::vector<std::vector<double>> pts;
+  for (int i = 0; i < count; ++i) {
+    std::vector<double> v;
+    double r2 = 0;
+    for (int k = 0; k < dim; ++k) {
+      const double x = std::sqrt(-2 * std::log(uniform())) * std::cos(2 * M_PI * uniform());
+      v.push_back(x);
+      r2 += x * x;
+    }
+    for (auto& x : v) x = std::round(100 * x / std::sqrt(r2)) / 100;
+    pts.push_back(std::move(v));
+  }
+  return pts;
+}
+
+TEST(FilteredHullQhull, WorkLimitStopsTheRunAndWideLimitsChangeNothing) {
+  const auto pts = rounded_sphere_points(5, 150);
+  const auto unlimited = float_hull_candidates(pts, QhullProposal::merged);
+  ASSERT_TRUE(unlimited.has_value());
+  ASSERT_GT(unlimited->size(), 1000u);
+  bool exceeded = true;
+  // Limits far above the need: the watch only looks, the facets are the same.
+  auto wide = float_hull_candidates(pts, QhullProposal::merged, QhullLimits{std::size_t{1} << 30, 1e15, 100}, &exceeded);
+  EXPECT_FALSE(exceeded);
+  ASSERT_TRUE(wide.has_value());
+  EXPECT_EQ(as_sets(*wide), as_sets(*unlimited));
+  // Work below the need (no bound on the count): stopped.
+  auto by_work = float_hull_candidates(pts, QhullProposal::merged, QhullLimits{0, 1e6, 100}, &exceeded);
+  EXPECT_TRUE(exceeded);
+  EXPECT_FALSE(by_work.has_value());
+  // Created facets below the need (no bound on the work): stopped.
+  exceeded = false;
+  auto by_count = float_hull_candidates(pts, QhullProposal::merged, QhullLimits{1000, 0, 0}, &exceeded);
+  EXPECT_TRUE(exceeded);
+  EXPECT_FALSE(by_count.has_value());
+  // The same limits stop the same run at the same place: deterministic.
+  for (int r = 0; r < 2; ++r) {
+    exceeded = false;
+    EXPECT_FALSE(float_hull_candidates(pts, QhullProposal::joggled, QhullLimits{0, 1e6, 100}, &exceeded).has_value());
+    EXPECT_TRUE(exceeded);
+  }
+}
+
 // === ConeFacetBuilder and filtered_cone_facets =====================================
 
 namespace {

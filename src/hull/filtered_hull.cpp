@@ -31,18 +31,28 @@ namespace {
 // qhull's error FILE, one per run: its text is dropped (problems become a
 // nullopt), and it is where qhull's progress report ('TFn', every n created
 // facets) arrives, so a write is the moment to look at qhull's work so far.
-// Past the budget, STOPadd ('TA') makes qhull's build loop end cleanly.
+// Past a limit, STOPadd ('TA') makes qhull's build loop end cleanly after
+// the point it is adding.
 struct QhullWatch {
   qhT* qh = nullptr;
-  std::size_t budget = 0;  ///< facets qhull may create (0: unbounded)
+  QhullLimits limits;
+  unsigned last_facet_id = 0;  ///< qh->facet_id at the last look
+  double work = 0;             ///< created x held, summed over the looks
   bool exceeded = false;
 };
 
 ssize_t qhull_watch_write(void* cookie, const char*, size_t size) {
   auto* w = static_cast<QhullWatch*>(cookie);
-  if (w->qh && w->budget && !w->exceeded && w->qh->facet_id > w->budget) {
-    w->exceeded = true;
-    w->qh->STOPadd = 1;
+  // A report arrives in several writes: look once per facet count.
+  if (w->qh && !w->exceeded && w->qh->facet_id != w->last_facet_id) {
+    const unsigned id = w->qh->facet_id;
+    w->work += static_cast<double>(id - w->last_facet_id) * static_cast<double>(std::max(w->qh->num_facets, 0));
+    w->last_facet_id = id;
+    if ((w->limits.created_facets && id > w->limits.created_facets) ||
+        (w->limits.facet_work > 0 && w->work > w->limits.facet_work)) {
+      w->exceeded = true;
+      w->qh->STOPadd = 1;
+    }
   }
   return static_cast<ssize_t>(size);
 }
@@ -50,7 +60,12 @@ ssize_t qhull_watch_write(void* cookie, const char*, size_t size) {
 }  // namespace
 
 std::optional<std::vector<std::vector<std::size_t>>> float_hull_candidates(
-    const std::vector<std::vector<double>>& points, QhullProposal mode, std::size_t facet_budget,
+    const std::vector<std::vector<double>>& points, QhullProposal mode) {
+  return float_hull_candidates(points, mode, QhullLimits{});
+}
+
+std::optional<std::vector<std::vector<std::size_t>>> float_hull_candidates(
+    const std::vector<std::vector<double>>& points, QhullProposal mode, const QhullLimits& limits,
     bool* budget_exceeded) {
   if (budget_exceeded) *budget_exceeded = false;
   if (points.empty()) return std::nullopt;
@@ -66,7 +81,7 @@ std::optional<std::vector<std::vector<std::size_t>>> float_hull_candidates(
     }
   }
   QhullWatch watch;
-  watch.budget = facet_budget;
+  watch.limits = limits;
   cookie_io_functions_t io{nullptr, qhull_watch_write, nullptr, nullptr};
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> err(fopencookie(&watch, "w", io), &std::fclose);
   if (!err) return std::nullopt;
@@ -79,10 +94,12 @@ std::optional<std::vector<std::vector<std::size_t>>> float_hull_candidates(
   // facets come out whole.  joggled: QJ perturbs the input instead of merging,
   // so every facet comes out a simplex; near-degenerate inputs (where merging
   // fuses distinct facets) then still give simplices of true facets.
-  // TF: the progress report that lets the watch see the work (its interval,
-  // a tenth of the budget, bounds the overshoot).
+  // TF: the progress report that lets the watch see the work (its interval
+  // bounds the overshoot).
   std::string flags = mode == QhullProposal::merged ? "qhull" : "qhull QJ";
-  if (facet_budget) flags += " TF" + std::to_string(std::max<std::size_t>(facet_budget / 10, 1));
+  std::size_t interval = limits.report_interval;
+  if (interval == 0 && limits.created_facets) interval = std::max<std::size_t>(limits.created_facets / 10, 1);
+  if (interval) flags += " TF" + std::to_string(interval);
   int exitcode = qh_new_qhull(qh, static_cast<int>(h), static_cast<int>(points.size()), coords.data(), False, flags.data(),
                               nullptr, err.get());
   std::optional<std::vector<std::vector<std::size_t>>> out;
@@ -803,7 +820,7 @@ std::optional<std::vector<ConeFacet>> filtered_cone_facets(const ConeFacetBuilde
     }
     approx_points = std::move(approx);
     bool exceeded = false;
-    proposals = float_hull_candidates(approx_points, QhullProposal::merged, qhull_facet_budget(max_facets, dim - 1), &exceeded);
+    proposals = float_hull_candidates(approx_points, QhullProposal::merged, qhull_limits(max_facets, dim - 1), &exceeded);
     if (exceeded) facet_limit_exceeded(max_facets);
   }
 
@@ -892,7 +909,7 @@ std::optional<std::vector<ConeFacet>> filtered_cone_facets(const ConeFacetBuilde
   // Second proposal: joggled input, every facet a simplex (of a true facet
   // where the joggle did not change the combinatorics).
   bool exceeded = false;
-  proposals = float_hull_candidates(approx_points, QhullProposal::joggled, qhull_facet_budget(max_facets, dim - 1), &exceeded);
+  proposals = float_hull_candidates(approx_points, QhullProposal::joggled, qhull_limits(max_facets, dim - 1), &exceeded);
   if (exceeded) facet_limit_exceeded(max_facets);
   if (!proposals) return std::nullopt;
   accept(*proposals, false);

@@ -11,6 +11,8 @@
 // floating-point value decides anything: qhull only chooses what to verify.
 #pragma once
 
+#include "hull/hull_limits.h"
+
 #include "wrenchcert/rational.h"
 
 #include <cstdint>
@@ -23,13 +25,18 @@ namespace wrenchcert::internal {
 /// affinely spanning R^h), from qhull in floating point: per facet the
 /// indices of its vertices.  nullopt if qhull reports an error (e.g. a
 /// precision problem or a flat input).  Thread-safe (reentrant qhull_r).
-/// `facet_budget` (0: none) bounds qhull's own work: once it has created
-/// more facets than that, it stops, the result is nullopt and
-/// *budget_exceeded (if given) is set.
+/// `limits` (hull_limits.h; zeros: none) bound qhull's own work: once it
+/// has created more facets than limits.created_facets, or spent more than
+/// limits.facet_work, it stops, the result is nullopt and *budget_exceeded
+/// (if given) is set.  The stop is deterministic: it depends on qhull's
+/// facet counts only, never on a clock.
 enum class QhullProposal { merged, joggled };
 std::optional<std::vector<std::vector<std::size_t>>> float_hull_candidates(
-    const std::vector<std::vector<double>>& points, QhullProposal mode = QhullProposal::merged,
-    std::size_t facet_budget = 0, bool* budget_exceeded = nullptr);
+    const std::vector<std::vector<double>>& points, QhullProposal mode, const QhullLimits& limits,
+    bool* budget_exceeded = nullptr);
+/// The same without limits.
+std::optional<std::vector<std::vector<std::size_t>>> float_hull_candidates(
+    const std::vector<std::vector<double>>& points, QhullProposal mode = QhullProposal::merged);
 
 /// Exact signs of a.g for a fixed list of integer vectors g (all of one
 /// length), with an interval filter: most signs are decided in double
@@ -117,8 +124,8 @@ class ConeFacetBuilder {
 /// nullopt if qhull fails, a proposal is not a facet, or completeness cannot
 /// be proved; the caller then uses an exact CGAL hull.  Throws (through
 /// facet_limit_exceeded, hull_limits.h) as soon as more than `max_facets`
-/// distinct facets are accepted, or once qhull has created more than
-/// qhull_facet_budget(max_facets) facets on its way.
+/// distinct facets are accepted, or once qhull has spent more than
+/// qhull_limits(max_facets) on its way.
 std::optional<std::vector<ConeFacet>> filtered_cone_facets(const ConeFacetBuilder& builder,
                                                            const std::vector<std::size_t>& active,
                                                            const std::vector<RVec>& slice,

@@ -38,6 +38,15 @@ std::size_t scaled_budget(std::size_t max_facets, unsigned base, std::size_t flo
 
 std::size_t qhull_facet_budget(std::size_t max_facets, int h) { return scaled_budget(max_facets, 32, 1u << 18, h); }
 
+QhullLimits qhull_limits(std::size_t max_facets, int h) {
+  QhullLimits l;
+  l.created_facets = qhull_facet_budget(max_facets, h);
+  const double f = static_cast<double>(max_facets);
+  l.facet_work = std::max(3.0 * f * f, 268435456.0);
+  l.report_interval = std::max<std::size_t>(1, std::min(l.created_facets / 10, max_facets / 8));
+  return l;
+}
+
 std::size_t triangulation_cell_budget(std::size_t max_facets, int h) { return scaled_budget(max_facets, 8, 1u << 16, h); }
 
 // The floor (2^21 units, about 1.6 s at the dearest measured unit) keeps a

@@ -18,6 +18,29 @@ namespace wrenchcert::internal {
 /// 2^18) at h = 5, scaled by (5 / h)^3 as each costs more in higher dimension.
 std::size_t qhull_facet_budget(std::size_t max_facets, int h);
 
+/// What one qhull run may spend before the route gives up (0: no bound).
+/// qhull reports its progress every `report_interval` created facets; at
+/// each report the watch adds (facets created since the last report) x
+/// (facets the hull holds now) to its work.  The facet count alone does not
+/// bound the time: on near-degenerate input (points on a sphere rounded to
+/// two digits, moment curves with rational t) qhull's merging makes each
+/// created facet cost in proportion to the hull it joins, and the time
+/// follows this product (docs/robustness.md#input-limits).
+struct QhullLimits {
+  std::size_t created_facets = 0;  ///< facets qhull may create (qhull_facet_budget)
+  double facet_work = 0;           ///< created x held, summed over the reports
+  std::size_t report_interval = 0; ///< created facets between two looks (0: only at created_facets / 10)
+};
+
+/// The limits of a qhull run in dimension h for --max-facets max_facets:
+/// created_facets = qhull_facet_budget(max_facets, h); facet_work =
+/// 3 x max_facets^2, at least 2^28 (so that a small --max-facets still bounds
+/// the facets, not the work); reports every max(1, min(created / 10,
+/// max_facets / 8)) facets.  Measured on the merged route (h = 4..8), a unit
+/// costs 3-6 x 10^-9 s, so the default (1.2 x 10^9) stops qhull within about
+/// 4-7 s; a hull with max_facets facets needs about 3.7 max_facets^2.
+QhullLimits qhull_limits(std::size_t max_facets, int h);
+
 /// The cells a dD triangulation in dimension h may hold before the route
 /// gives up: a triangulation's cells, unlike its boundary, are not bounded
 /// by the facet count, and each costs about h^3 (its orientation tests are
