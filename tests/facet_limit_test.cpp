@@ -8,6 +8,7 @@
 #include "wrenchcert/analyze.h"
 #include "wrenchcert/case_io.h"
 #include "hull/hull_limits.h"
+#include "hull/origin_in_hull.h"
 
 #include "test_support.h"
 
@@ -159,20 +160,20 @@ TEST(ResourceLimits, CgalTriangulationCellLimitByHand) {
 }
 
 // qhull's limits by hand (hull_limits.h: qhull_limits): created facets
-// max(32 x max_facets, 2^18) x (5 / h)^3; work 3 x max_facets^2, at least
-// 2^28; a look every max(1, min(created / 10, max_facets / 8)) facets.
+// max(32 x max_facets, 2^18) x (5 / h)^3; work 1.25 x max_facets^2, at least
+// 2^27; a look every max(1, min(created / 10, max_facets / 8)) facets.
 TEST(ResourceLimits, QhullLimitsByHand) {
   using internal::qhull_limits;
   auto l = qhull_limits(20000, 5);
   EXPECT_EQ(l.created_facets, 640000u);
-  EXPECT_EQ(l.facet_work, 1.2e9);
+  EXPECT_EQ(l.facet_work, 5e8);
   EXPECT_EQ(l.report_interval, 2500u);
   l = qhull_limits(20000, 7);  // 640000 x 125 / 343 = 233236.9
   EXPECT_EQ(l.created_facets, 233236u);
-  EXPECT_EQ(l.facet_work, 1.2e9);
-  l = qhull_limits(100, 5);  // the floors: 2^18 facets, 2^28 units; a look every 12 facets
+  EXPECT_EQ(l.facet_work, 5e8);
+  l = qhull_limits(100, 5);  // the floors: 2^18 facets, 2^27 units; a look every 12 facets
   EXPECT_EQ(l.created_facets, 262144u);
-  EXPECT_EQ(l.facet_work, 268435456.0);
+  EXPECT_EQ(l.facet_work, 134217728.0);
   EXPECT_EQ(l.report_interval, 12u);
   l = qhull_limits(3, 5);
   EXPECT_EQ(l.report_interval, 1u);
@@ -197,4 +198,89 @@ TEST(ResourceLimits, CgalFallbackStopsOnWorkAndFinishesJustWithin) {
   ASSERT_TRUE(a.polyhedron);
   EXPECT_EQ(a.polyhedron->construction.route, HullRoute::cgal_triangulation_dd);
   EXPECT_EQ(a.polyhedron->facets.size(), cyclic_facets_5d(48));
+}
+
+// The hull side of the internal-force test (origin_in_hull.h): its
+// triangulation of W0's columns holds at most point_location_cell_budget
+// cells, half of triangulation_cell_budget: max(8 x max_facets, 2^16) x
+// (5 / d)^3 / 2 in the triangulation's dimension d.
+namespace {
+
+// A matrix case whose W is small (e_0 and e_0 + e_i: pointed, a few facets)
+// and whose W0 is given: only the internal-force test meets W0's size.
+std::string w0_case(const std::vector<std::vector<Integer>>& w0_columns) {
+  const std::size_t n = w0_columns.front().size();
+  auto matrix = [&](auto entry, std::size_t cols) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < n; ++i) {
+      s += i ? ", [" : "[";
+      for (std::size_t j = 0; j < cols; ++j) s += (j ? ", \"" : "\"") + entry(i, j) + "\"";
+      s += "]";
+    }
+    return s + "]";
+  };
+  const std::string w0 = matrix([&](std::size_t i, std::size_t j) { return w0_columns[j][i].get_str(); }, w0_columns.size());
+  const std::string w = matrix([](std::size_t i, std::size_t j) { return std::string(i == 0 || i == j ? "1" : "0"); }, n);
+  return R"({"name": "w0", "matrix": {"W0": )" + w0 + R"(, "W": )" + w + "}}";
+}
+
+// Columns (1, t, t^2, t^3, t^4, 0), t = 1..count: a 4-D cyclic polytope in a
+// hyperplane of R^6 (so no facet of cone(W0) spans R^6 and the hull side
+// must locate the origin), and with `negatives` also the columns' negatives.
+std::vector<std::vector<Integer>> flat_moment_curve(int count, bool negatives) {
+  std::vector<std::vector<Integer>> cols;
+  for (int t = 1; t <= count; ++t) {
+    std::vector<Integer> c;
+    Integer v = 1;
+    for (int k = 0; k < 5; ++k, v *= t) c.push_back(v);
+    c.push_back(0);
+    cols.push_back(c);
+  }
+  if (negatives)
+    for (int t = 0; t < count; ++t) {
+      std::vector<Integer> c;
+      for (const auto& x : cols[static_cast<std::size_t>(t)]) c.push_back(-x);
+      cols.push_back(c);
+    }
+  return cols;
+}
+
+}  // namespace
+
+TEST(ResourceLimits, PointLocationCellBudgetByHand) {
+  using internal::point_location_cell_budget;
+  EXPECT_EQ(point_location_cell_budget(20000, 4), 156250u);  // 160000 x 125 / 64 / 2
+  EXPECT_EQ(point_location_cell_budget(20000, 5), 80000u);
+  EXPECT_EQ(point_location_cell_budget(100, 4), 64000u);     // the floor: 65536 x 125 / 64 / 2
+}
+
+// "never" (the columns lie in x_0 = 1 > 0): the 4-D triangulation of 300
+// points on the moment curve has about 300^2 = 90 000 cells, more than the
+// 64 000 that --max-facets 100 allows, and fewer than the default's 156 250.
+TEST(ResourceLimits, InternalForceHullSideStopsOnItsCells) {
+  const Model m = parse_case(w0_case(flat_moment_curve(300, false)), "cyclic.json");
+  AnalyzeOptions o;
+  o.hull.max_facets = 100;
+  expect_facet_limit(m, o, "/matrix/W0");
+  o.hull.max_facets = InputLimits{}.max_facets;
+  const Analysis a = analyze(m, o);
+  EXPECT_EQ(a.internal_force.verdict, InternalForceVerdict::never);
+  EXPECT_EQ(a.internal_force.hull_method, InternalForceHullMethod::point_location);
+}
+
+// "may" (each column with its negative): the triangulation of the LP's
+// support alone (at most 7 columns) already holds the origin, so the bound
+// that stops the triangulation of all 600 columns is not met.
+TEST(ResourceLimits, InternalForceHullSideTriesTheSupportFirst) {
+  const Model m = parse_case(w0_case(flat_moment_curve(300, true)), "cyclic.json");
+  AnalyzeOptions o;
+  o.hull.max_facets = 100;
+  const Analysis a = analyze(m, o);
+  EXPECT_EQ(a.internal_force.verdict, InternalForceVerdict::may);
+  EXPECT_EQ(a.internal_force.hull_method, InternalForceHullMethod::point_location);
+  // Without the support, the same bound stops the triangulation of all columns.
+  std::vector<RVec> pts;
+  for (const auto& c : a.internal_force.columns) pts.push_back(c.wrench);
+  EXPECT_THROW(internal::origin_in_convex_hull(pts, 6, 100), InputError);
+  EXPECT_TRUE(internal::origin_in_convex_hull(pts, 6, static_cast<std::size_t>(-1)));
 }

@@ -878,13 +878,16 @@ TEST(FilteredHullQhull, ConcurrentCallsAgree) {
   for (int t = 0; t < 4; ++t) EXPECT_EQ(ok[static_cast<std::size_t>(t)], 20) << "thread " << t;
 }
 
-// qhull's work limits (QhullLimits, hull_limits.h).  150 points on the unit
-// sphere S^4 of R^5, rounded to two decimals: near-degenerate, so qhull's
-// merged route creates some 20 000 facets and merges most of them (its
-// created x held work is about 3 x 10^7, docs/robustness.md#input-limits).
-// The points come from mt19937 (its output is fixed by the standard) through
-// Box-Muller, so every platform sees the same input.
-std::vector<std::vector<double>> rounded_sphere_points(int dim, int count) {
+// qhull's work limits (QhullLimits, hull_limits.h).  The input is what the
+// hull route meets for P = {p} + cone(rays): the slice of the homogenised
+// cone is a pyramid, apex p over the rays' points, whose base is one facet
+// holding every ray point, and qhull merges each new simplex into it.  Here
+// 40 points on the unit sphere S^4 of R^5, rounded to two decimals, lifted to
+// height 0 in R^6, and the apex e_6: the merged run's merges x held work is
+// between 10^5 and 10^6 (docs/robustness.md#input-limits); the joggled run
+// merges nothing.  The points come from mt19937 (its output is fixed by the
+// standard) through Box-Muller, so every platform sees the same input.
+std::vector<std::vector<double>> rounded_sphere_pyramid(int dim, int count) {
   std::mt19937 gen(12);
   auto uniform = [&] { return (static_cast<double>(gen()) + 0.5) / 4294967296.0; };
   std::vector<std::vector<double>> pts;
@@ -897,37 +900,39 @@ std::vector<std::vector<double>> rounded_sphere_points(int dim, int count) {
       r2 += x * x;
     }
     for (auto& x : v) x = std::round(100 * x / std::sqrt(r2)) / 100;
+    v.push_back(0);
     pts.push_back(std::move(v));
   }
+  pts.emplace_back(static_cast<std::size_t>(dim), 0.0);
+  pts.back().push_back(1);
   return pts;
 }
 
 TEST(FilteredHullQhull, WorkLimitStopsTheRunAndWideLimitsChangeNothing) {
-  const auto pts = rounded_sphere_points(5, 150);
+  const auto pts = rounded_sphere_pyramid(5, 40);
   const auto unlimited = float_hull_candidates(pts, QhullProposal::merged);
   ASSERT_TRUE(unlimited.has_value());
-  ASSERT_GT(unlimited->size(), 1000u);
+  ASSERT_GT(unlimited->size(), 100u);
   bool exceeded = true;
   // Limits far above the need: the watch only looks, the facets are the same.
-  auto wide = float_hull_candidates(pts, QhullProposal::merged, QhullLimits{std::size_t{1} << 30, 1e15, 100}, &exceeded);
+  auto wide = float_hull_candidates(pts, QhullProposal::merged, QhullLimits{std::size_t{1} << 30, 1e9, 100}, &exceeded);
   EXPECT_FALSE(exceeded);
   ASSERT_TRUE(wide.has_value());
   EXPECT_EQ(as_sets(*wide), as_sets(*unlimited));
   // Work below the need (no bound on the count): stopped.
-  auto by_work = float_hull_candidates(pts, QhullProposal::merged, QhullLimits{0, 1e6, 100}, &exceeded);
+  auto by_work = float_hull_candidates(pts, QhullProposal::merged, QhullLimits{0, 1e3, 100}, &exceeded);
   EXPECT_TRUE(exceeded);
   EXPECT_FALSE(by_work.has_value());
   // Created facets below the need (no bound on the work): stopped.
   exceeded = false;
-  auto by_count = float_hull_candidates(pts, QhullProposal::merged, QhullLimits{1000, 0, 0}, &exceeded);
+  auto by_count = float_hull_candidates(pts, QhullProposal::merged, QhullLimits{200, 0, 0}, &exceeded);
   EXPECT_TRUE(exceeded);
   EXPECT_FALSE(by_count.has_value());
-  // The same limits stop the same run at the same place: deterministic.
-  for (int r = 0; r < 2; ++r) {
-    exceeded = false;
-    EXPECT_FALSE(float_hull_candidates(pts, QhullProposal::joggled, QhullLimits{0, 1e6, 100}, &exceeded).has_value());
-    EXPECT_TRUE(exceeded);
-  }
+  // The work counts merges: the joggled run, which merges nothing, is not
+  // stopped by it.
+  exceeded = true;
+  EXPECT_TRUE(float_hull_candidates(pts, QhullProposal::joggled, QhullLimits{0, 1e3, 100}, &exceeded).has_value());
+  EXPECT_FALSE(exceeded);
 }
 
 // === ConeFacetBuilder and filtered_cone_facets =====================================

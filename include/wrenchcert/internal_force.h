@@ -57,9 +57,12 @@ struct InternalForceResult {
 /// (an internal error: never hidden).  If P (built from the same data) is
 /// given and its rays include every nonzero W0 column, P's exactly verified
 /// facet normals are valid inequalities of cone(W0); when they span R^n they
-/// prove "never" on the hull side at no extra cost.
+/// prove "never" on the hull side at no extra cost.  The hull side's own
+/// hulls and triangulations are bounded by hull.max_facets (qhull_limits,
+/// triangulation_cell_limit in docs/robustness.md#input-limits): past that it
+/// throws InputError (no file, no pointer; analyze() names the case and W0).
 InternalForceResult judge_internal_force(const Model& model, const WrenchData& data,
-                                         const Polyhedron* polyhedron = nullptr);
+                                         const Polyhedron* polyhedron = nullptr, const HullOptions& hull = {});
 
 /// Method 1 alone, for the verdict-first route (measures.h): the same exact
 /// LP side and the same re-verified certificate (k or y), without the hull

@@ -83,8 +83,15 @@ Analysis analyze(const Model& model, const AnalyzeOptions& options) {
   }
   if (m.internal_force) {
     stage("internal force (" + std::to_string(a.data.w0.size()) + " columns of W0)");
-    a.internal_force = m.needs_hull() ? judge_internal_force(model, a.data, a.polyhedron ? &*a.polyhedron : nullptr)
-                                      : judge_internal_force_lp(model, a.data);
+    try {
+      a.internal_force = m.needs_hull()
+                             ? judge_internal_force(model, a.data, a.polyhedron ? &*a.polyhedron : nullptr, options.hull)
+                             : judge_internal_force_lp(model, a.data);
+    } catch (const InputError& e) {
+      if (!e.file().empty()) throw;
+      // The hull side's work bound (--max-facets), named with the case's W0.
+      throw InputError(model.source, model.matrix_mode ? "/matrix/W0" : "/contacts", e.expected());
+    }
   }
   if (options.quality) {
     stage("grasp and balance measures (GWS hulls, generator margin, support region)");

@@ -57,7 +57,8 @@ bool rays_are_w0(const Polyhedron& P, const std::vector<WrenchColumn>& columns) 
 
 namespace {
 
-InternalForceResult judge(const Model& model, const WrenchData& data, const Polyhedron* polyhedron, bool hull_side) {
+InternalForceResult judge(const Model& model, const WrenchData& data, const Polyhedron* polyhedron, bool hull_side,
+                          std::size_t max_facets) {
   InternalForceResult r;
   r.columns = data.w0;
   const std::size_t n = static_cast<std::size_t>(data.n), m = r.columns.size();
@@ -155,7 +156,7 @@ InternalForceResult judge(const Model& model, const WrenchData& data, const Poly
   } else if (!r.lp_may && polyhedron && pointed_by_polyhedron_facets(*polyhedron, r.columns, data.n)) {
     r.hull_may = false;
     r.hull_method = InternalForceHullMethod::polyhedron_facets;
-  } else if (!r.lp_may && origin_outside_hull_by_facets(pts, y, data.n)) {
+  } else if (!r.lp_may && origin_outside_hull_by_facets(pts, y, data.n, max_facets)) {
     r.hull_may = false;
     r.hull_method = InternalForceHullMethod::cone_facets;
   } else if (polyhedron && rays_are_w0(*polyhedron, r.columns)) {
@@ -166,7 +167,13 @@ InternalForceResult judge(const Model& model, const WrenchData& data, const Poly
     r.hull_may = !r.zero_columns.empty() || !polyhedron->lineality.empty();
     r.hull_method = InternalForceHullMethod::polyhedron_lineality;
   } else {
-    r.hull_may = origin_in_convex_hull(pts, data.n);
+    // For "may", the triangulation of the LP's support alone (at most n + 1
+    // columns) is tried first: its exact point location is a proof of its
+    // own, and it spares the triangulation of every column.
+    std::vector<std::size_t> support;
+    for (std::size_t j = 0; j < k.size(); ++j)
+      if (sgn(k[j]) > 0) support.push_back(j);
+    r.hull_may = origin_in_convex_hull(pts, data.n, max_facets, support);
     r.hull_method = InternalForceHullMethod::point_location;
   }
   if (r.hull_may != r.lp_may)
@@ -212,12 +219,13 @@ InternalForceResult judge(const Model& model, const WrenchData& data, const Poly
 
 }  // namespace
 
-InternalForceResult judge_internal_force(const Model& model, const WrenchData& data, const Polyhedron* polyhedron) {
-  return judge(model, data, polyhedron, true);
+InternalForceResult judge_internal_force(const Model& model, const WrenchData& data, const Polyhedron* polyhedron,
+                                         const HullOptions& hull) {
+  return judge(model, data, polyhedron, true, hull.max_facets);
 }
 
 InternalForceResult judge_internal_force_lp(const Model& model, const WrenchData& data) {
-  return judge(model, data, nullptr, false);
+  return judge(model, data, nullptr, false, static_cast<std::size_t>(-1));
 }
 
 }  // namespace wrenchcert

@@ -37,22 +37,27 @@ struct QhullWatch {
   qhT* qh = nullptr;
   QhullLimits limits;
   unsigned last_facet_id = 0;  ///< qh->facet_id at the last look
-  double work = 0;             ///< created x held, summed over the looks
+  int last_merges = 0;         ///< qhull's merge count at the last look
+  double work = 0;             ///< merges x facets held, summed over the looks
   bool exceeded = false;
 };
 
 ssize_t qhull_watch_write(void* cookie, const char*, size_t size) {
   auto* w = static_cast<QhullWatch*>(cookie);
-  // A report arrives in several writes: look once per facet count.
-  if (w->qh && !w->exceeded && w->qh->facet_id != w->last_facet_id) {
-    const unsigned id = w->qh->facet_id;
-    w->work += static_cast<double>(id - w->last_facet_id) * static_cast<double>(std::max(w->qh->num_facets, 0));
-    w->last_facet_id = id;
-    if ((w->limits.created_facets && id > w->limits.created_facets) ||
-        (w->limits.facet_work > 0 && w->work > w->limits.facet_work)) {
-      w->exceeded = true;
-      w->qh->STOPadd = 1;
-    }
+  if (!w->qh || w->exceeded) return static_cast<ssize_t>(size);
+  qhT* qh = w->qh;
+  // A report arrives in several writes: look once per state.
+  const unsigned id = qh->facet_id;
+  const int merges = zzval_(Ztotmerge);
+  if (id == w->last_facet_id && merges == w->last_merges) return static_cast<ssize_t>(size);
+  if (merges > w->last_merges)
+    w->work += static_cast<double>(merges - w->last_merges) * static_cast<double>(std::max(qh->num_facets, 0));
+  w->last_facet_id = id;
+  w->last_merges = merges;
+  if ((w->limits.created_facets && id > w->limits.created_facets) ||
+      (w->limits.facet_work > 0 && w->work > w->limits.facet_work)) {
+    w->exceeded = true;
+    qh->STOPadd = 1;
   }
   return static_cast<ssize_t>(size);
 }

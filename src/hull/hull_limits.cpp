@@ -14,6 +14,13 @@ void facet_limit_exceeded(std::size_t max_facets) {
                        "raise --max-facets to compute them");
 }
 
+void internal_force_hull_limit_exceeded(std::size_t max_facets) {
+  throw InputError("", "",
+                   "the hull side of the internal-force test (an exact triangulation of W0's columns, to locate the "
+                   "origin) needs more work than --max-facets " + std::to_string(max_facets) +
+                       " allows (it stopped there); raise --max-facets to compute it");
+}
+
 void exact_work_exceeded(std::size_t max_facets) {
   throw ExactWorkExceeded("", "",
                    "P's exact hull needs more work than --max-facets " + std::to_string(max_facets) +
@@ -42,12 +49,16 @@ QhullLimits qhull_limits(std::size_t max_facets, int h) {
   QhullLimits l;
   l.created_facets = qhull_facet_budget(max_facets, h);
   const double f = static_cast<double>(max_facets);
-  l.facet_work = std::max(3.0 * f * f, 268435456.0);
+  l.facet_work = std::max(1.25 * f * f, 134217728.0);
   l.report_interval = std::max<std::size_t>(1, std::min(l.created_facets / 10, max_facets / 8));
   return l;
 }
 
 std::size_t triangulation_cell_budget(std::size_t max_facets, int h) { return scaled_budget(max_facets, 8, 1u << 16, h); }
+
+std::size_t point_location_cell_budget(std::size_t max_facets, int h) {
+  return std::max<std::size_t>(triangulation_cell_budget(max_facets, h) / 2, 1);
+}
 
 // The floor (2^21 units, about 1.6 s at the dearest measured unit) keeps a
 // small --max-facets a bound on the facets, as in scaled_budget.

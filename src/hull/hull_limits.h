@@ -13,6 +13,11 @@ namespace wrenchcert::internal {
 /// that P has more than `max_facets` facets and naming --max-facets.
 [[noreturn]] void facet_limit_exceeded(std::size_t max_facets);
 
+/// Throws InputError (no file, no pointer: analyze() names the case's W0)
+/// saying that the hull side of the internal-force test (a triangulation of
+/// W0's columns) needs more work than --max-facets allows.
+[[noreturn]] void internal_force_hull_limit_exceeded(std::size_t max_facets);
+
 /// The facets qhull may create on the way in dimension h (it deletes most
 /// of them again) before the route gives up: 32 x max_facets (at least
 /// 2^18) at h = 5, scaled by (5 / h)^3 as each costs more in higher dimension.
@@ -20,25 +25,27 @@ std::size_t qhull_facet_budget(std::size_t max_facets, int h);
 
 /// What one qhull run may spend before the route gives up (0: no bound).
 /// qhull reports its progress every `report_interval` created facets; at
-/// each report the watch adds (facets created since the last report) x
-/// (facets the hull holds now) to its work.  The facet count alone does not
+/// each report the watch adds (merges since the last report) x (facets the
+/// hull holds now) to its work.  The created-facet count alone does not
 /// bound the time: on near-degenerate input (points on a sphere rounded to
-/// two digits, moment curves with rational t) qhull's merging makes each
-/// created facet cost in proportion to the hull it joins, and the time
-/// follows this product (docs/robustness.md#input-limits).
+/// two digits, moment curves with rational t) qhull merges most facets it
+/// creates, each merge costs in proportion to the hull it joins, and the
+/// time follows this product (docs/robustness.md#input-limits).  Runs that
+/// hardly merge (joggled input, general position) are bounded by the count.
 struct QhullLimits {
   std::size_t created_facets = 0;  ///< facets qhull may create (qhull_facet_budget)
-  double facet_work = 0;           ///< created x held, summed over the reports
-  std::size_t report_interval = 0; ///< created facets between two looks (0: only at created_facets / 10)
+  double facet_work = 0;           ///< merges x facets held, summed over the reports
+  std::size_t report_interval = 0; ///< created facets between two looks (0: created_facets / 10)
 };
 
 /// The limits of a qhull run in dimension h for --max-facets max_facets:
 /// created_facets = qhull_facet_budget(max_facets, h); facet_work =
-/// 3 x max_facets^2, at least 2^28 (so that a small --max-facets still bounds
-/// the facets, not the work); reports every max(1, min(created / 10,
+/// 1.25 x max_facets^2, at least 2^27 (so that a small --max-facets still
+/// bounds the facets, not the work); a look every max(1, min(created / 10,
 /// max_facets / 8)) facets.  Measured on the merged route (h = 4..8), a unit
-/// costs 3-6 x 10^-9 s, so the default (1.2 x 10^9) stops qhull within about
-/// 4-7 s; a hull with max_facets facets needs about 3.7 max_facets^2.
+/// costs 0.8-1.3 x 10^-8 s, so the default (5 x 10^8) stops qhull within
+/// about 4-6.5 s; the largest hull measured that finishes (15 871 facets)
+/// needs 4.2 x 10^8.
 QhullLimits qhull_limits(std::size_t max_facets, int h);
 
 /// The cells a dD triangulation in dimension h may hold before the route
@@ -47,6 +54,16 @@ QhullLimits qhull_limits(std::size_t max_facets, int h);
 /// h x h determinants), so the budget is 8 x max_facets cells (at least
 /// 2^16) at h = 5, scaled by (5 / h)^3.
 std::size_t triangulation_cell_budget(std::size_t max_facets, int h);
+
+/// The cells the hull side of the internal-force test (a triangulation of
+/// W0's columns and an exact point location of the origin) may hold in
+/// dimension h: half of triangulation_cell_budget.  Not the CGAL fallback's
+/// cells x h x bits model: there the interval filter fails on every cell, here
+/// it mostly succeeds, and that model refused W0s that finish in a second.
+/// Measured (one process, machine otherwise idle), a cell costs 5 us (4-D
+/// moment curve, small integers) to 43 us (5-D moment curve, t = k/97), so
+/// the default stops within about 3.5 s (docs/robustness.md#input-limits).
+std::size_t point_location_cell_budget(std::size_t max_facets, int h);
 
 /// The exact work a dD triangulation may spend, in cells x h x bits (bits:
 /// the longest coordinate's numerator plus denominator bit length, at least
