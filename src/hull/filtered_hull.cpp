@@ -17,6 +17,7 @@ extern "C" {
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <string>
 #include <memory>
@@ -846,18 +847,50 @@ std::optional<std::vector<ConeFacet>> filtered_cone_facets(const ConeFacetBuilde
   // facets are among the facets of the exact hull of its points and an
   // interior point (a small CGAL hull); those that verify are kept.  Nothing
   // here needs to be right: the completeness proof below decides.
-  std::vector<RVec> centroid_sum;
+  // The interior point: the centroid of h + 1 affinely independent slice
+  // points (inside their full-dimensional simplex, so inside the slice's
+  // hull), the shortest ones first.  Not the centroid of every point: its
+  // denominator is the lcm of all theirs, thousands of digits when the
+  // points come from many contacts, and the local hull's exact orientation
+  // tests on it took seconds.
+  std::vector<RVec> interior;
+  auto interior_point = [&]() -> const RVec* {
+    if (!interior.empty()) return &interior.front();
+    const std::size_t h = slice.front().size();
+    std::vector<std::pair<std::size_t, std::size_t>> by_bits;  // (bits, representative)
+    for (auto k : representative) {
+      std::size_t bits = 0;
+      for (const auto& x : slice[k])
+        bits = std::max(bits, mpz_sizeinbase(x.get_num_mpz_t(), 2) + mpz_sizeinbase(x.get_den_mpz_t(), 2));
+      by_bits.emplace_back(bits, k);
+    }
+    std::sort(by_bits.begin(), by_bits.end());
+    ModVectors chosen({});
+    RVec sum(h);
+    for (const auto& [bits, k] : by_bits) {
+      RVec lifted = slice[k];
+      lifted.push_back(1);  // affine independence = linear independence of (p, 1)
+      chosen.add(lifted);
+      if (chosen.rank() != static_cast<int>(chosen.v.size())) {  // dependent modulo p: try the next
+        chosen.v.pop_back();
+        continue;
+      }
+      sum = sum + slice[k];
+      if (chosen.v.size() == h + 1) {
+        interior.push_back(Rational(1, static_cast<long>(h + 1)) * sum);
+        return &interior.front();
+      }
+    }
+    return nullptr;  // no h + 1 independent modulo p: no repair (the completeness proof decides)
+  };
   auto repair = [&](const std::vector<std::size_t>& ids) {
     const std::size_t h = slice.front().size();
     if (ids.size() < h || ids.size() > 2 * h) return;  // a few fused facets: the local hull stays small
-    if (centroid_sum.empty()) {
-      RVec c(h);
-      for (auto k : representative) c = c + slice[k];
-      centroid_sum.push_back(Rational(1, static_cast<long>(representative.size())) * c);
-    }
+    const RVec* inside = interior_point();
+    if (!inside) return;
     std::vector<RVec> local;
     for (auto u : ids) local.push_back(slice[representative[u]]);
-    local.push_back(centroid_sum.front());
+    local.push_back(*inside);
     RMat diffs(local.size() - 1, h);
     for (std::size_t i = 0; i + 1 < local.size(); ++i)
       for (std::size_t k = 0; k < h; ++k) diffs(i, k) = local[i][k] - local.back()[k];
@@ -884,7 +917,7 @@ std::optional<std::vector<ConeFacet>> filtered_cone_facets(const ConeFacetBuilde
     }
     // Repair a few fused facets; when many proposals fail, qhull has lost the
     // input's combinatorics and the exact hull is the cheaper route.
-    if (repairing && failed.size() <= std::max<std::size_t>(4, candidates.size() / 64))
+    if (repairing && failed.size() <= std::max<std::size_t>(4, candidates.size() / (getenv("WC_REP") ? std::atoi(getenv("WC_REP")) : 64)))
       for (const auto* ids : failed) repair(*ids);
   };
   std::vector<RVec> distinct_coords;
