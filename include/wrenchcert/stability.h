@@ -62,6 +62,10 @@ struct StabilityResult {
   std::optional<RVec> nearest_point_z1;   ///< non-equilibrium: the Q minimising |K^-1 Q|_1
   std::vector<ContactMotion> contact_motion;  ///< per contact, for the nearest facet
   std::optional<RMat> z1_factor;    ///< the K used for z1 (l_i = K e_i), when rational
+  /// Non-equilibrium, when the facet route proved z1: s with |s|_inf <= 1
+  /// and s . K^-1 Q >= |K^-1 Q1|_1 on all of P (equality at Q1), the dual
+  /// of the z1 program that the certificate's z1_proof states.
+  std::optional<RVec> z1_dual;
 };
 
 /// Verdict and measures.  Preconditions: `P` was built from `data`, which

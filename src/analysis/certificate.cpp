@@ -225,13 +225,34 @@ json z1_non_equilibrium(const WrenchData& d, const Polyhedron& P, const Stabilit
   }
   RVec sv(n);
   Rational v;
+  // The facet route's dual (analyze_stability), when it gave z1: feasible
+  // for this program (checked on every generator below) with value
+  // v = |K^-1 Q1|_1, which no feasible (s, v) exceeds, so it is optimal and
+  // no LP is needed.  Otherwise the LP, as before.
+  bool have_dual = false;
+  if (r.z1_dual && r.z1_dual->size() == n && r.nearest_point_z1) {
+    Rational value = 0;
+    for (const auto& x : Kinv * *r.nearest_point_z1) value += abs(x);
+    bool feasible = true;
+    for (const auto& x : *r.z1_dual) feasible = feasible && abs(x) <= 1;
+    for (std::size_t j = 0; feasible && j < generator_rows.size(); ++j) {
+      Rational t = 0;
+      for (std::size_t i = 0; i < n; ++i) t += generator_rows[j][i] * (*r.z1_dual)[i];
+      feasible = P.generators[j].is_point ? t >= value : sgn(t) >= 0;
+    }
+    if (feasible) {
+      sv = *r.z1_dual;
+      v = value;
+      have_dual = true;
+    }
+  }
   // Floats propose first: the same LP in equality form for GLPK, its basis
   // re-solved and verified exactly (primal, dual and equal values, so the
   // optimum is exact).  CGAL's exact QP solver, the fallback, can take
   // minutes on small degenerate programs (a three-contact grasp).
   // Variables: s (n, free), v (free), one surplus per generator row, and
   // p_i, m_i >= 0 with s_i + p_i = 1, s_i - m_i = -1.
-  {
+  if (!have_dual) {
     const std::size_t G = generator_rows.size(), cols = n + 1 + G + 2 * n;
     std::vector<RVec> rows;
     RVec b;

@@ -304,6 +304,7 @@ StabilityResult analyze_stability(const Model& model, const WrenchData& data, co
     if (auto u = nearest_point_z1_from_facets(P, *r.z1_factor)) {
       r.nearest_point_z1 = *r.z1_factor * u->u;
       r.z1 = measure_from_squared(-1, u->value * u->value);
+      r.z1_dual = std::move(u->s);
     } else {
       RMat kinv = inverse(*r.z1_factor);
       ProgramSolution s1 = nearest_point_program(P, nullptr, &kinv);

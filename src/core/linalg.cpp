@@ -52,14 +52,6 @@ RMat operator*(const RMat& a, const RMat& b) {
   return p;
 }
 
-RVec operator*(const RMat& a, const RVec& x) {
-  if (a.cols != x.size()) throw std::invalid_argument("matrix-vector product: shape mismatch");
-  RVec y(a.rows);
-  for (std::size_t i = 0; i < a.rows; ++i)
-    for (std::size_t k = 0; k < a.cols; ++k) y[i] += a(i, k) * x[k];
-  return y;
-}
-
 namespace {
 
 using internal::i128;
@@ -149,12 +141,12 @@ namespace {
 // The machine-integer path of dot: the sum N / D of the products, with D
 // the lcm of the products' denominators kept in int64 and N in __int128.
 // False when a value leaves that range (the GMP path then decides).
-bool rational_dot_small(const RVec& a, const RVec& b, Rational& out) {
+bool rational_dot_small(const Rational* a, const Rational* b, std::size_t len, Rational& out) {
   using internal::i128;
   using internal::i64;
   i128 N = 0;
   i64 D = 1;
-  for (std::size_t i = 0; i < a.size(); ++i) {
+  for (std::size_t i = 0; i < len; ++i) {
     if (sgn(a[i]) == 0 || sgn(b[i]) == 0) continue;
     i64 an, ad, bn, bd, q;
     if (!internal::to_small(a[i].get_num(), an) || !internal::to_small(a[i].get_den(), ad) ||
@@ -182,21 +174,35 @@ bool rational_dot_small(const RVec& a, const RVec& b, Rational& out) {
   return true;
 }
 
+// s = a . b over len entries: machine words when they suffice, else GMP
+// with one reused product temporary, zeros skipped.
+void dot_into(const Rational* a, const Rational* b, std::size_t len, Rational& s) {
+  if (rational_dot_small(a, b, len, s)) return;
+  s = 0;
+  thread_local Rational prod;
+  for (std::size_t i = 0; i < len; ++i)
+    if (sgn(a[i]) != 0 && sgn(b[i]) != 0) {
+      mpq_mul(prod.get_mpq_t(), a[i].get_mpq_t(), b[i].get_mpq_t());
+      mpq_add(s.get_mpq_t(), s.get_mpq_t(), prod.get_mpq_t());
+    }
+}
+
 }  // namespace
 
 Rational dot(const RVec& a, const RVec& b) {
   if (a.size() != b.size()) throw std::invalid_argument("dot: length mismatch");
   Rational s;
-  if (rational_dot_small(a, b, s)) return s;
-  // GMP: one reused product temporary, zeros skipped.
-  s = 0;
-  thread_local Rational prod;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (sgn(a[i]) != 0 && sgn(b[i]) != 0) {
-      mpq_mul(prod.get_mpq_t(), a[i].get_mpq_t(), b[i].get_mpq_t());
-      mpq_add(s.get_mpq_t(), s.get_mpq_t(), prod.get_mpq_t());
-    }
+  dot_into(a.data(), b.data(), a.size(), s);
   return s;
+}
+
+// Row by row through dot's machine-word path (the z1 certificate maps every
+// generator through K^-1; inertia factors are small and often diagonal).
+RVec operator*(const RMat& a, const RVec& x) {
+  if (a.cols != x.size()) throw std::invalid_argument("matrix-vector product: shape mismatch");
+  RVec y(a.rows);
+  for (std::size_t i = 0; i < a.rows; ++i) dot_into(a.data.data() + i * a.cols, x.data(), a.cols, y[i]);
+  return y;
 }
 
 bool is_zero(const RVec& a) {

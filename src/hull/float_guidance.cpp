@@ -329,13 +329,18 @@ std::optional<UniqueL1Minimum> float_guided_unique_l1_minimum(const std::vector<
   if (!w) return std::nullopt;
   for (std::size_t a = 0; a < k; ++a)
     if (rows_T[a] < le.size() && sgn((*w)[a]) <= 0) return std::nullopt;
+  RVec s(n);  // s = -C^T w: sign(u) on the support, |s_j| < 1 off it
   for (std::size_t j = 0; j < n; ++j) {
-    if (sign[j] != 0) continue;
+    if (sign[j] != 0) {
+      s[j] = sign[j];
+      continue;
+    }
     Rational g = 0;
     for (std::size_t a = 0; a < k; ++a) g += (*w)[a] * row_of(rows_T[a])[j];
     if (abs(g) >= 1) return std::nullopt;
+    s[j] = -g;
   }
-  return UniqueL1Minimum{std::move(u), std::move(value)};
+  return UniqueL1Minimum{std::move(u), std::move(value), std::move(s)};
 }
 
 }  // namespace wrenchcert::internal

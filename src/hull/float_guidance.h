@@ -70,6 +70,10 @@ std::optional<VerifiedOptimum> float_guided_minimum(const std::vector<RVec>& row
 struct UniqueL1Minimum {
   RVec u;
   Rational value;  ///< |u|_1
+  /// The dual the proof verified: s = -C^T w (w >= 0 on the inequality
+  /// rows, free on the equations), so |s|_inf <= 1 and s.x >= value for
+  /// every feasible x (s.x = -w.Cx >= -w.beta = value), with s.u = value.
+  RVec s;
 };
 
 /// Float-guided exact l1 minimum with a uniqueness proof: GLPK solves the
