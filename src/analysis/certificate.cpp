@@ -142,7 +142,9 @@ namespace {
 
 using json = nlohmann::json;
 
-json combination(const WrenchData& d, const RVec& target, bool homogeneous) {
+// From the exact hull when it can (HullMembership), else the LP.
+json combination(const HullMembership& hm, const WrenchData& d, const RVec& target, bool homogeneous) {
+  if (auto w = hm.witness(target, homogeneous)) return std::move(*w);
   return membership_witness(d, target, homogeneous);
 }
 json valid_inequality(const WrenchData& d, const RVec& a, const Rational& b) { return inequality_witness(d, a, b); }
@@ -164,15 +166,16 @@ json claim(const SignedMeasure& m, const char* bound) {
 }
 
 // Fills s (moved, never copied: a stability section holds every witness).
-void stable_proof(const Model& model, const WrenchData& d, const Polyhedron& P, const StabilityResult& r, json& s) {
+void stable_proof(const Model& model, const WrenchData& d, const Polyhedron& P, const StabilityResult& r,
+                  const HullMembership& hm, json& s) {
   const std::size_t n = static_cast<std::size_t>(d.n);
   if (r.z.infinite) {
-    s["point"] = combination(d, RVec(n), false);
+    s["point"] = combination(hm, d, RVec(n), false);
     json dirs = json::array();
     for (std::size_t i = 0; i < 2 * n; ++i) {
       RVec e(n);
       e[i / 2] = i % 2 ? -1 : 1;
-      dirs.push_back(combination(d, e, true));
+      dirs.push_back(combination(hm, d, e, true));
     }
     s["directions"] = std::move(dirs);
     return;
@@ -192,7 +195,7 @@ void stable_proof(const Model& model, const WrenchData& d, const Polyhedron& P, 
   if (certifies_z1 && !(r.z1.squared && *r.z1.squared == t * t)) internal_error("stable_proof", "z1 differs from the cross-polytope radius");
   json verts = json::array();
   for (std::size_t i = 0; i < 2 * n; ++i)
-    verts.push_back(combination(d, Rational(i % 2 ? -t : t) * K.column(i / 2), false));
+    verts.push_back(combination(hm, d, Rational(i % 2 ? -t : t) * K.column(i / 2), false));
   s["cross_polytope"] = json{{"certifies_z1", certifies_z1}, {"K", exact_matrix(K)}, {"t", to_string(t)},
                              {"vertices", std::move(verts)},
                              {"binding_facet", valid_inequality(d, P.facets[binding].a, P.facets[binding].b)}};
@@ -201,7 +204,7 @@ void stable_proof(const Model& model, const WrenchData& d, const Polyhedron& P, 
   if (!certifies_z1) s["z1"].erase("squared");
   // Every facet, proven complete: then z is exact, not only an upper bound.
   if (auto proof = completeness_proof(
-          d, P, [&](const RVec& target, bool homogeneous) { return combination(d, target, homogeneous); },
+          d, P, [&](const RVec& target, bool homogeneous) { return combination(hm, d, target, homogeneous); },
           [&](const RVec& a, const Rational& b) { return valid_inequality(d, a, b); })) {
     s["completeness"] = std::move(*proof);
     s["z"].erase("bound");
@@ -211,7 +214,7 @@ void stable_proof(const Model& model, const WrenchData& d, const Polyhedron& P, 
 
 // z1 for non-equilibrium: s with |s|_inf <= 1 maximising min over P of
 // s.K^-1 Q, over P's generators (points: >= v; rays: >= 0).
-json z1_non_equilibrium(const WrenchData& d, const Polyhedron& P, const StabilityResult& r) {
+json z1_non_equilibrium(const WrenchData& d, const Polyhedron& P, const StabilityResult& r, const HullMembership& hm) {
   const std::size_t n = static_cast<std::size_t>(d.n);
   const RMat& K = *r.z1_factor;
   const RMat Kinv = inverse(K);
@@ -300,7 +303,7 @@ json z1_non_equilibrium(const WrenchData& d, const Polyhedron& P, const Stabilit
   for (std::size_t c = 0; c < n; ++c)
     for (std::size_t i = 0; i < n; ++i) a[c] -= Kinv(i, c) * sv[i];
   return json{{"K", exact_matrix(K)},
-              {"point", combination(d, *r.nearest_point_z1, false)},
+              {"point", combination(hm, d, *r.nearest_point_z1, false)},
               {"s", exact_vector(sv)},
               {"separating", valid_inequality(d, a, -v)}};
 }
@@ -309,6 +312,7 @@ json stability_section(const Model& model, const WrenchData& d, const Polyhedron
   const std::size_t n = static_cast<std::size_t>(d.n);
   json s;
   s["verdict"] = to_string(r.verdict);
+  const HullMembership hm(d, P);  // (nothing to build when P is empty)
   switch (r.verdict) {
     case Verdict::infeasible: {
       const ForceControlledPart* part = nullptr;
@@ -323,12 +327,12 @@ json stability_section(const Model& model, const WrenchData& d, const Polyhedron
     case Verdict::stable:
       s["z"] = claim(r.z, "upper");
       s["z1"] = claim(r.z1, nullptr);
-      stable_proof(model, d, P, r, s);
+      stable_proof(model, d, P, r, hm, s);
       return s;
     case Verdict::unstable_equilibrium: {
       s["z"] = claim(r.z, nullptr);
       s["z1"] = claim(r.z1, nullptr);
-      s["origin"] = combination(d, RVec(n), false);
+      s["origin"] = combination(hm, d, RVec(n), false);
       json sup = json::array();
       if (r.nearest_facet >= 0) {
         const Facet& f = P.facets[static_cast<std::size_t>(r.nearest_facet)];
@@ -346,9 +350,9 @@ json stability_section(const Model& model, const WrenchData& d, const Polyhedron
       s["z1"] = claim(r.z1, nullptr);
       const RVec& q = *r.nearest_point;
       RVec mq = inverse(model.inertia) * q;
-      s["nearest_point"] = combination(d, q, false);
+      s["nearest_point"] = combination(hm, d, q, false);
       s["separating"] = valid_inequality(d, Rational(-1) * mq, -dot(q, mq));
-      if (r.z1_factor && r.nearest_point_z1 && r.z1.squared) s["z1_proof"] = z1_non_equilibrium(d, P, r);
+      if (r.z1_factor && r.nearest_point_z1 && r.z1.squared) s["z1_proof"] = z1_non_equilibrium(d, P, r, hm);
       else s["z1"].erase("squared");
       return s;
     }

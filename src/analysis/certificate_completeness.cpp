@@ -8,6 +8,7 @@
 #include "wrenchcert/case_io.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 namespace wrenchcert::internal {
@@ -88,7 +89,237 @@ std::optional<json> direct_witness(const WrenchData& d, const std::vector<PartWi
   return std::nullopt;
 }
 
+// A double near q, for guidance only (one-limb parts without GMP's
+// correctly rounded conversion).
+double guide(const Rational& q) {
+  const mpz_srcptr num = q.get_num_mpz_t(), den = q.get_den_mpz_t();
+  if (mpz_size(num) <= 1 && mpz_size(den) <= 1) {
+    const double v = static_cast<double>(mpz_getlimbn(num, 0)) / static_cast<double>(mpz_getlimbn(den, 0));
+    return mpz_sgn(num) < 0 ? -v : v;
+  }
+  return mpq_get_d(q.get_mpq_t());
+}
+
+// The numeric witness of generator g (k of the free columns, k_parts), or
+// nullopt: the same reading of the hull's construction as direct_witness.
+std::optional<std::pair<RVec, std::vector<RVec>>> generator_parts(const WrenchData& d,
+                                                                   const std::vector<PartWitnesses>& pw,
+                                                                   const Generator& g) {
+  const std::size_t F = d.free.size(), J = d.force_controlled.size();
+  std::pair<RVec, std::vector<RVec>> out{RVec(F), {}};
+  if (g.is_point) {
+    if (g.sources.size() != J) return std::nullopt;
+    RVec sum = d.q_known;
+    for (std::size_t j = 0; j < J; ++j) {
+      const auto [contact, image] = g.sources[j];
+      if (contact != d.force_controlled[j].contact || image < 0 ||
+          static_cast<std::size_t>(image) >= pw[j].image_vertex.size())
+        return std::nullopt;
+      const RVec& k = pw[j].image_vertex[static_cast<std::size_t>(image)];
+      sum = sum + d.force_controlled[j].GC * k;
+      out.second.push_back(k);
+    }
+    if (sum != g.w) return std::nullopt;
+    return out;
+  }
+  if (g.sources.size() != 1) return std::nullopt;
+  const auto [contact, edge] = g.sources[0];
+  for (std::size_t j = 0; j < J; ++j) out.second.emplace_back(d.force_controlled[j].A.cols);
+  if (edge >= 0) {
+    for (std::size_t i = 0; i < F; ++i)
+      if (d.free[i].contact == contact && d.free[i].edge == edge && d.free[i].wrench == g.w) {
+        out.first[i] = 1;
+        return out;
+      }
+    return std::nullopt;
+  }
+  for (std::size_t j = 0; j < J; ++j) {
+    const std::size_t r = static_cast<std::size_t>(-1 - edge);
+    if (d.force_controlled[j].contact != contact || r >= pw[j].rays.size()) continue;
+    if (d.force_controlled[j].GC * pw[j].rays[r] != g.w) return std::nullopt;
+    out.second[j] = pw[j].rays[r];
+    return out;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
+
+HullMembership::HullMembership(const WrenchData& data, const Polyhedron& P) : d_(data), P_(P) {}
+
+// The tables, on the first witness asked for (a non-equilibrium certificate
+// asks for two; the part witnesses cost a vertex enumeration per part).
+void HullMembership::build() const {
+  built_ = true;
+  const WrenchData& data = d_;
+  const Polyhedron& P = P_;
+  // The tight table is generators x facets, like the completeness proof's.
+  if (P.empty || !P.lineality.empty() || P.generators.size() * P.facets.size() > kMaxCompletenessPairs) return;
+  const std::vector<PartWitnesses> pw = part_witnesses(data);
+  gen_.reserve(P.generators.size());
+  for (const auto& g : P.generators) gen_.push_back(generator_parts(data, pw, g));
+  tight_.assign(P.facets.size(), std::vector<char>(P.generators.size(), 0));
+  for (std::size_t f = 0; f < P.facets.size(); ++f)
+    for (int t : P.facets[f].tight)
+      if (t >= 0 && static_cast<std::size_t>(t) < P.generators.size()) tight_[f][static_cast<std::size_t>(t)] = 1;
+  // Double copies for the guidance only.
+  const std::size_t n = static_cast<std::size_t>(data.n);
+  fa_.resize(P.facets.size() * n);
+  fb_.resize(P.facets.size());
+  fn_.resize(P.facets.size());
+  for (std::size_t f = 0; f < P.facets.size(); ++f) {
+    double norm = 0;
+    for (std::size_t i = 0; i < n; ++i) norm = std::max(norm, std::abs(fa_[f * n + i] = guide(P.facets[f].a[i])));
+    fb_[f] = guide(P.facets[f].b);
+    fn_[f] = norm;
+  }
+  gw_.resize(P.generators.size() * n);
+  for (std::size_t g = 0; g < P.generators.size(); ++g)
+    for (std::size_t i = 0; i < n; ++i) gw_[g * n + i] = guide(P.generators[g].w[i]);
+}
+
+std::optional<json> HullMembership::witness(const RVec& target, bool homogeneous) const {
+  if (!built_) build();
+  const std::size_t n = static_cast<std::size_t>(d_.n), G = P_.generators.size(), NF = P_.facets.size();
+  if (gen_.size() != G || G == 0 || target.size() != n) return std::nullopt;
+  std::vector<Rational> weight(G);      // the combination found so far
+  std::vector<char> in_face(G, 1);      // generators on every facet met so far
+  auto meet = [&](std::size_t f) {
+    for (std::size_t g = 0; g < G; ++g) in_face[g] = in_face[g] && tight_[f][g];
+  };
+  auto fdot = [&](std::size_t f, const double* v) {
+    double t = 0;
+    for (std::size_t i = 0; i < n; ++i) t += fa_[f * n + i] * v[i];
+    return t;
+  };
+  std::vector<double> xd(n), dd(n);
+  auto to_doubles = [&](const RVec& v, std::vector<double>& out) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = guide(v[i]);
+  };
+  // Doubles choose the facet each step leaves through (the smallest step);
+  // the step itself is exact.  A wrong choice cannot give a wrong witness:
+  // it shows as a step below 1, a negative weight, an empty face or a
+  // remainder that does not vanish, and the final check refuses it.
+  Rational w = 1;  // what is left to write is w * x (a point) or w * dir (a direction)
+  RVec x = target, dir;
+  std::size_t steps = 0;
+  const std::size_t max_steps = 2 * n + 4;
+  if (!homogeneous) {
+    for (;;) {
+      if (++steps > max_steps) return std::nullopt;
+      std::size_t v = G;
+      for (std::size_t g = 0; g < G && v == G; ++g)
+        if (in_face[g] && P_.generators[g].is_point) v = g;
+      if (v == G) return std::nullopt;  // a face of a pointed P always has a vertex
+      const RVec& pv = P_.generators[v].w;
+      RVec dv = x - pv;
+      if (is_zero(dv)) {
+        weight[v] += w;
+        break;
+      }
+      to_doubles(dv, dd);
+      const double* gv = &gw_[v * n];
+      double best = 0, scale = 0;
+      for (double t : dd) scale = std::max(scale, std::abs(t));
+      std::size_t at = NF;
+      for (std::size_t f = 0; f < NF; ++f) {
+        if (tight_[f][v]) continue;  // v on f: x in P keeps dv on its inner side
+        const double ad = fdot(f, dd.data());
+        if (!(ad > 1e-12 * scale * fn_[f])) continue;
+        const double s = (fb_[f] - fdot(f, gv)) / ad;
+        if (at == NF || s < best) {
+          best = s;
+          at = f;
+        }
+      }
+      if (at == NF) {  // dv is (proposed as) a direction of the face's recession cone
+        weight[v] += w;
+        dir = std::move(dv);
+        break;
+      }
+      // x = (1 - 1/s) v + (1/s) y with y = v + s dv on facet `at`, which v is off.
+      const Rational ad = dot(P_.facets[at].a, dv);
+      if (sgn(ad) <= 0) return std::nullopt;
+      const Rational step = (P_.facets[at].b - dot(P_.facets[at].a, pv)) / ad;
+      if (step < 1) return std::nullopt;
+      const Rational inv = 1 / step;
+      weight[v] += w * (1 - inv);
+      w *= inv;
+      x = pv + step * dv;
+      meet(at);
+    }
+  } else {
+    dir = target;
+  }
+  // dir in the recession cone of the current face: subtract the largest
+  // multiple of one of the face's rays that stays in the cone, which puts
+  // the rest on a smaller face (the ray is off it).
+  while (!is_zero(dir)) {
+    if (++steps > max_steps) return std::nullopt;
+    std::size_t r = G;
+    for (std::size_t g = 0; g < G && r == G; ++g)
+      if (in_face[g] && !P_.generators[g].is_point) r = g;
+    if (r == G) return std::nullopt;
+    const RVec& pr = P_.generators[r].w;
+    to_doubles(dir, dd);
+    const double* gr = &gw_[r * n];
+    double best = 0;
+    std::size_t at = NF;
+    for (std::size_t f = 0; f < NF; ++f) {
+      if (tight_[f][r]) continue;  // a.r = 0
+      const double ar = fdot(f, gr);
+      if (!(ar < 0)) continue;
+      const double l = fdot(f, dd.data()) / ar;
+      if (at == NF || l < best) {
+        best = l;
+        at = f;
+      }
+    }
+    if (at == NF) return std::nullopt;  // -r in the cone: P would not be pointed
+    const Rational ar = dot(P_.facets[at].a, pr);
+    if (sgn(ar) >= 0) return std::nullopt;
+    const Rational l = dot(P_.facets[at].a, dir) / ar;
+    if (sgn(l) < 0) return std::nullopt;
+    weight[r] += w * l;
+    dir = dir - l * pr;
+    meet(at);
+  }
+  // The generators' witnesses with these weights.  Each generator's own
+  // witness gives exactly its w (generator_parts checked it; affinely for
+  // points), so with convex weights on the points the combination gives
+  // sum weight_g w_g, which must be the target.
+  const std::size_t F = d_.free.size(), J = d_.force_controlled.size();
+  RVec k(F);
+  std::vector<RVec> parts;
+  for (const auto& fc : d_.force_controlled) parts.emplace_back(fc.A.cols);
+  Rational total = 0, t;
+  RVec sum(n);
+  auto axpy = [&t](RVec& y, const Rational& a, const RVec& x) {  // y += a x, zeros skipped
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (sgn(x[i]) != 0) {
+        mpq_mul(t.get_mpq_t(), a.get_mpq_t(), x[i].get_mpq_t());
+        mpq_add(y[i].get_mpq_t(), y[i].get_mpq_t(), t.get_mpq_t());
+      }
+  };
+  for (std::size_t g = 0; g < G; ++g) {
+    if (sgn(weight[g]) == 0) continue;
+    if (sgn(weight[g]) < 0 || !gen_[g]) return std::nullopt;
+    if (P_.generators[g].is_point) total += weight[g];
+    const auto& [kf, kp] = *gen_[g];
+    axpy(k, weight[g], kf);
+    for (std::size_t j = 0; j < J; ++j) axpy(parts[j], weight[g], kp[j]);
+    axpy(sum, weight[g], P_.generators[g].w);
+  }
+  if (homogeneous ? sgn(total) != 0 : total != 1) return std::nullopt;
+  if (sum != target) return std::nullopt;
+  json out;
+  out[homogeneous ? "direction" : "point"] = exact_vector_json(target);
+  out["k"] = exact_vector_json(k);
+  json jp = json::array();
+  for (const auto& p : parts) jp.push_back(exact_vector_json(p));
+  out["k_parts"] = std::move(jp);
+  return out;
+}
 
 std::optional<json> completeness_proof(const WrenchData& d, const Polyhedron& P, const CombinationWitness& combination,
                                        const InequalityWitness& valid_inequality, bool with_equations) {
