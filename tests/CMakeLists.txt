@@ -66,7 +66,8 @@ add_executable(wrenchcert_tests
   bracket_test.cpp
   small_lp_test.cpp
   exact_json_test.cpp
-  guided_lp_test.cpp)
+  guided_lp_test.cpp
+  hull_membership_test.cpp)
 target_include_directories(wrenchcert_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(wrenchcert_tests PRIVATE wrenchcert::wrenchcert wrenchcert_oracle GTest::gtest GTest::gtest_main)
 target_compile_definitions(wrenchcert_tests PRIVATE WRENCHCERT_HAVE_ORACLE=1)
