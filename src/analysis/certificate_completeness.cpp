@@ -6,6 +6,7 @@
 #include "analysis/certificate_completeness.h"
 
 #include "wrenchcert/case_io.h"
+#include "core/small_int.h"
 
 #include <algorithm>
 #include <cmath>
@@ -292,13 +293,14 @@ std::optional<json> HullMembership::witness(const RVec& target, bool homogeneous
   RVec k(F);
   std::vector<RVec> parts;
   for (const auto& fc : d_.force_controlled) parts.emplace_back(fc.A.cols);
-  Rational total = 0, t;
+  Rational total = 0, t, u;
   RVec sum(n);
-  auto axpy = [&t](RVec& y, const Rational& a, const RVec& x) {  // y += a x, zeros skipped
+  auto axpy = [&t, &u](RVec& y, const Rational& a, const RVec& x) {  // y += a x, zeros skipped
     for (std::size_t i = 0; i < x.size(); ++i)
       if (sgn(x[i]) != 0) {
-        mpq_mul(t.get_mpq_t(), a.get_mpq_t(), x[i].get_mpq_t());
-        mpq_add(y[i].get_mpq_t(), y[i].get_mpq_t(), t.get_mpq_t());
+        if (!mul_small_rational(t, a, x[i])) mpq_mul(t.get_mpq_t(), a.get_mpq_t(), x[i].get_mpq_t());
+        if (!add_small_rational(u, y[i], t, 1)) mpq_add(u.get_mpq_t(), y[i].get_mpq_t(), t.get_mpq_t());
+        mpq_swap(y[i].get_mpq_t(), u.get_mpq_t());
       }
   };
   for (std::size_t g = 0; g < G; ++g) {

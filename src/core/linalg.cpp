@@ -113,6 +113,13 @@ bool add_small(Rational& out, const Rational& a, const Rational& b, int sign) {
 
 }  // namespace
 
+namespace internal {
+bool mul_small_rational(Rational& out, const Rational& a, const Rational& b) { return mul_small(out, a, b); }
+bool add_small_rational(Rational& out, const Rational& a, const Rational& b, int sign) {
+  return add_small(out, a, b, sign);
+}
+}  // namespace internal
+
 RVec operator+(const RVec& a, const RVec& b) {
   if (a.size() != b.size()) throw std::invalid_argument("vector sum: length mismatch");
   RVec s(a.size());

@@ -1,5 +1,7 @@
 #include "wrenchcert/model.h"
 
+#include "core/small_int.h"
+
 #include <stdexcept>
 
 namespace wrenchcert {
@@ -15,16 +17,37 @@ const char* to_string(ContactKind k) {
 
 const char* to_string(PyramidFit f) { return f == PyramidFit::inscribed ? "inscribed" : "circumscribed"; }
 
+namespace {
+
+// a - b and a * b on machine words when the parts fit (the same canonical
+// values as GMP's; most positions and pyramid edges are short rationals).
+Rational minus(const Rational& a, const Rational& b) {
+  Rational r;
+  if (!internal::add_small_rational(r, a, b, -1)) r = a - b;
+  return r;
+}
+Rational times(const Rational& a, const Rational& b) {
+  Rational r;
+  if (!internal::mul_small_rational(r, a, b)) r = a * b;
+  return r;
+}
+
+}  // namespace
+
 RVec contact_wrench(const Model& m, const RVec& position, const RVec& force) {
   const RVec& o = m.reference_point;
   if (m.dimension == 2) {
-    Rational rx = position[0] - o[0], ry = position[1] - o[1];
-    return {force[0], force[1], rx * force[1] - ry * force[0]};
+    const Rational rx = minus(position[0], o[0]), ry = minus(position[1], o[1]);
+    return {force[0], force[1], minus(times(rx, force[1]), times(ry, force[0]))};
   }
   if (m.dimension == 3) {
-    RVec r = position - o;
-    return {force[0], force[1], force[2],
-            r[1] * force[2] - r[2] * force[1], r[2] * force[0] - r[0] * force[2], r[0] * force[1] - r[1] * force[0]};
+    const RVec r = position - o;
+    return {force[0],
+            force[1],
+            force[2],
+            minus(times(r[1], force[2]), times(r[2], force[1])),
+            minus(times(r[2], force[0]), times(r[0], force[2])),
+            minus(times(r[0], force[1]), times(r[1], force[0]))};
   }
   throw std::logic_error("contact_wrench: model has no geometry (matrix mode)");
 }

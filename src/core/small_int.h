@@ -48,6 +48,13 @@ inline bool narrow(i128 x, i64& out) {
 /// An exact Integer from an __int128.
 Integer to_integer(i128 x);
 
+/// out = a * b and out = a + sign b (sign = +-1) on machine words, for
+/// canonical a, b with int64 parts; the result is canonical, the value GMP
+/// gives.  False (out unspecified) when a part or the result leaves int64:
+/// the caller then uses GMP.  (src/core/linalg.cpp; out must not alias.)
+bool mul_small_rational(Rational& out, const Rational& a, const Rational& b);
+bool add_small_rational(Rational& out, const Rational& a, const Rational& b, int sign);
+
 /// sum a[k] b[k] exactly in __int128; false when a partial sum overflows.
 /// (Each product of two values in the int64 range fits: |a b| < 2^126.)
 inline bool dot_small(const i64* a, const i64* b, std::size_t n, i128& out) {
