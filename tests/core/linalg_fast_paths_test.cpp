@@ -4,6 +4,7 @@
 // sums whose common denominator leaves int64, and long numbers that must take
 // the GMP route.  Every comparison is exact.
 #include "wrenchcert/linalg.h"
+#include "core/small_int.h"
 
 #include <gtest/gtest.h>
 
@@ -149,4 +150,56 @@ TEST(LinalgFastPaths, VectorSumDifferenceAndScalingEqualGmp) {
       ASSERT_EQ(scaled[k].get_num(), em.get_num());
     }
   }
+}
+
+// RMat * RVec goes row by row through dot's machine-word path (and its GMP
+// fallback): equal to the naive rational sums, long entries included.
+TEST(LinalgFastPaths, MatrixVectorEqualsNaiveRationalSums) {
+  std::mt19937_64 rng(4051);
+  for (int round = 0; round < 500; ++round) {
+    const std::size_t rows = 1 + rng() % 7, cols = 1 + rng() % 7;
+    const long num = round % 3 == 0 ? 100 : (round % 3 == 1 ? 1L << 40 : INT64_MAX);
+    RMat m(rows, cols);
+    for (std::size_t i = 0; i < rows; ++i) {
+      const RVec r = random_vector(rng, cols, num, round % 2 ? 60 : (1L << 33));
+      for (std::size_t j = 0; j < cols; ++j) m(i, j) = r[j];
+    }
+    const RVec x = random_vector(rng, cols, num, 97);
+    const RVec y = m * x;
+    ASSERT_EQ(y.size(), rows);
+    for (std::size_t i = 0; i < rows; ++i) ASSERT_EQ(y[i], naive_dot(m.row(i), x)) << "round " << round;
+  }
+}
+
+// The exported machine-word product and sum: when they answer, the value is
+// GMP's and canonical (== on mpq compares canonical forms); near 2^63 they
+// may decline, never answer wrongly.
+TEST(LinalgFastPaths, SmallRationalProductAndSum) {
+  std::mt19937_64 rng(77);
+  const Rational max = from_text("9223372036854775807"), inv_prime = from_text("1/9223372036854775783");
+  std::vector<Rational> special{max, -max, inv_prime, -inv_prime, Rational(0), Rational(1), from_text("-9223372036854775808"),
+                                from_text("123456789012345678901234567890/7")};
+  int answered = 0;
+  for (int round = 0; round < 20000; ++round) {
+    Rational a, b;
+    if (round < 64) {
+      a = special[static_cast<std::size_t>(round % 8)];
+      b = special[static_cast<std::size_t>(round / 8)];
+    } else {
+      const long num = round % 2 ? 1000 : INT64_MAX;
+      a = random_vector(rng, 1, num, round % 3 ? 1000 : (1L << 40))[0];
+      b = random_vector(rng, 1, num, 1000)[0];
+    }
+    Rational out;
+    if (internal::mul_small_rational(out, a, b)) {
+      ++answered;
+      ASSERT_EQ(out, Rational(a * b)) << a << " * " << b;
+    }
+    for (int sign : {1, -1})
+      if (internal::add_small_rational(out, a, b, sign)) {
+        ++answered;
+        ASSERT_EQ(out, Rational(sign > 0 ? Rational(a + b) : Rational(a - b))) << a << (sign > 0 ? " + " : " - ") << b;
+      }
+  }
+  EXPECT_GT(answered, 20000);
 }
