@@ -2,6 +2,7 @@
 // proposes which facets are tight, the exact KKT conditions decide
 // (analysis/nearest_point.h; docs/theory.md, "non-equilibrium").
 #include "analysis/nearest_point.h"
+#include "core/small_int.h"
 
 #include <algorithm>
 #include <cmath>
@@ -251,8 +252,32 @@ std::optional<UniqueL1Minimum> nearest_point_z1_from_facets(const Polyhedron& P,
   std::vector<Integer> Ki(K.data.size());
   for (std::size_t k = 0; k < Ki.size(); ++k) Ki[k] = K.data[k].get_num() * (l / K.data[k].get_den());
   Integer t;
+  // Ki in int64 when it fits: then each entry of a^T Ki is an __int128 sum
+  // (overflow-checked; GMP below otherwise), the same integers.
+  std::vector<i64> ki_small(Ki.size());
+  bool ki_is_small = true;
+  for (std::size_t k = 0; k < Ki.size() && ki_is_small; ++k) ki_is_small = to_small(Ki[k], ki_small[k]);
+  std::vector<i64> a_small(n);
+  auto row_small = [&](const RVec& a, RVec& r) {
+    if (!ki_is_small) return false;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!to_small(a[i].get_num(), a_small[i])) return false;
+    for (std::size_t j = 0; j < n; ++j) {
+      i128 sum = 0;
+      for (std::size_t i = 0; i < n; ++i)
+        if (__builtin_add_overflow(sum, static_cast<i128>(a_small[i]) * ki_small[i * n + j], &sum)) return false;
+      i64 v;
+      if (narrow(sum, v)) mpq_set_si(r[j].get_mpq_t(), v, 1);
+      else r[j] = Rational(to_integer(sum));
+    }
+    return true;
+  };
   auto row = [&](const RVec& a, std::vector<RVec>& out) {
     RVec r(n);
+    if (row_small(a, r)) {
+      out.push_back(std::move(r));
+      return;
+    }
     for (std::size_t j = 0; j < n; ++j) {
       t = 0;
       for (std::size_t i = 0; i < n; ++i)

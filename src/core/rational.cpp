@@ -177,7 +177,22 @@ std::optional<Rational> exact_sqrt(const Rational& q) {
   return r;
 }
 
-double to_double(const Rational& q) { return q.get_d(); }
+// mpq_get_d (truncation toward zero) without GMP when both parts are below
+// 2^53: then they are exact doubles, n / d is the rounded quotient, and the
+// fma residual n - q d is exact, so its sign says whether rounding went away
+// from zero; one step toward zero then gives the truncated value.  The same
+// double as get_d() bit for bit (GLPK's input, hence its bases, unchanged).
+double to_double(const Rational& q) {
+  const mpz_srcptr num = q.get_num_mpz_t(), den = q.get_den_mpz_t();
+  constexpr mp_limb_t kExact = mp_limb_t(1) << 53;
+  if (mpz_size(num) <= 1 && mpz_size(den) == 1 && mpz_getlimbn(num, 0) < kExact && mpz_getlimbn(den, 0) < kExact) {
+    const double n = static_cast<double>(mpz_getlimbn(num, 0)), d = static_cast<double>(mpz_getlimbn(den, 0));
+    double v = n / d;
+    if (std::fma(-v, d, n) < 0) v = std::nextafter(v, 0.0);  // v > n / d >= 0
+    return mpz_sgn(num) < 0 ? -v : v;
+  }
+  return q.get_d();
+}
 
 std::optional<double> to_normal_double(const Rational& q) {
   if (q == 0) return 0.0;

@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <random>
+
 using wrenchcert::parse_rational;
 using wrenchcert::Rational;
 
@@ -101,4 +104,39 @@ TEST(ExactJson, InvalidDocumentsStayInvalid) {
   for (const char* bad : {R"({ 1: 2})", R"({"a": 01})", R"({"a": 1.})", R"({"a": NaN})", R"({"a": -Infinity})",
                           R"({"a": 1, })", R"([1 2])", R"({"a": 1} x)", R"({"a": 1, "a": 2})", ""})
     EXPECT_THROW(wrenchcert::parse_json_exact(bad, "t"), wrenchcert::InputError) << bad;
+}
+
+// to_double's machine-word path must give get_d()'s double bit for bit
+// (truncation toward zero: GLPK's inputs, hence its bases, must not move):
+// random parts around 2^53 (where the path ends), exact quotients, and
+// quotients whose rounding to nearest goes away from zero.
+TEST(Rational, ToDoubleIsGetDBitForBit) {
+  std::mt19937_64 rng(53);
+  auto same = [](const Rational& q) {
+    const double a = wrenchcert::to_double(q), b = q.get_d();
+    return std::memcmp(&a, &b, sizeof a) == 0;
+  };
+  const long p53 = 1L << 53;
+  const std::vector<long> edge{0, 1, 2, 3, 7, 10, p53 - 1, p53, p53 + 1, (1L << 62) + 11, INT64_MAX};
+  for (long n : edge)
+    for (long d : edge) {
+      if (d == 0) continue;
+      for (long sign : {1L, -1L}) {
+        Rational q(wrenchcert::Integer(n) * sign, wrenchcert::Integer(d));
+        q.canonicalize();
+        EXPECT_TRUE(same(q)) << q;
+      }
+    }
+  for (int round = 0; round < 200000; ++round) {
+    const int bits = 1 + static_cast<int>(rng() % 56);
+    const long n = static_cast<long>(rng() >> (64 - bits)) * (rng() % 2 ? 1 : -1);
+    const long d = 1 + static_cast<long>(rng() >> (64 - 1 - static_cast<int>(rng() % 55)));
+    Rational q(n, d);
+    q.canonicalize();
+    ASSERT_TRUE(same(q)) << q;
+  }
+  // 1/3, 2/3: nearest rounds up (away from zero) for one of them.
+  EXPECT_TRUE(same(Rational(1, 3)));
+  EXPECT_TRUE(same(Rational(2, 3)));
+  EXPECT_TRUE(same(Rational(-2, 3)));
 }
