@@ -187,6 +187,7 @@ struct Faces {
         if (common < k - 2) continue;
         if (simplicial && common != k - 2) continue;  // f n g proper, so |f n g| <= k - 2
         Face r;
+        r.reserve(static_cast<std::size_t>(common));  // |f n g| = common: no regrowth
         std::set_intersection(F.begin(), F.end(), list[o].begin(), list[o].end(), std::back_inserter(r));
         meets.push_back(std::move(r));
       }
