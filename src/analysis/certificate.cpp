@@ -1,6 +1,8 @@
-// Building certificates (docs/certificates.md).  The witnesses come from
-// exact LPs (exact_lp.h) over the wrench data; the finished certificate is
-// run through the rational-only checker before it leaves this file.
+// Building certificates (docs/certificates.md).  The witnesses come from the
+// exact hull where they can (memberships by ray shooting, the z1 dual of the
+// facet route; docs/theory.md section 4) and from exact LPs (exact_lp.h) over the
+// wrench data otherwise; the finished certificate is run through the
+// rational-only checker before it leaves this file.
 #include "wrenchcert/certificate.h"
 
 #include "wrenchcert/case_io.h"
