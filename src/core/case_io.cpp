@@ -345,6 +345,7 @@ Model parse_case(const std::string& text, const std::string& source, const Input
   std::set<std::string> names;
   NumberWorkMeter meter(limits.max_number_work);
   const std::size_t object_bits = vector_bits(m.reference_point);
+  m.contacts.reserve(count);  // (count is within --max-contacts)
   for (std::size_t i = 0; i < count; ++i) {
     Contact ct = read_contact(cs.at(i), m.dimension, mu, edges, m.pyramid_fit, limits, meter, object_bits);
     if (!names.insert(ct.name).second) cs.at(i).at("name").fail("contact names must be unique; \"" + ct.name + "\" repeats");
