@@ -51,45 +51,6 @@ std::vector<PartWitnesses> part_witnesses(const WrenchData& d) {
   return out;
 }
 
-// The witness the hull's construction gives, or nullopt (then an LP finds one).
-std::optional<json> direct_witness(const WrenchData& d, const std::vector<PartWitnesses>& pw, const Generator& g) {
-  const std::size_t F = d.free.size(), J = d.force_controlled.size();
-  if (g.is_point) {
-    if (g.sources.size() != J) return std::nullopt;
-    json parts = json::array();
-    RVec sum = d.q_known;
-    for (std::size_t j = 0; j < J; ++j) {
-      const auto [contact, image] = g.sources[j];
-      if (contact != d.force_controlled[j].contact || image < 0 ||
-          static_cast<std::size_t>(image) >= pw[j].image_vertex.size())
-        return std::nullopt;
-      const RVec& k = pw[j].image_vertex[static_cast<std::size_t>(image)];
-      sum = sum + d.force_controlled[j].GC * k;
-      parts.push_back(exact_vector_json(k));
-    }
-    if (sum != g.w) return std::nullopt;
-    return json{{"point", exact_vector_json(g.w)}, {"k", exact_vector_json(RVec(F))}, {"k_parts", parts}};
-  }
-  if (g.sources.size() != 1) return std::nullopt;
-  const auto [contact, edge] = g.sources[0];
-  if (edge >= 0) {  // a free column
-    for (std::size_t i = 0; i < F; ++i)
-      if (d.free[i].contact == contact && d.free[i].edge == edge && d.free[i].wrench == g.w)
-        return json{{"free_column", i}};
-    return std::nullopt;
-  }
-  for (std::size_t j = 0; j < J; ++j) {  // ray -1 - r of a force-controlled part
-    const std::size_t r = static_cast<std::size_t>(-1 - edge);
-    if (d.force_controlled[j].contact != contact || r >= pw[j].rays.size()) continue;
-    if (d.force_controlled[j].GC * pw[j].rays[r] != g.w) return std::nullopt;
-    json parts = json::array();
-    for (std::size_t i = 0; i < J; ++i)
-      parts.push_back(exact_vector_json(i == j ? pw[j].rays[r] : RVec(d.force_controlled[i].A.cols)));
-    return json{{"direction", exact_vector_json(g.w)}, {"k", exact_vector_json(RVec(F))}, {"k_parts", parts}};
-  }
-  return std::nullopt;
-}
-
 // A double near q, for guidance only (one-limb parts without GMP's
 // correctly rounded conversion).
 double guide(const Rational& q) {
@@ -102,7 +63,7 @@ double guide(const Rational& q) {
 }
 
 // The numeric witness of generator g (k of the free columns, k_parts), or
-// nullopt: the same reading of the hull's construction as direct_witness.
+// nullopt: what the hull's construction says g is made of.
 std::optional<std::pair<RVec, std::vector<RVec>>> generator_parts(const WrenchData& d,
                                                                    const std::vector<PartWitnesses>& pw,
                                                                    const Generator& g) {
@@ -142,6 +103,23 @@ std::optional<std::pair<RVec, std::vector<RVec>>> generator_parts(const WrenchDa
     return out;
   }
   return std::nullopt;
+}
+
+// The witness the hull's construction gives, or nullopt (then an LP finds one):
+// generator_parts' reading, as JSON (a free column by its index).
+std::optional<json> direct_witness(const WrenchData& d, const std::vector<PartWitnesses>& pw, const Generator& g) {
+  auto p = generator_parts(d, pw, g);
+  if (!p) return std::nullopt;
+  if (!g.is_point && g.sources[0].second >= 0) {
+    for (std::size_t i = 0; i < p->first.size(); ++i)
+      if (p->first[i] != 0) return json{{"free_column", i}};
+    return std::nullopt;
+  }
+  json k_parts = json::array();
+  for (const auto& k : p->second) k_parts.push_back(exact_vector_json(k));
+  return json{{g.is_point ? "point" : "direction", exact_vector_json(g.w)},
+              {"k", exact_vector_json(RVec(d.free.size()))},
+              {"k_parts", k_parts}};
 }
 
 }  // namespace
