@@ -825,10 +825,86 @@ std::optional<std::vector<ConeFacet>> filtered_cone_facets(const ConeFacetBuilde
       approx.push_back(std::move(x));
     }
     approx_points = std::move(approx);
-    bool exceeded = false;
-    proposals = float_hull_candidates(approx_points, QhullProposal::merged, qhull_limits(max_facets, dim - 1), &exceeded);
-    if (exceeded) facet_limit_exceeded(max_facets);
   }
+  auto full_proposals = [&]() -> std::optional<std::vector<std::vector<std::size_t>>> {
+    if (dim == 2) return std::nullopt;
+    bool exceeded = false;
+    auto out = float_hull_candidates(approx_points, QhullProposal::merged, qhull_limits(max_facets, dim - 1), &exceeded);
+    if (exceeded) facet_limit_exceeded(max_facets);
+    return out;
+  };
+  auto apex_proposals = [&]() -> std::optional<std::vector<std::vector<std::size_t>>> {
+    if (dim < 4) return std::nullopt;
+    std::size_t apex = representative.size();
+    for (std::size_t u = 0; u < representative.size(); ++u)
+      if (sgn(builder.generators()[active[representative[u]]].back()) != 0) {
+        if (apex != representative.size()) return std::nullopt;  // two points: not a pyramid
+        apex = u;
+      }
+    if (apex == representative.size()) return std::nullopt;
+    const std::size_t h = approx_points.front().size();
+    std::vector<std::size_t> rays;
+    for (std::size_t u = 0; u < representative.size(); ++u)
+      if (u != apex) rays.push_back(u);
+    if (rays.size() < h) return std::nullopt;
+    // Coordinates in the base: an orthonormal basis of the rays' points
+    // minus their centroid (Gram-Schmidt, largest residual first).  Only a
+    // proposal: the exact facets and the completeness proof decide.
+    std::vector<double> m(h, 0.0);
+    for (auto u : rays)
+      for (std::size_t k = 0; k < h; ++k) m[k] += approx_points[u][k] / static_cast<double>(rays.size());
+    std::vector<std::vector<double>> res;
+    for (auto u : rays) {
+      std::vector<double> v(h);
+      for (std::size_t k = 0; k < h; ++k) v[k] = approx_points[u][k] - m[k];
+      res.push_back(std::move(v));
+    }
+    std::vector<std::vector<double>> basis;
+    std::vector<std::vector<double>> work = res;
+    for (std::size_t b = 0; b + 1 < h; ++b) {
+      std::size_t best = 0;
+      double best_norm = -1;
+      for (std::size_t i = 0; i < work.size(); ++i) {
+        double n2 = 0;
+        for (double x : work[i]) n2 += x * x;
+        if (n2 > best_norm) best_norm = n2, best = i;
+      }
+      if (!(best_norm > 0)) return std::nullopt;
+      std::vector<double> e = work[best];
+      const double norm = std::sqrt(best_norm);
+      for (double& x : e) x /= norm;
+      for (auto& w : work) {
+        double d = 0;
+        for (std::size_t k = 0; k < h; ++k) d += w[k] * e[k];
+        for (std::size_t k = 0; k < h; ++k) w[k] -= d * e[k];
+      }
+      basis.push_back(std::move(e));
+    }
+    std::vector<std::vector<double>> base;
+    for (const auto& v : res) {
+      std::vector<double> x;
+      for (const auto& e : basis) {
+        double d = 0;
+        for (std::size_t k = 0; k < h; ++k) d += v[k] * e[k];
+        x.push_back(d);
+      }
+      base.push_back(std::move(x));
+    }
+    bool exceeded = false;
+    auto ridges = float_hull_candidates(base, QhullProposal::merged, qhull_limits(max_facets, static_cast<int>(h) - 1), &exceeded);
+    if (exceeded) facet_limit_exceeded(max_facets);
+    if (!ridges) return std::nullopt;
+    std::vector<std::vector<std::size_t>> out;
+    out.reserve(ridges->size() + 1);
+    out.push_back(rays);  // the base itself
+    for (const auto& r : *ridges) {
+      std::vector<std::size_t> ids{apex};
+      for (auto i : r) ids.push_back(rays[i]);
+      std::sort(ids.begin(), ids.end());
+      out.push_back(std::move(ids));
+    }
+    return out;
+  };
 
   std::vector<ConeFacet> facets;
   std::map<std::vector<int>, std::size_t> seen;  // tight set -> facet
@@ -940,6 +1016,16 @@ std::optional<std::vector<ConeFacet>> filtered_cone_facets(const ConeFacetBuilde
     }
     return facets_complete(on_slice, ModVectors(distinct_coords), dim);
   };
+  // P = {p} + cone(rays): the slice is a pyramid, apex p over the rays'
+  // points, whose base (the face at infinity) holds every ray point.  qhull
+  // assembles such a base merge by merge, each merge costing in proportion
+  // to it; so the rays' points alone, in the base's own h - 1 coordinates,
+  // are given to qhull, and each proposal is lifted through the apex.
+  if (auto lifted = apex_proposals()) {
+    accept(*lifted, true);
+    if (complete()) return facets;
+  }
+  if (!proposals) proposals = full_proposals();
   if (!proposals) return std::nullopt;
   accept(*proposals, dim > 2);
   if (complete()) return facets;
