@@ -106,3 +106,29 @@ TEST(CliffRoutes, ABowlIsStillProvedPointedWithoutLineality) {
   EXPECT_EQ(a.internal_force.verdict, InternalForceVerdict::never);
   EXPECT_NE(a.internal_force.lp_route, InternalForceLpRoute::exact_lp);
 }
+
+// P = {p} + cone(rays) (no force-controlled contact): the slice is a pyramid
+// over the rays' points, and qhull proposes the rays' facets in the base's
+// own coordinates, each lifted through the apex (filtered_hull.cpp).  On
+// these two cases the full slice's proposals did not verify and the CGAL
+// hull was used; now the qhull route proves them, with the same facets as
+// the exact CGAL hull (an independent route).
+TEST(CliffRoutes, APyramidsBaseIsProposedInItsOwnCoordinates) {
+  for (const char* rel : {"borderline/thin_friction_many_contacts.json", "peers/hpp_binding_accelerated.json"}) {
+    SCOPED_TRACE(rel);
+    const Model m = load_case(std::string(WRENCHCERT_SOURCE_DIR) + "/cases/" + rel);
+    const WrenchData d = wrench_data(m);
+    ASSERT_TRUE(d.force_controlled.empty());
+    const Polyhedron fast = build_polyhedron(d);
+    EXPECT_EQ(fast.construction.route, HullRoute::qhull_verified);
+    HullOptions cgal;
+    cgal.method = HullMethod::cgal;
+    const Polyhedron exact = build_polyhedron(d, cgal);
+    EXPECT_NE(exact.construction.route, HullRoute::qhull_verified);
+    ASSERT_EQ(fast.facets.size(), exact.facets.size());
+    for (std::size_t i = 0; i < fast.facets.size(); ++i) {
+      EXPECT_EQ(fast.facets[i].a, exact.facets[i].a);
+      EXPECT_EQ(fast.facets[i].b, exact.facets[i].b);
+    }
+  }
+}
