@@ -17,7 +17,6 @@ extern "C" {
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <string>
 #include <memory>
@@ -993,7 +992,7 @@ std::optional<std::vector<ConeFacet>> filtered_cone_facets(const ConeFacetBuilde
     }
     // Repair a few fused facets; when many proposals fail, qhull has lost the
     // input's combinatorics and the exact hull is the cheaper route.
-    if (repairing && failed.size() <= std::max<std::size_t>(4, candidates.size() / (getenv("WC_REP") ? std::atoi(getenv("WC_REP")) : 64)))
+    if (repairing && failed.size() <= std::max<std::size_t>(4, candidates.size() / 64))
       for (const auto* ids : failed) repair(*ids);
   };
   std::vector<RVec> distinct_coords;
