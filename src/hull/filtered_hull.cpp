@@ -1,6 +1,7 @@
 #include "hull/filtered_hull.h"
 
 #include "hull/cgal_hull.h"
+#include "hull/float_basis.h"
 #include "hull/hull_limits.h"
 
 #include "core/small_int.h"
@@ -861,22 +862,8 @@ std::optional<std::vector<ConeFacet>> filtered_cone_facets(const ConeFacetBuilde
     std::vector<std::vector<double>> basis;
     std::vector<std::vector<double>> work = res;
     for (std::size_t b = 0; b + 1 < h; ++b) {
-      std::size_t best = 0;
-      double best_norm = -1;
-      for (std::size_t i = 0; i < work.size(); ++i) {
-        double n2 = 0;
-        for (double x : work[i]) n2 += x * x;
-        if (n2 > best_norm) best_norm = n2, best = i;
-      }
-      if (!(best_norm > 0)) return std::nullopt;
-      std::vector<double> e = work[best];
-      const double norm = std::sqrt(best_norm);
-      for (double& x : e) x /= norm;
-      for (auto& w : work) {
-        double d = 0;
-        for (std::size_t k = 0; k < h; ++k) d += w[k] * e[k];
-        for (std::size_t k = 0; k < h; ++k) w[k] -= d * e[k];
-      }
+      std::vector<double> e;
+      if (!gram_schmidt_pivot(work, 0.0, &e)) return std::nullopt;
       basis.push_back(std::move(e));
     }
     std::vector<std::vector<double>> base;

@@ -1,5 +1,7 @@
 #include "hull/lineality.h"
 
+#include "hull/float_basis.h"
+
 #include "hull/float_guidance.h"
 #include "hull/exact_lp.h"
 #include "hull/filtered_hull.h"
@@ -237,23 +239,9 @@ std::optional<SpanningDependency> float_guided_spanning_dependency(const std::ve
   }
   std::vector<std::size_t> basis;
   for (std::size_t step = 0; step < n; ++step) {
-    std::size_t best = R;
-    double best_norm = 1e-9;
-    for (std::size_t i = 0; i < R; ++i) {
-      double s = 0;
-      for (double x : residual[i]) s += x * x;
-      if (s > best_norm) best_norm = s, best = i;
-    }
-    if (best == R) return std::nullopt;  // not full rank in double: not this way
-    basis.push_back(best);
-    std::vector<double> e = residual[best];
-    const double len = std::sqrt(best_norm);
-    for (double& x : e) x /= len;
-    for (auto& r : residual) {
-      double d = 0;
-      for (std::size_t k = 0; k < n; ++k) d += r[k] * e[k];
-      for (std::size_t k = 0; k < n; ++k) r[k] -= d * e[k];
-    }
+    auto best = gram_schmidt_pivot(residual, 1e-9, nullptr);
+    if (!best) return std::nullopt;  // not full rank in double: not this way
+    basis.push_back(*best);
   }
   RVec minus_sum(n);
   for (std::size_t i : basis) minus_sum = minus_sum - rays[i];
