@@ -93,6 +93,7 @@ add_library(wrenchcert_hull STATIC
   src/hull/exact_lp.cpp
   src/hull/origin_in_hull.cpp
   src/hull/float_guidance.cpp
+  src/hull/l1_lexmin.cpp
   src/hull/guided_lp.cpp
   src/hull/glpk.cpp
   src/hull/hull_limits.cpp

@@ -53,6 +53,7 @@ add_executable(wrenchcert_tests
   internal_force_test.cpp
   lineality_test.cpp
   nearest_point_test.cpp
+  l1_lexmin_test.cpp
   polyhedron_test.cpp
   properties_test.cpp
   quality_test.cpp

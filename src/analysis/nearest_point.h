@@ -5,6 +5,7 @@
 
 #include "hull/exact_lp.h"
 #include "hull/float_guidance.h"
+#include "hull/l1_lexmin.h"
 #include "wrenchcert/polyhedron.h"
 
 #include <optional>
@@ -31,9 +32,6 @@ ProgramSolution nearest_point_program(const Polyhedron& P, const RMat* metric_in
 /// origin is in P.  Source: nearest_point_guided.cpp.
 std::optional<RVec> nearest_point_from_facets(const Polyhedron& P, const RMat& M);
 
-/// The exact half of nearest_point_from_facets: the KKT point for the given
-/// proposal of tight facets (indices into P.facets), or nullopt when it
-/// fails any condition.
 /// min |u|_1 over Q = K u in P (K nonsingular), from P's facets and
 /// equations (rows a^T K): the unique optimum u and its value, or nullopt
 /// when float_guided_unique_l1_minimum (hull/float_guidance.h) cannot prove
@@ -41,6 +39,17 @@ std::optional<RVec> nearest_point_from_facets(const Polyhedron& P, const RMat& M
 /// solver returns.
 std::optional<UniqueL1Minimum> nearest_point_z1_from_facets(const Polyhedron& P, const RMat& K);
 
+/// min |u|_1 over Q = K u in P (K nonsingular; P non-empty): the value and
+/// the lexicographically smallest minimiser u (hull/l1_lexmin.h), so that
+/// K u is one well-defined point when the minimisers form a face; with the
+/// dual its route verified, when it has one.  Always answers (floats
+/// propose, CGAL's exact solver is the last try); InternalError only on a
+/// violated precondition.
+LexicographicL1Minimum nearest_point_z1(const Polyhedron& P, const RMat& K);
+
+/// The exact half of nearest_point_from_facets: the KKT point for the given
+/// proposal of tight facets (indices into P.facets), or nullopt when it
+/// fails any condition.
 std::optional<RVec> nearest_point_kkt(const Polyhedron& P, const RMat& M, const std::vector<std::size_t>& tight);
 
 }  // namespace wrenchcert::internal

@@ -3,6 +3,7 @@
 // (analysis/nearest_point.h; docs/theory.md, "non-equilibrium").
 #include "analysis/nearest_point.h"
 #include "core/small_int.h"
+#include "wrenchcert/error.h"
 
 #include <algorithm>
 #include <cmath>
@@ -242,11 +243,18 @@ std::optional<RVec> nearest_point_kkt(const Polyhedron& P, const RMat& M, const 
   return q;
 }
 
-std::optional<UniqueL1Minimum> nearest_point_z1_from_facets(const Polyhedron& P, const RMat& K) {
+namespace {
+
+// z1's program in u (Q = K u): rows a^T K u <= b per facet and e^T K u = c
+// per equation.  With K = Ki / l (Ki integer) and integer facet normals the
+// rows are (a^T Ki) u <= l b: the same constraints in integer arithmetic.
+struct L1Rows {
+  std::vector<RVec> le, eq;
+  RVec b_le, b_eq;
+};
+
+L1Rows z1_rows(const Polyhedron& P, const RMat& K) {
   const std::size_t n = static_cast<std::size_t>(P.n);
-  if (P.empty || K.rows != n || K.cols != n) return std::nullopt;
-  // Rows a^T K with K = Ki / l (Ki integer; facet normals are integers):
-  // (a^T Ki) u <= l b is the same constraint in integer arithmetic.
   Integer l = 1;
   for (const auto& x : K.data) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), x.get_den().get_mpz_t());
   std::vector<Integer> Ki(K.data.size());
@@ -261,7 +269,7 @@ std::optional<UniqueL1Minimum> nearest_point_z1_from_facets(const Polyhedron& P,
   auto row_small = [&](const RVec& a, RVec& r) {
     if (!ki_is_small) return false;
     for (std::size_t i = 0; i < n; ++i)
-      if (!to_small(a[i].get_num(), a_small[i])) return false;
+      if (a[i].get_den() != 1 || !to_small(a[i].get_num(), a_small[i])) return false;
     for (std::size_t j = 0; j < n; ++j) {
       i128 sum = 0;
       for (std::size_t i = 0; i < n; ++i)
@@ -272,40 +280,57 @@ std::optional<UniqueL1Minimum> nearest_point_z1_from_facets(const Polyhedron& P,
     }
     return true;
   };
+  // a^T Ki in rationals: a normal that is not an integer vector (facet
+  // normals are primitive integers; this keeps the rows right regardless).
+  Rational q;
   auto row = [&](const RVec& a, std::vector<RVec>& out) {
     RVec r(n);
-    if (row_small(a, r)) {
-      out.push_back(std::move(r));
-      return;
-    }
-    for (std::size_t j = 0; j < n; ++j) {
-      t = 0;
-      for (std::size_t i = 0; i < n; ++i)
-        if (sgn(Ki[i * n + j]) != 0 && sgn(a[i]) != 0)
-          mpz_addmul(t.get_mpz_t(), a[i].get_num().get_mpz_t(), Ki[i * n + j].get_mpz_t());
-      r[j] = Rational(t);
+    if (!row_small(a, r)) {
+      for (std::size_t j = 0; j < n; ++j) {
+        q = 0;
+        for (std::size_t i = 0; i < n; ++i)
+          if (sgn(Ki[i * n + j]) != 0 && sgn(a[i]) != 0) q += a[i] * Rational(Ki[i * n + j]);
+        r[j] = q;
+      }
     }
     out.push_back(std::move(r));
   };
-  std::vector<RVec> le, eq;
-  RVec b_le, b_eq;
-  le.reserve(P.facets.size());
-  b_le.reserve(P.facets.size());
+  L1Rows rows;
+  rows.le.reserve(P.facets.size());
+  rows.b_le.reserve(P.facets.size());
   for (const auto& f : P.facets) {
-    if (f.a.size() != n) return std::nullopt;
-    for (const auto& x : f.a)
-      if (x.get_den() != 1) return std::nullopt;  // normals are primitive integers
-    row(f.a, le);
-    b_le.push_back(f.b * l);
+    row(f.a, rows.le);
+    rows.b_le.push_back(f.b * l);
   }
   for (const auto& e : P.equations) {
-    if (e.a.size() != n) return std::nullopt;
-    for (const auto& x : e.a)
-      if (x.get_den() != 1) return std::nullopt;
-    row(e.a, eq);
-    b_eq.push_back(e.b * l);
+    row(e.a, rows.eq);
+    rows.b_eq.push_back(e.b * l);
   }
-  return float_guided_unique_l1_minimum(le, b_le, eq, b_eq, n);
+  return rows;
+}
+
+bool z1_program_shapes(const Polyhedron& P, const RMat& K) {
+  const std::size_t n = static_cast<std::size_t>(P.n);
+  if (P.empty || n == 0 || K.rows != n || K.cols != n) return false;
+  for (const auto& f : P.facets)
+    if (f.a.size() != n) return false;
+  for (const auto& e : P.equations)
+    if (e.a.size() != n) return false;
+  return true;
+}
+
+}  // namespace
+
+std::optional<UniqueL1Minimum> nearest_point_z1_from_facets(const Polyhedron& P, const RMat& K) {
+  if (!z1_program_shapes(P, K)) return std::nullopt;
+  L1Rows r = z1_rows(P, K);
+  return float_guided_unique_l1_minimum(r.le, r.b_le, r.eq, r.b_eq, static_cast<std::size_t>(P.n));
+}
+
+LexicographicL1Minimum nearest_point_z1(const Polyhedron& P, const RMat& K) {
+  if (!z1_program_shapes(P, K)) internal_error("nearest_point_z1", "P is empty or its shapes differ from K's");
+  L1Rows r = z1_rows(P, K);
+  return lexicographic_l1_minimum(r.le, r.b_le, r.eq, r.b_eq, static_cast<std::size_t>(P.n));
 }
 
 }  // namespace wrenchcert::internal

@@ -299,18 +299,12 @@ StabilityResult analyze_stability(const Model& model, const WrenchData& data, co
   r.z.basis = MeasureBasis::nearest_point_qp;
   r.weakest_direction = Minv * q;
   if (r.z1_factor) {
-    // min |u|_1 over Q = K u in P, from P's facets: only a provably unique
-    // optimum is taken, so Q is the point the LP over the generators gives.
-    if (auto u = nearest_point_z1_from_facets(P, *r.z1_factor)) {
-      r.nearest_point_z1 = *r.z1_factor * u->u;
-      r.z1 = measure_from_squared(-1, u->value * u->value);
-      r.z1_dual = std::move(u->s);
-    } else {
-      RMat kinv = inverse(*r.z1_factor);
-      ProgramSolution s1 = nearest_point_program(P, nullptr, &kinv);
-      r.nearest_point_z1 = RVec(s1.x.begin(), s1.x.begin() + static_cast<long>(n));
-      r.z1 = measure_from_squared(-1, s1.value * s1.value);
-    }
+    // min |u|_1 over Q = K u in P, from P's facets; on ties the
+    // lexicographically smallest u, a point every exact solver reproduces.
+    LexicographicL1Minimum u = nearest_point_z1(P, *r.z1_factor);
+    r.nearest_point_z1 = *r.z1_factor * u.u;
+    r.z1 = measure_from_squared(-1, u.value * u.value);
+    r.z1_dual = std::move(u.s);
     r.z1.basis = MeasureBasis::nearest_point_lp;
   } else {
     r.z1.sign = -1;

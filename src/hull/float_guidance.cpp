@@ -118,39 +118,14 @@ std::optional<RVec> float_guided_separator(const std::vector<RVec>& vectors) {
   return primitive_integer(y);
 }
 
-std::optional<VerifiedOptimum> float_guided_minimum(const std::vector<RVec>& rows, const RVec& b, const RVec& c,
-                                                    const std::vector<bool>& nonneg) {
+namespace {
+
+// The exact proof of a GLPK basis (float_guided_minimum): x from the basic
+// columns, y from the basis' dual equations, then primal and dual
+// feasibility and equal values, all exactly.
+std::optional<VerifiedOptimum> verify_basis(const GlpkProblem& lp, const std::vector<RVec>& rows, const RVec& b,
+                                            const RVec& c, const std::vector<bool>& nonneg) {
   const std::size_t nv = c.size(), m = rows.size();
-  if (nv == 0 || m == 0 || b.size() != m || nonneg.size() != nv) return std::nullopt;
-  GlpkProblem lp = make_glpk_problem();
-  glp_set_obj_dir(lp.get(), GLP_MIN);
-  glp_add_rows(lp.get(), static_cast<int>(m));
-  glp_add_cols(lp.get(), static_cast<int>(nv));
-  std::vector<int> ia{0}, ja{0};
-  std::vector<double> ar{0.0};
-  for (std::size_t i = 0; i < m; ++i) {
-    if (rows[i].size() != nv) return std::nullopt;
-    const double rhs = to_double(b[i]);
-    if (!std::isfinite(rhs)) return std::nullopt;
-    glp_set_row_bnds(lp.get(), static_cast<int>(i) + 1, GLP_FX, rhs, rhs);
-    for (std::size_t j = 0; j < nv; ++j) {
-      if (rows[i][j] == 0) continue;
-      const double v = to_double(rows[i][j]);
-      if (!std::isfinite(v)) return std::nullopt;
-      ia.push_back(static_cast<int>(i) + 1);
-      ja.push_back(static_cast<int>(j) + 1);
-      ar.push_back(v);
-    }
-  }
-  for (std::size_t j = 0; j < nv; ++j) {
-    const double cj = to_double(c[j]);
-    if (!std::isfinite(cj)) return std::nullopt;
-    glp_set_obj_coef(lp.get(), static_cast<int>(j) + 1, cj);
-    glp_set_col_bnds(lp.get(), static_cast<int>(j) + 1, nonneg[j] ? GLP_LO : GLP_FR, 0.0, 0.0);
-  }
-  if (ar.size() > 1) glp_load_matrix(lp.get(), static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
-  glp_smcp parm = guidance_simplex_parameters(lp);
-  if (glp_simplex(lp.get(), &parm) != 0 || glp_get_status(lp.get()) != GLP_OPT) return std::nullopt;
   // Exact: x_B from A_B x_B = b; y from the dual equations of the basic
   // columns and of the free columns GLPK left nonbasic (at 0).
   std::vector<std::size_t> basic, tight;
@@ -214,6 +189,73 @@ std::optional<VerifiedOptimum> float_guided_minimum(const std::vector<RVec>& row
   out.value = dot(c, out.x);
   if (out.value != dot(b, out.y)) return std::nullopt;
   return out;
+}
+
+}  // namespace
+
+std::optional<VerifiedOptimum> float_guided_minimum(const std::vector<RVec>& rows, const RVec& b, const RVec& c,
+                                                    const std::vector<bool>& nonneg, const GuidedLpOptions& options) {
+  const std::size_t nv = c.size(), m = rows.size();
+  if (nv == 0 || m == 0 || b.size() != m || nonneg.size() != nv) return std::nullopt;
+  GlpkProblem lp = make_glpk_problem();
+  glp_set_obj_dir(lp.get(), GLP_MIN);
+  glp_add_rows(lp.get(), static_cast<int>(m));
+  glp_add_cols(lp.get(), static_cast<int>(nv));
+  std::vector<int> ia{0}, ja{0};
+  std::vector<double> ar{0.0};
+  for (std::size_t i = 0; i < m; ++i) {
+    if (rows[i].size() != nv) return std::nullopt;
+    const double rhs = to_double(b[i]);
+    if (!std::isfinite(rhs)) return std::nullopt;
+    glp_set_row_bnds(lp.get(), static_cast<int>(i) + 1, GLP_FX, rhs, rhs);
+    for (std::size_t j = 0; j < nv; ++j) {
+      if (rows[i][j] == 0) continue;
+      const double v = to_double(rows[i][j]);
+      if (!std::isfinite(v)) return std::nullopt;
+      ia.push_back(static_cast<int>(i) + 1);
+      ja.push_back(static_cast<int>(j) + 1);
+      ar.push_back(v);
+    }
+  }
+  for (std::size_t j = 0; j < nv; ++j) {
+    const double cj = to_double(c[j]);
+    if (!std::isfinite(cj)) return std::nullopt;
+    glp_set_obj_coef(lp.get(), static_cast<int>(j) + 1, cj);
+    glp_set_col_bnds(lp.get(), static_cast<int>(j) + 1, nonneg[j] ? GLP_LO : GLP_FR, 0.0, 0.0);
+  }
+  if (ar.size() > 1) glp_load_matrix(lp.get(), static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
+  if (options.scale && ar.size() > 1) glp_scale_prob(lp.get(), GLP_SF_AUTO);
+  glp_smcp parm = guidance_simplex_parameters(lp);
+  const int simplex = glp_simplex(lp.get(), &parm);
+  if (simplex == 0 && glp_get_status(lp.get()) == GLP_OPT)
+    if (auto out = verify_basis(lp, rows, b, c, nonneg)) return out;
+  if (!options.refine) return std::nullopt;
+  // Then GLPK's exact simplex (GMP rationals, warm-started from the float
+  // basis), which reads the problem's doubles as the dyadic rationals they are: it solves
+  // this very program only when every number converted without rounding.
+  auto exact_double = [](const Rational& v) {
+    const double d = to_double(v);
+    return std::isfinite(d) && Rational(d) == v;
+  };
+  for (std::size_t i = 0; i < m; ++i) {
+    if (!exact_double(b[i])) return std::nullopt;
+    for (const auto& x : rows[i])
+      if (!exact_double(x)) return std::nullopt;
+  }
+  for (const auto& x : c)
+    if (!exact_double(x)) return std::nullopt;
+  // First the float simplex again, warm-started, with GLPK's reduced-cost
+  // tolerance (1e-7 by default) tightened: a basis optimal only within the
+  // default tolerance usually needs a pivot or two more.
+  if (simplex == 0) {
+    glp_smcp tight = parm;
+    tight.tol_dj = 1e-11;
+    if (glp_simplex(lp.get(), &tight) == 0 && glp_get_status(lp.get()) == GLP_OPT)
+      if (auto out = verify_basis(lp, rows, b, c, nonneg)) return out;
+  }
+  if (simplex != 0) glp_std_basis(lp.get());  // the float run may have left no valid basis
+  if (glp_exact(lp.get(), &parm) != 0 || glp_get_status(lp.get()) != GLP_OPT) return std::nullopt;
+  return verify_basis(lp, rows, b, c, nonneg);
 }
 
 }  // namespace wrenchcert::internal

@@ -62,8 +62,25 @@ std::optional<VerifiedOptimum> float_guided_optimum(const std::vector<RVec>& row
 /// c.x = b.y hold exactly: a proof of optimality.  nullopt means "not found
 /// this way" (GLPK failed or found no optimum, or its basis does not verify),
 /// never "infeasible" or "unbounded".  rows: each of length c.size().
+/// With `options` (defaults: neither, the behaviour every caller before them
+/// had, hence the same bases):
+///  * scale: GLPK scales the program first (glp_scale_prob), which helps on
+///    rows of very different magnitudes;
+///  * refine: when GLPK's float basis does not verify (it is optimal only
+///    within GLPK's tolerances, which degenerate programs meet), the float
+///    simplex runs again from it with a 10^4 times tighter reduced-cost
+///    tolerance; if that basis does not verify either and every number of
+///    the program is exactly a double (integers below 2^53, for instance),
+///    GLPK's exact simplex (glp_exact, GMP rationals) is warm-started from
+///    it.  On such a program glp_exact solves the program itself.  Each
+///    basis is verified as above.
+struct GuidedLpOptions {
+  bool scale = false;
+  bool refine = false;
+};
 std::optional<VerifiedOptimum> float_guided_minimum(const std::vector<RVec>& rows, const RVec& b, const RVec& c,
-                                                    const std::vector<bool>& nonneg);
+                                                    const std::vector<bool>& nonneg,
+                                                    const GuidedLpOptions& options = {});
 
 /// The unique minimiser of |u|_1 subject to le u <= b_le and eq u = b_eq
 /// (rows of length n), with its value, when it is unique and provably so.
