@@ -41,6 +41,35 @@ if(WRENCHCERT_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# --- The executables' allocator.  The exact arithmetic allocates a GMP
+# number per rational, so malloc is a fifth to a quarter of a small case's
+# instructions under glibc; mimalloc (Debian libmimalloc-dev) takes a third
+# off the total (bench/RESULTS.md).  Only executables link it (the CLI, the
+# benchmarks); the libraries and the Python module leave the allocator to
+# the process that uses them.  Off under the sanitizers, which replace malloc.
+option(WRENCHCERT_MIMALLOC "Link the executables (CLI, benchmarks) against mimalloc" ${WRENCHCERT_TOP_LEVEL})
+set(WRENCHCERT_ALLOCATOR "")
+if(WRENCHCERT_MIMALLOC)
+  if(WRENCHCERT_SANITIZE OR CMAKE_CXX_FLAGS MATCHES "sanitize")
+    message(STATUS "wrenchcert: mimalloc not linked (sanitizer build)")
+  else()
+    find_package(mimalloc CONFIG QUIET)
+    if(mimalloc_FOUND)
+      set(WRENCHCERT_ALLOCATOR mimalloc)
+    else()
+      message(WARNING "wrenchcert: mimalloc not found (Debian: libmimalloc-dev); the executables use the C library's malloc")
+    endif()
+  endif()
+endif()
+# Linked even though no symbol of it is referenced (--no-as-needed): the
+# library replaces malloc and free by being loaded before the C library.
+function(wrenchcert_use_allocator target)
+  if(WRENCHCERT_ALLOCATOR)
+    target_link_libraries(${target} PRIVATE "-Wl,--push-state,--no-as-needed" ${WRENCHCERT_ALLOCATOR} "-Wl,--pop-state")
+    target_compile_definitions(${target} PRIVATE WRENCHCERT_WITH_MIMALLOC=1)
+  endif()
+endfunction()
+
 include(GNUInstallDirs)  # CMAKE_INSTALL_INCLUDEDIR etc., used by wrenchcert_layer and the install rules
 
 # Third-party libraries as imported targets (wrenchcert::internal_gmp, ...),
@@ -179,6 +208,7 @@ add_executable(wrenchcert_cli
 set_target_properties(wrenchcert_cli PROPERTIES OUTPUT_NAME wrenchcert)
 target_include_directories(wrenchcert_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(wrenchcert_cli PRIVATE wrenchcert::wrenchcert CLI11::CLI11)
+wrenchcert_use_allocator(wrenchcert_cli)
 target_compile_options(wrenchcert_cli PRIVATE -Wall -Wextra)
 
 # --- Packaging: install rules, the exported targets, wrenchcertConfig.cmake.

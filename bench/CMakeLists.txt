@@ -32,6 +32,7 @@ target_link_libraries(wrenchcert_bench PRIVATE wrenchcert::wrenchcert benchmark:
                       ${QHULL_R_LIBRARY} ${CDDGMP_LIBRARY} ${LRS_LIBRARY} ${NORMALIZ_LIBRARY} ${EANTICXX_LIBRARY} ${GMPXX_LIBRARY}
                       ${GLPK_LIBRARY} ${GMP_LIBRARY})
 target_compile_options(wrenchcert_bench PRIVATE -Wall -Wextra)
+wrenchcert_use_allocator(wrenchcert_bench)
 
 # One iteration of every benchmark on the families up to 40 generators (not
 # the slow-by-design long-number and cyclic ones), the facet-count check of

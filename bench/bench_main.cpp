@@ -46,6 +46,9 @@
 #include <glpk.h>
 #if __has_include(<valgrind/callgrind.h>)
 #include <valgrind/callgrind.h>
+#ifdef WRENCHCERT_WITH_MIMALLOC
+#include <mimalloc.h>
+#endif
 #else
 #define CALLGRIND_START_INSTRUMENTATION
 #define CALLGRIND_STOP_INSTRUMENTATION
@@ -681,6 +684,19 @@ std::string read_file(const std::string& path) {
 // adds about 1), so that RESULTS.md says how busy the machine was.
 double start_load = -1;
 
+// Which malloc the benchmark's process runs on (the CMake option
+// WRENCHCERT_MIMALLOC links mimalloc into the executables only).
+std::string allocator_description() {
+#ifdef WRENCHCERT_WITH_MIMALLOC
+  const int v = mi_version();
+  return "mimalloc " + std::to_string(v / 100) + "." + std::to_string(v / 10 % 10) + "." + std::to_string(v % 10) +
+         " (linked into the benchmark and the CLI; a process using the library gets its own malloc, and with "
+         "glibc's the small cases take 1.3–1.5 times as long: docs/notes.md, \"The allocator\")";
+#else
+  return "the C library's malloc (mimalloc not linked)";
+#endif
+}
+
 std::string load_description() {
   if (start_load < 0) return "load average unknown";
   std::ostringstream o;
@@ -824,7 +840,7 @@ int results_mode(const ResultsOptions& opt) {
      << ". Other jobs may share the cores: treat ratios as more reliable than absolute times.\n"
      << "* Libraries: GLPK " << glp_version() << ", qhull " << wb::qhull_version() << ", cddlib "
      << wb::cdd_version() << ", " << wb::lrs_version() << ", " << wb::normaliz_version()
-     << " (one thread). Build: Release (-O3 -DNDEBUG).\n"
+     << " (one thread). Build: Release (-O3 -DNDEBUG). Allocator: " << allocator_description() << ".\n"
      << "* Times are **medians of per-iteration CPU time** of the measuring thread over the repetitions (Google "
      << "Benchmark; fast cases run many iterations per repetition, slow ones one). Repetitions per benchmark: "
      << (opt.quick ? "3–15 (9 for the fast ones), 1 for runs over 2 s (--quick)"
