@@ -81,6 +81,11 @@ bool origin_outside_hull_by_facets(const std::vector<RVec>& points, const RVec& 
       if (k != drop) x.push_back(to_double(p[k] / yp));
     slice.push_back(std::move(x));
   }
+  // Facet normals spanning R^n need a full-dimensional cone.  A flat one (the
+  // points' rank modulo p, at most their rank, below n) would only make qhull
+  // fail on a singular input, after printing its help text: a tenth of a
+  // two-contact grasp's whole analysis.
+  if (ModVectors(gens).rank() < n) return false;
   auto proposals = float_hull_candidates(slice, QhullProposal::merged, qhull_limits(max_facets, n - 1));
   if (!proposals) return false;  // qhull failed or passed its limits: no proof this way
   const ConeFacetBuilder builder(gens, {});
