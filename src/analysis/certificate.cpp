@@ -17,7 +17,9 @@
 #include "hull/float_guidance.h"
 #include "core/io.h"
 
+#include <algorithm>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 namespace wrenchcert {
@@ -95,34 +97,116 @@ json membership_witness(const WrenchData& d, const RVec& target, bool homogeneou
   return out;
 }
 
+namespace {
+
+// The part's dual: y minimising tau.y subject to A^T y >= ga (= GC^T a).
+// Floats propose (GLPK on the equality form A^T y - s = ga, s >= 0, its
+// basis verified exactly), CGAL's exact LP decides when they fail.  The
+// verified optimum's row multipliers k (A k = tau, k >= 0: a point of the
+// part) go into the cache when their support B is a basis.
+RVec part_dual_by_lp(const ForceControlledPart& fc, const RVec& ga, std::vector<std::vector<std::size_t>>* bases) {
+  const std::size_t joints = fc.A.rows, edges = fc.A.cols;
+  std::vector<RVec> rows(edges, RVec(joints + edges));
+  for (std::size_t e = 0; e < edges; ++e) {
+    for (std::size_t j = 0; j < joints; ++j) rows[e][j] = fc.A(j, e);
+    rows[e][joints + e] = -1;
+  }
+  RVec c(joints + edges);
+  for (std::size_t j = 0; j < joints; ++j) c[j] = fc.tau[j];
+  std::vector<bool> nonneg(joints + edges, true);
+  for (std::size_t j = 0; j < joints; ++j) nonneg[j] = false;
+  if (auto o = float_guided_minimum(rows, ga, c, nonneg)) {
+    if (bases) {
+      std::vector<std::size_t> support;
+      for (std::size_t e = 0; e < edges; ++e)
+        if (sgn(o->y[e]) != 0) support.push_back(e);
+      if (support.size() == joints) {
+        bases->insert(bases->begin(), std::move(support));
+        if (bases->size() > 8) bases->pop_back();
+      }
+    }
+    return RVec(o->x.begin(), o->x.begin() + static_cast<long>(joints));
+  }
+  Program p;
+  p.variables = joints;
+  p.lower.assign(joints, std::nullopt);
+  p.upper.assign(joints, std::nullopt);
+  p.objective = fc.tau;
+  for (std::size_t e = 0; e < edges; ++e) p.add_row(fc.A.column(e), Relation::greater_equal, ga[e]);
+  ProgramSolution s = solve_program(p);
+  if (s.status != ProgramStatus::optimal) internal_error("valid_inequality", "valid-inequality dual program not optimal");
+  return s.x;
+}
+
+// A cached basis B (the support of some k >= 0 with A k = tau) for a new
+// ga: y from A_B^T y = ga_B; if A^T y >= ga holds, y is optimal, since k is
+// then complementary to it (tau.y = y.A k = ga.k).  The basis that answers
+// moves to the front.
+std::optional<RVec> part_dual_from_cache(const ForceControlledPart& fc, const RVec& ga,
+                                         std::vector<std::vector<std::size_t>>& bases) {
+  const std::size_t joints = fc.A.rows, edges = fc.A.cols;
+  for (std::size_t t = 0; t < bases.size(); ++t) {
+    const auto& B = bases[t];
+    RMat m(joints, joints);
+    RVec rhs(joints);
+    for (std::size_t i = 0; i < joints; ++i) {
+      for (std::size_t j = 0; j < joints; ++j) m(i, j) = fc.A(j, B[i]);
+      rhs[i] = ga[B[i]];
+    }
+    auto y = solve(m, rhs);
+    if (!y) continue;
+    bool feasible = true;
+    Rational lhs;
+    for (std::size_t e = 0; e < edges && feasible; ++e) {
+      lhs = 0;
+      for (std::size_t j = 0; j < joints; ++j)
+        if (sgn(fc.A(j, e)) != 0 && sgn((*y)[j]) != 0) lhs += fc.A(j, e) * (*y)[j];
+      feasible = lhs >= ga[e];
+    }
+    if (!feasible) continue;
+    if (t > 0) std::rotate(bases.begin(), bases.begin() + static_cast<long>(t), bases.begin() + static_cast<long>(t) + 1);
+    return y;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 // Valid inequality a.Q <= b: per force-controlled part the LP dual
 // y_j = argmin tau_j.y s.t. A_j^T y >= GC_j^T a (y free).
-json inequality_witness(const WrenchData& d, const RVec& a, const Rational& b) {
-  json ys = json::array();
-  Rational bound = dot(a, d.q_known);
-  for (const auto& fc : d.force_controlled) {
-    const std::size_t joints = fc.A.rows;
-    RVec y(joints);
-    if (joints > 0) {
-      Program p;
-      p.variables = joints;
-      p.lower.assign(joints, std::nullopt);
-      p.upper.assign(joints, std::nullopt);
-      p.objective = fc.tau;
-      for (std::size_t e = 0; e < fc.A.cols; ++e) {
-        Rational ga = 0;
-        for (std::size_t r = 0; r < fc.GC.rows; ++r) ga += fc.GC(r, e) * a[r];
-        p.add_row(fc.A.column(e), Relation::greater_equal, ga);
+json inequality_witness(const WrenchData& d, const RVec& a, const Rational& b, InequalityDualCache* cache) {
+  if (cache && cache->bases.size() != d.force_controlled.size()) cache->bases.assign(d.force_controlled.size(), {});
+  // Twice at most: a cached basis gives a feasible y, optimal by the
+  // argument above; should the bound still miss b, the LPs decide.
+  for (bool use_cache : {cache != nullptr, false}) {
+    json ys = json::array();
+    Rational bound = dot(a, d.q_known);
+    bool from_cache = false;
+    for (std::size_t pi = 0; pi < d.force_controlled.size(); ++pi) {
+      const auto& fc = d.force_controlled[pi];
+      const std::size_t joints = fc.A.rows, edges = fc.A.cols;
+      RVec y(joints);
+      if (joints > 0) {
+        RVec ga(edges);  // (GC^T a)_e
+        for (std::size_t e = 0; e < edges; ++e)
+          for (std::size_t r = 0; r < fc.GC.rows; ++r)
+            if (sgn(fc.GC(r, e)) != 0 && sgn(a[r]) != 0) ga[e] += fc.GC(r, e) * a[r];
+        std::optional<RVec> cached;
+        if (use_cache) cached = part_dual_from_cache(fc, ga, cache->bases[pi]);
+        if (cached) {
+          y = std::move(*cached);
+          from_cache = true;
+        } else {
+          y = part_dual_by_lp(fc, ga, cache ? &cache->bases[pi] : nullptr);
+        }
       }
-      ProgramSolution s = solve_program(p);
-      if (s.status != ProgramStatus::optimal) internal_error("valid_inequality", "valid-inequality dual program not optimal");
-      y = s.x;
+      bound += dot(fc.tau, y);
+      ys.push_back(exact_vector(y));
     }
-    bound += dot(fc.tau, y);
-    ys.push_back(exact_vector(y));
+    if (bound <= b) return json{{"a", exact_vector(a)}, {"b", to_string(b)}, {"y", std::move(ys)}};
+    if (!from_cache) break;
   }
-  if (bound > b) internal_error("valid_inequality", "inequality is not valid on P");
-  return json{{"a", exact_vector(a)}, {"b", to_string(b)}, {"y", std::move(ys)}};
+  internal_error("valid_inequality", "inequality is not valid on P");
 }
 
 RVec farkas_vector(const ForceControlledPart& part) {
@@ -205,9 +289,10 @@ void stable_proof(const Model& model, const WrenchData& d, const Polyhedron& P, 
   s["nearest_facet"] = valid_inequality(d, nf.a, nf.b);
   if (!certifies_z1) s["z1"].erase("squared");
   // Every facet, proven complete: then z is exact, not only an upper bound.
+  InequalityDualCache duals;  // neighbouring facets share the parts' dual bases
   if (auto proof = completeness_proof(
           d, P, [&](const RVec& target, bool homogeneous) { return combination(hm, d, target, homogeneous); },
-          [&](const RVec& a, const Rational& b) { return valid_inequality(d, a, b); })) {
+          [&](const RVec& a, const Rational& b) { return inequality_witness(d, a, b, &duals); })) {
     s["completeness"] = std::move(*proof);
     s["z"].erase("bound");
   }

@@ -8,6 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstddef>
+#include <vector>
+
 namespace wrenchcert::internal {
 
 /// {"point"|"direction", "k", "k_parts"}: target is a point of the polyhedron
@@ -15,9 +18,19 @@ namespace wrenchcert::internal {
 /// InternalError when it is not.
 nlohmann::json membership_witness(const WrenchData& d, const RVec& target, bool homogeneous);
 
+/// Dual bases of the force-controlled parts that answered earlier calls of
+/// inequality_witness on the same wrench data (per part, most recent
+/// first).  Consecutive facets of P mostly share them, and a cached basis
+/// costs one small exact solve instead of an LP.  Only speed depends on it.
+struct InequalityDualCache {
+  std::vector<std::vector<std::vector<std::size_t>>> bases;  ///< [part][k]: edge indices, one per joint
+};
+
 /// {"a", "b", "y"}: a.Q <= b on the polyhedron of `d`, with the LP duals y_j
 /// of the force-controlled parts.  Throws InternalError when it is not valid.
-nlohmann::json inequality_witness(const WrenchData& d, const RVec& a, const Rational& b);
+/// `cache`, if given, must only ever be used with this `d`.
+nlohmann::json inequality_witness(const WrenchData& d, const RVec& a, const Rational& b,
+                                  InequalityDualCache* cache = nullptr);
 
 /// A Farkas vector y for a force-controlled part that cannot realise its
 /// torques: A^T y >= 0, tau . y < 0 (InternalError if there is none).

@@ -216,9 +216,10 @@ json support_region_block(const Model& model, const WrenchData& data, const Qual
     internal_error("quality_certificate", "an empty base without its contact");
   }
   const WrenchData base = without_gravity(model, data);
+  InequalityDualCache duals;  // neighbouring facets share the parts' dual bases
   auto proof = completeness_proof(
       base, r.base, [&](const RVec& t, bool homogeneous) { return membership_witness(base, t, homogeneous); },
-      [&](const RVec& a, const Rational& b) { return inequality_witness(base, a, b); }, true);
+      [&](const RVec& a, const Rational& b) { return inequality_witness(base, a, b, &duals); }, true);
   if (!proof)
     return because("uncertified", pairs_reason("P without gravity", r.base.generators.size(), r.base.facets.size()));
   out["base"] = std::move(*proof);
