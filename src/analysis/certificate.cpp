@@ -156,11 +156,14 @@ std::optional<RVec> part_dual_from_cache(const ForceControlledPart& fc, const RV
     auto y = solve(m, rhs);
     if (!y) continue;
     bool feasible = true;
-    Rational lhs;
+    Rational lhs, product;
     for (std::size_t e = 0; e < edges && feasible; ++e) {
       lhs = 0;
       for (std::size_t j = 0; j < joints; ++j)
-        if (sgn(fc.A(j, e)) != 0 && sgn((*y)[j]) != 0) lhs += fc.A(j, e) * (*y)[j];
+        if (sgn(fc.A(j, e)) != 0 && sgn((*y)[j]) != 0) {
+          mpq_mul(product.get_mpq_t(), fc.A(j, e).get_mpq_t(), (*y)[j].get_mpq_t());
+          lhs += product;
+        }
       feasible = lhs >= ga[e];
     }
     if (!feasible) continue;
@@ -178,6 +181,7 @@ json inequality_witness(const WrenchData& d, const RVec& a, const Rational& b, I
   if (cache && cache->bases.size() != d.force_controlled.size()) cache->bases.assign(d.force_controlled.size(), {});
   // Twice at most: a cached basis gives a feasible y, optimal by the
   // argument above; should the bound still miss b, the LPs decide.
+  Rational product;
   for (bool use_cache : {cache != nullptr, false}) {
     json ys = json::array();
     Rational bound = dot(a, d.q_known);
@@ -190,7 +194,10 @@ json inequality_witness(const WrenchData& d, const RVec& a, const Rational& b, I
         RVec ga(edges);  // (GC^T a)_e
         for (std::size_t e = 0; e < edges; ++e)
           for (std::size_t r = 0; r < fc.GC.rows; ++r)
-            if (sgn(fc.GC(r, e)) != 0 && sgn(a[r]) != 0) ga[e] += fc.GC(r, e) * a[r];
+            if (sgn(fc.GC(r, e)) != 0 && sgn(a[r]) != 0) {
+              mpq_mul(product.get_mpq_t(), fc.GC(r, e).get_mpq_t(), a[r].get_mpq_t());
+              ga[e] += product;
+            }
         std::optional<RVec> cached;
         if (use_cache) cached = part_dual_from_cache(fc, ga, cache->bases[pi]);
         if (cached) {
