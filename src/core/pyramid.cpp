@@ -1,5 +1,6 @@
 #include "wrenchcert/pyramid.h"
 
+#include <algorithm>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -47,18 +48,37 @@ RVec cross(const RVec& a, const RVec& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 
+// Drops repeated edges, keeping the first.  Every edge built below has the
+// same component along the normal (e.n = |n| or |n|^2), so two of them are
+// positive multiples of each other only when they are equal: comparing the
+// vectors themselves is the same test as comparing their primitive forms.
 void dedupe(std::vector<RVec>& edges) {
-  std::vector<RVec> out, kept;  // kept: the primitive forms of out, each computed once
-  for (auto& e : edges) {
-    RVec p = primitive_integer(e);
-    bool seen = false;
-    for (const auto& o : kept) seen = seen || o == p;
-    if (!seen) {
-      out.push_back(std::move(e));
-      kept.push_back(std::move(p));
-    }
-  }
+  std::vector<RVec> out;
+  for (auto& e : edges)
+    if (std::find(out.begin(), out.end(), e) == out.end()) out.push_back(std::move(e));
   edges = std::move(out);
+}
+
+// base + c mu_u + s mu_w for each circle direction (c, s), the products
+// taken in place and the zero terms skipped (the regular s-gon's
+// directions are mostly 0 and +-1).
+void add_edges(const RVec& base, const RVec& mu_u, const RVec& mu_w,
+               const std::vector<std::pair<Rational, Rational>>& dirs, std::vector<RVec>& edges) {
+  Rational t;
+  for (const auto& [c, sn] : dirs) {
+    RVec e = base;
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (sgn(c) != 0 && sgn(mu_u[i]) != 0) {
+        mpq_mul(t.get_mpq_t(), c.get_mpq_t(), mu_u[i].get_mpq_t());
+        e[i] += t;
+      }
+      if (sgn(sn) != 0 && sgn(mu_w[i]) != 0) {
+        mpq_mul(t.get_mpq_t(), sn.get_mpq_t(), mu_w[i].get_mpq_t());
+        e[i] += t;
+      }
+    }
+    edges.push_back(std::move(e));
+  }
 }
 
 // The continued-fraction convergent of t with the smallest denominator whose
@@ -191,7 +211,7 @@ PyramidEdges friction_pyramid(const RVec& normal, const Rational& mu, int s, Pyr
     if (vv == 0) u = e1;
     else u = e1 - (2 * dot(v, e1) / vv) * v;
     RVec w = cross(nhat, u);
-    for (const auto& [c, sn] : dirs) out.edges.push_back(nhat + mu * (c * u + sn * w));
+    add_edges(nhat, mu * u, mu * w, dirs, out.edges);
     out.construction = std::to_string(s) + "-edge pyramid " + fit_word +
                        " the exact cone: rational unit normal, Householder tangent frame, " +
                        (4 % s == 0 ? std::string("the regular ") + std::to_string(s) + "-gon's directions exactly"
@@ -209,7 +229,7 @@ PyramidEdges friction_pyramid(const RVec& normal, const Rational& mu, int s, Pyr
     Rational a = dot(u, u);
     bool upper = fit == PyramidFit::circumscribed;
     Rational alpha = sqrt_bound(nn / a, upper), beta = sqrt_bound(1 / a, upper);
-    for (const auto& [c, sn] : dirs) out.edges.push_back(normal + mu * (c * alpha * u + sn * beta * w));
+    add_edges(normal, (mu * alpha) * u, (mu * beta) * w, dirs, out.edges);
     out.exact_cone = false;
     out.construction = std::to_string(s) + "-edge pyramid " + fit_word +
                        " the cone; |n| is irrational, so the tangent scale was rounded " +
