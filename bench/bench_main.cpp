@@ -990,7 +990,7 @@ int results_mode(const ResultsOptions& opt) {
       }
     if (worst > 0)
       md << "* Peak memory (largest of the 32×8 bowls): " << worst / 1024.0 << " MiB at " << where
-         << " (the previous session's table, below the end marker, had 12.7 MiB there).\n";
+         << " (the issue's target is the previous table's figure or lower: compare with git history).\n";
   }
   // The cliff targets: common-but-hard inputs (force closure, many contacts, huge digits).
   for (auto [name, limit_us] : std::vector<std::pair<std::string, double>>{

@@ -230,9 +230,19 @@ std::optional<VerifiedOptimum> float_guided_minimum(const std::vector<RVec>& row
   if (simplex == 0 && glp_get_status(lp.get()) == GLP_OPT)
     if (auto out = verify_basis(lp, rows, b, c, nonneg)) return out;
   if (!options.refine) return std::nullopt;
+  // First the float simplex again, warm-started, with GLPK's reduced-cost
+  // tolerance (1e-7 by default) tightened: a basis optimal only within the
+  // default tolerance usually needs a pivot or two more.
+  if (simplex == 0) {
+    glp_smcp tight = parm;
+    tight.tol_dj = 1e-11;
+    if (glp_simplex(lp.get(), &tight) == 0 && glp_get_status(lp.get()) == GLP_OPT)
+      if (auto out = verify_basis(lp, rows, b, c, nonneg)) return out;
+  }
   // Then GLPK's exact simplex (GMP rationals, warm-started from the float
-  // basis), which reads the problem's doubles as the dyadic rationals they are: it solves
-  // this very program only when every number converted without rounding.
+  // basis), which reads the problem's doubles as the dyadic rationals they
+  // are: it solves this very program only when every number converted
+  // without rounding.
   auto exact_double = [](const Rational& v) {
     const double d = to_double(v);
     return std::isfinite(d) && Rational(d) == v;
@@ -244,15 +254,6 @@ std::optional<VerifiedOptimum> float_guided_minimum(const std::vector<RVec>& row
   }
   for (const auto& x : c)
     if (!exact_double(x)) return std::nullopt;
-  // First the float simplex again, warm-started, with GLPK's reduced-cost
-  // tolerance (1e-7 by default) tightened: a basis optimal only within the
-  // default tolerance usually needs a pivot or two more.
-  if (simplex == 0) {
-    glp_smcp tight = parm;
-    tight.tol_dj = 1e-11;
-    if (glp_simplex(lp.get(), &tight) == 0 && glp_get_status(lp.get()) == GLP_OPT)
-      if (auto out = verify_basis(lp, rows, b, c, nonneg)) return out;
-  }
   if (simplex != 0) glp_std_basis(lp.get());  // the float run may have left no valid basis
   if (glp_exact(lp.get(), &parm) != 0 || glp_get_status(lp.get()) != GLP_OPT) return std::nullopt;
   return verify_basis(lp, rows, b, c, nonneg);
