@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <numeric>
 #include <stdexcept>
 
@@ -412,6 +413,14 @@ std::vector<Facet> polyhedron_facets(std::vector<ConeFacet> cone, const std::vec
   std::vector<Facet> facets;
   facets.reserve(cone.size());
   Integer g;
+  // The projection onto the direction space of aff(P), built once for all
+  // facets (its Gram inverse is the costly part).
+  std::optional<ComplementProjector> to_affine_directions;
+  if (!equations.empty()) {
+    std::vector<RVec> ex;
+    for (const auto& e : equations) ex.push_back(e.a);
+    to_affine_directions.emplace(ex, n);  // ex rows are independent (rref)
+  }
   for (auto& cf : cone) {
     RVec& a = cf.a;
     std::vector<int>& tight = cf.tight;
@@ -443,13 +452,10 @@ std::vector<Facet> polyhedron_facets(std::vector<ConeFacet> cone, const std::vec
     RVec ax(a.begin(), a.end() - 1);
     RVec out_a = Rational(-1) * ax;  // outward: out_a . w <= a_t
     Rational out_b = a.back();
-    if (!equations.empty()) {
-      // Canonical normal: project onto the direction space of aff(P).
-      std::vector<RVec> ex;
-      for (const auto& e : equations) ex.push_back(e.a);
-      // Orthogonal projection onto the complement of span(ex); ex rows are independent (rref).
-      ComplementProjector pr(ex, n);
-      out_a = pr(out_a);
+    if (to_affine_directions) {
+      // Canonical normal: the orthogonal projection onto the complement of
+      // span(equations), the direction space of aff(P).
+      out_a = (*to_affine_directions)(out_a);
       const Generator* on = nullptr;
       for (int t : tight)
         if (generators[static_cast<std::size_t>(t)].is_point) { on = &generators[static_cast<std::size_t>(t)]; break; }
