@@ -11,33 +11,23 @@ namespace wrenchcert::internal {
 
 namespace {
 
-// Stage k of the program in the variables u = p - m (p, m >= 0): stage 0
-// minimises sum(p + m); stage k >= 1 minimises u_{k-1} subject to
-// sum(p + m) <= value and u_j = fixed[j] for j < k - 1.  On that set
-// sum(p + m) = |u|_1 = value (value is the minimum), so its u are exactly
-// the minimisers that agree with the fixed coordinates.
-struct Stages {
-  const std::vector<RVec>& le;
-  const RVec& b_le;
-  const std::vector<RVec>& eq;
-  const RVec& b_eq;
-  std::size_t n;
-
-  RVec objective(std::size_t k, std::size_t variables) const {
-    RVec c(variables);
-    if (k == 0) {
-      for (std::size_t j = 0; j < 2 * n; ++j) c[j] = 1;
-    } else {
-      c[k - 1] = 1;
-      c[n + k - 1] = -1;
-    }
-    return c;
+// Stage k's objective over the variables (p, m, ...), u = p - m with
+// p, m >= 0: stage 0 minimises sum(p + m) = |u|_1, stage k >= 1 the
+// coordinate u_{k-1} (over the minimisers that agree with u*_0..u*_{k-2}).
+RVec stage_objective(std::size_t k, std::size_t n, std::size_t variables) {
+  RVec c(variables);
+  if (k == 0) {
+    for (std::size_t j = 0; j < 2 * n; ++j) c[j] = 1;
+  } else {
+    c[k - 1] = 1;
+    c[n + k - 1] = -1;
   }
-};
+  return c;
+}
 
 // The row and its right side times the lcm of their denominators: the same
 // constraint in integers, which GLPK's exact simplex then reads without
-// rounding (GuidedLpOptions::exact_simplex_retry).
+// rounding (GuidedLpOptions::refine).
 void scale_to_integers(RVec& row, Rational& rhs) {
   Integer l = rhs.get_den();
   for (const auto& x : row)
@@ -96,16 +86,8 @@ std::optional<LexicographicL1Minimum> float_guided_lexicographic_l1_minimum(cons
   LexicographicL1Minimum out;
   std::vector<std::size_t> active(nv);  // the columns still free to be nonzero
   for (std::size_t j = 0; j < nv; ++j) active[j] = j;
-  RVec full_c(nv);
   for (std::size_t k = 0; k <= n; ++k) {
-    // Stage 0 minimises sum(p + m) = |u|_1, stage k the coordinate u_{k-1}.
-    for (auto& x : full_c) x = 0;
-    if (k == 0) {
-      for (std::size_t j = 0; j < 2 * n; ++j) full_c[j] = 1;
-    } else {
-      full_c[k - 1] = 1;
-      full_c[n + k - 1] = -1;
-    }
+    const RVec full_c = stage_objective(k, n, nv);
     const std::size_t na = active.size();
     std::vector<RVec> rows(m, RVec(na));
     RVec c(na);
@@ -158,7 +140,6 @@ LexicographicL1Minimum exact_lexicographic_l1_minimum(const std::vector<RVec>& l
                                                       const std::vector<RVec>& eq, const RVec& b_eq, std::size_t n) {
   if (n == 0 || le.size() != b_le.size() || eq.size() != b_eq.size())
     internal_error("exact_lexicographic_l1_minimum", "malformed program");
-  const Stages st{le, b_le, eq, b_eq, n};
   Program base;
   base.variables = 2 * n;  // p, m >= 0 (the default bounds)
   auto split = [&](const RVec& a) {
@@ -176,7 +157,7 @@ LexicographicL1Minimum exact_lexicographic_l1_minimum(const std::vector<RVec>& l
   out.u.assign(n, Rational(0));
   for (std::size_t k = 0; k <= n; ++k) {
     Program p = base;
-    p.objective = st.objective(k, 2 * n);
+    p.objective = stage_objective(k, n, 2 * n);
     if (k > 0) {
       RVec value_row(2 * n);
       for (auto& x : value_row) x = 1;
