@@ -3,10 +3,16 @@
 // with those exact values within a stated tolerance.
 #include "tools/seed_float_lp.h"
 #include "hull/float_guidance.h"
+#include "hull/glpk.h"
 
+#include "wrenchcert/analyze.h"
 #include "wrenchcert/case_io.h"
+#include "wrenchcert/certificate.h"
+#include "wrenchcert/certificate_check.h"
 
 #include <gtest/gtest.h>
+
+#include <random>
 
 using namespace wrenchcert;
 using namespace wrenchcert::internal;  // white-box tests of internal helpers
@@ -145,4 +151,63 @@ TEST(FloatGuided, NoSeparatorWhenTheConeIsNotPointed) {
   std::vector<RVec> thin{{1, 0}, {-1, Rational(1, Integer("1000000000000000000000000000000"))}};
   if (auto y = float_guided_separator(thin))
     for (const auto& w : thin) EXPECT_GT(dot(*y, w), 0);
+}
+
+// GLPK aborts the process (an internal assertion, or "invalid scale factor")
+// on numbers far outside double's comfortable range, instead of returning an
+// error.  glpk_input_in_range (hull/glpk.h) keeps such programs away from it;
+// every caller then takes its exact route.  By hand: 1e150 and 1e-150 are
+// outside [1e-100, 1e100], 1e99 and an infinite bound are not.
+TEST(GlpkRange, ProgramsBeyondTheRangeAreNotGivenToGlpk) {
+  auto problem = [](double entry, double rhs) {
+    GlpkProblem lp = make_glpk_problem();
+    glp_add_rows(lp.get(), 1);
+    glp_add_cols(lp.get(), 2);
+    glp_set_row_bnds(lp.get(), 1, GLP_UP, 0.0, rhs);
+    glp_set_col_bnds(lp.get(), 1, GLP_FR, 0.0, 0.0);  // free: its bounds read back as -+DBL_MAX
+    glp_set_col_bnds(lp.get(), 2, GLP_LO, 0.0, 0.0);
+    int ia[] = {0, 1, 1}, ja[] = {0, 1, 2};
+    double ar[] = {0.0, entry, 1.0};
+    glp_load_matrix(lp.get(), 2, ia, ja, ar);
+    return lp;
+  };
+  EXPECT_TRUE(glpk_input_in_range(problem(1e99, 3.0).get()));
+  EXPECT_FALSE(glpk_input_in_range(problem(1e150, 3.0).get()));
+  EXPECT_FALSE(glpk_input_in_range(problem(1e-150, 3.0).get()));
+  EXPECT_FALSE(glpk_input_in_range(problem(2.0, 1e101).get()));
+}
+
+// A non-equilibrium matrix case with 25-digit numerators over 20-digit
+// denominators: P's facet normals, primitive integers, run to hundreds of
+// digits, so z1's rows reach ~1e250 in double.  Before the range checks
+// GLPK aborted the process (in the z1 program's scaling, and with longer
+// numbers inside its simplex).  Now the exact routes answer, and the
+// certificate checks.
+TEST(GlpkRange, HugeFacetNormalsGetAnExactAnswerAndACheckedCertificate) {
+  std::mt19937_64 rng(3);
+  auto digits = [&](int count) {
+    std::string d(1, static_cast<char>('1' + rng() % 9));
+    while (static_cast<int>(d.size()) < count) d += static_cast<char>('0' + rng() % 10);
+    return d;
+  };
+  std::string w = "[";
+  for (int i = 0; i < 4; ++i) {
+    w += i ? ",[" : "[";
+    for (int j = 0; j < 10; ++j) {
+      if (j) w += ",";
+      if (i == 0) w += "1";
+      else w += std::string("\"") + (rng() % 2 ? "-" : "") + digits(25) + "/" + digits(20) + "\"";
+    }
+    w += "]";
+  }
+  w += "]";
+  const std::string text = R"({"name": "huge normals", "matrix": {"W0": )" + w + R"(, "W": )" + w +
+                           R"(, "Q_known": ["7", "123456789012345678901/7", "0", "-3"]}})";
+  Model m = parse_case(text, "huge.json");
+  Analysis a = analyze(m);
+  ASSERT_TRUE(a.stability.has_value());
+  EXPECT_EQ(a.stability->verdict, Verdict::non_equilibrium);
+  nlohmann::json cert = make_certificate(m, a, text);
+  CertificateCheck c = check_certificate(cert, "huge.cert");
+  EXPECT_TRUE(c.ok) << c.failed_claim << ": " << c.message;
 }

@@ -280,17 +280,27 @@ L1Rows z1_rows(const Polyhedron& P, const RMat& K) {
     }
     return true;
   };
-  // a^T Ki in rationals: a normal that is not an integer vector (facet
-  // normals are primitive integers; this keeps the rows right regardless).
+  // Long integers: GMP's multiply-accumulate.  A normal that is not an
+  // integer vector (facet normals are primitive integers; this keeps the
+  // rows right regardless): rationals.
   Rational q;
   auto row = [&](const RVec& a, std::vector<RVec>& out) {
     RVec r(n);
     if (!row_small(a, r)) {
+      const bool integral = std::all_of(a.begin(), a.end(), [](const Rational& x) { return x.get_den() == 1; });
       for (std::size_t j = 0; j < n; ++j) {
-        q = 0;
-        for (std::size_t i = 0; i < n; ++i)
-          if (sgn(Ki[i * n + j]) != 0 && sgn(a[i]) != 0) q += a[i] * Rational(Ki[i * n + j]);
-        r[j] = q;
+        if (integral) {
+          t = 0;
+          for (std::size_t i = 0; i < n; ++i)
+            if (sgn(Ki[i * n + j]) != 0 && sgn(a[i]) != 0)
+              mpz_addmul(t.get_mpz_t(), a[i].get_num().get_mpz_t(), Ki[i * n + j].get_mpz_t());
+          r[j] = Rational(t);
+        } else {
+          q = 0;
+          for (std::size_t i = 0; i < n; ++i)
+            if (sgn(Ki[i * n + j]) != 0 && sgn(a[i]) != 0) q += a[i] * Rational(Ki[i * n + j]);
+          r[j] = q;
+        }
       }
     }
     out.push_back(std::move(r));

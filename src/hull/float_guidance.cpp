@@ -36,6 +36,7 @@ std::optional<RVec> float_guided_nonnegative_solution(const std::vector<RVec>& r
   for (int j = 0; j < nv; ++j) glp_set_col_bnds(lp.get(), j + 1, GLP_LO, 0.0, 0.0);
   if (ar.size() > 1) glp_load_matrix(lp.get(), static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
   glp_smcp parm = guidance_simplex_parameters(lp);
+  if (!glpk_input_in_range(lp.get())) return std::nullopt;  // GLPK could abort on it
   if (glp_simplex(lp.get(), &parm) != 0 || glp_get_status(lp.get()) != GLP_OPT) return std::nullopt;
   std::vector<std::size_t> basic;
   for (int j = 0; j < nv; ++j)
@@ -105,6 +106,7 @@ std::optional<RVec> float_guided_separator(const std::vector<RVec>& vectors) {
   }
   glp_load_matrix(lp.get(), static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
   glp_smcp parm = guidance_simplex_parameters(lp);
+  if (!glpk_input_in_range(lp.get())) return std::nullopt;  // GLPK could abort on it
   if (glp_simplex(lp.get(), &parm) != 0 || glp_get_status(lp.get()) != GLP_OPT) return std::nullopt;
   if (!(glp_get_obj_val(lp.get()) > 0)) return std::nullopt;
   // Round 2^20 y to integers: short numbers for the exact test and later use.
@@ -224,7 +226,8 @@ std::optional<VerifiedOptimum> float_guided_minimum(const std::vector<RVec>& row
     glp_set_col_bnds(lp.get(), static_cast<int>(j) + 1, nonneg[j] ? GLP_LO : GLP_FR, 0.0, 0.0);
   }
   if (ar.size() > 1) glp_load_matrix(lp.get(), static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
-  if (options.scale && ar.size() > 1) glp_scale_prob(lp.get(), GLP_SF_AUTO);
+  if (options.scale && ar.size() > 1) scale_if_safe(lp, ar);
+  if (!glpk_input_in_range(lp.get())) return std::nullopt;  // GLPK could abort on it
   glp_smcp parm = guidance_simplex_parameters(lp);
   const int simplex = glp_simplex(lp.get(), &parm);
   if (simplex == 0 && glp_get_status(lp.get()) == GLP_OPT)
@@ -318,8 +321,9 @@ std::optional<UniqueL1Minimum> float_guided_unique_l1_minimum(const std::vector<
   if (ar.size() > 1) glp_load_matrix(lp.get(), static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
   // Rows a^T K u <= l b mix entries of very different sizes: without
   // scaling GLPK reports some feasible programs infeasible.
-  glp_scale_prob(lp.get(), GLP_SF_AUTO);
+  scale_if_safe(lp, ar);
   glp_smcp parm = guidance_simplex_parameters(lp);
+  if (!glpk_input_in_range(lp.get())) return std::nullopt;  // GLPK could abort on it
   if (glp_simplex(lp.get(), &parm) != 0 || glp_get_status(lp.get()) != GLP_OPT) return std::nullopt;
 
   // The proposal: tight rows (inequalities nonbasic at their bound, and the

@@ -7,6 +7,7 @@
 #include <glpk.h>
 
 #include <memory>
+#include <vector>
 
 namespace wrenchcert::internal {
 
@@ -27,5 +28,21 @@ GlpkProblem make_glpk_problem();
 /// simplex on a degenerate problem ends as "not found this way" and the
 /// exact route decides instead.
 glp_smcp guidance_simplex_parameters(const GlpkProblem& lp);
+
+/// Whether every number of the loaded problem (matrix entries, row and
+/// column bounds, objective) is zero or within [1e-100, 1e100] in
+/// magnitude.  GLPK's simplex can hit an internal assertion on numbers far
+/// outside double's comfortable range, and GLPK then aborts the process;
+/// callers skip GLPK (and go to their exact route) when this is false.
+bool glpk_input_in_range(glp_prob* lp);
+
+/// glp_scale_prob(lp, GLP_SF_AUTO), but only when every nonzero matrix
+/// entry (`entries`, the values given to glp_load_matrix) lies within
+/// [1e-100, 1e100] in magnitude.  Outside that range GLPK's scale factors
+/// can overflow or vanish, and GLPK then aborts the process ("glp_set_sjj:
+/// invalid scale factor") instead of returning an error.  Returns whether
+/// it scaled; unscaled, the float solve may fail, which callers already
+/// treat as "not found this way".
+bool scale_if_safe(const GlpkProblem& lp, const std::vector<double>& entries);
 
 }  // namespace wrenchcert::internal
