@@ -36,8 +36,7 @@ std::optional<RVec> float_guided_nonnegative_solution(const std::vector<RVec>& r
   for (int j = 0; j < nv; ++j) glp_set_col_bnds(lp.get(), j + 1, GLP_LO, 0.0, 0.0);
   if (ar.size() > 1) glp_load_matrix(lp.get(), static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
   glp_smcp parm = guidance_simplex_parameters(lp);
-  if (!glpk_input_in_range(lp.get())) return std::nullopt;  // GLPK could abort on it
-  if (glp_simplex(lp.get(), &parm) != 0 || glp_get_status(lp.get()) != GLP_OPT) return std::nullopt;
+  if (simplex_if_in_range(lp.get(), parm) != 0 || glp_get_status(lp.get()) != GLP_OPT) return std::nullopt;
   std::vector<std::size_t> basic;
   for (int j = 0; j < nv; ++j)
     if (glp_get_col_stat(lp.get(), j + 1) == GLP_BS) basic.push_back(static_cast<std::size_t>(j));
@@ -106,8 +105,7 @@ std::optional<RVec> float_guided_separator(const std::vector<RVec>& vectors) {
   }
   glp_load_matrix(lp.get(), static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
   glp_smcp parm = guidance_simplex_parameters(lp);
-  if (!glpk_input_in_range(lp.get())) return std::nullopt;  // GLPK could abort on it
-  if (glp_simplex(lp.get(), &parm) != 0 || glp_get_status(lp.get()) != GLP_OPT) return std::nullopt;
+  if (simplex_if_in_range(lp.get(), parm) != 0 || glp_get_status(lp.get()) != GLP_OPT) return std::nullopt;
   if (!(glp_get_obj_val(lp.get()) > 0)) return std::nullopt;
   // Round 2^20 y to integers: short numbers for the exact test and later use.
   RVec y(n);
@@ -226,10 +224,10 @@ std::optional<VerifiedOptimum> float_guided_minimum(const std::vector<RVec>& row
     glp_set_col_bnds(lp.get(), static_cast<int>(j) + 1, nonneg[j] ? GLP_LO : GLP_FR, 0.0, 0.0);
   }
   if (ar.size() > 1) glp_load_matrix(lp.get(), static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
-  if (options.scale && ar.size() > 1) scale_if_safe(lp, ar);
-  if (!glpk_input_in_range(lp.get())) return std::nullopt;  // GLPK could abort on it
+  if (options.scale && ar.size() > 1) scale_if_safe(lp);
   glp_smcp parm = guidance_simplex_parameters(lp);
-  const int simplex = glp_simplex(lp.get(), &parm);
+  const int simplex = simplex_if_in_range(lp.get(), parm);
+  if (simplex == GLP_EDATA) return std::nullopt;  // glp_exact must not be given it either
   if (simplex == 0 && glp_get_status(lp.get()) == GLP_OPT)
     if (auto out = verify_basis(lp, rows, b, c, nonneg)) return out;
   if (!options.refine) return std::nullopt;
@@ -239,7 +237,7 @@ std::optional<VerifiedOptimum> float_guided_minimum(const std::vector<RVec>& row
   if (simplex == 0) {
     glp_smcp tight = parm;
     tight.tol_dj = 1e-11;
-    if (glp_simplex(lp.get(), &tight) == 0 && glp_get_status(lp.get()) == GLP_OPT)
+    if (simplex_if_in_range(lp.get(), tight) == 0 && glp_get_status(lp.get()) == GLP_OPT)
       if (auto out = verify_basis(lp, rows, b, c, nonneg)) return out;
   }
   // Then GLPK's exact simplex (GMP rationals, warm-started from the float
@@ -321,10 +319,9 @@ std::optional<UniqueL1Minimum> float_guided_unique_l1_minimum(const std::vector<
   if (ar.size() > 1) glp_load_matrix(lp.get(), static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
   // Rows a^T K u <= l b mix entries of very different sizes: without
   // scaling GLPK reports some feasible programs infeasible.
-  scale_if_safe(lp, ar);
+  scale_if_safe(lp);
   glp_smcp parm = guidance_simplex_parameters(lp);
-  if (!glpk_input_in_range(lp.get())) return std::nullopt;  // GLPK could abort on it
-  if (glp_simplex(lp.get(), &parm) != 0 || glp_get_status(lp.get()) != GLP_OPT) return std::nullopt;
+  if (simplex_if_in_range(lp.get(), parm) != 0 || glp_get_status(lp.get()) != GLP_OPT) return std::nullopt;
 
   // The proposal: tight rows (inequalities nonbasic at their bound, and the
   // equations), the support and its signs (a basic u+ or u-).

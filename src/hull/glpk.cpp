@@ -1,6 +1,7 @@
 #include "hull/glpk.h"
 
 #include <cmath>
+#include <vector>
 
 namespace wrenchcert::internal {
 
@@ -59,9 +60,13 @@ bool glpk_input_in_range(glp_prob* lp) {
   return true;
 }
 
-bool scale_if_safe(const GlpkProblem& lp, const std::vector<double>& entries) {
-  for (double v : entries)
-    if (!in_range(v)) return false;
+int simplex_if_in_range(glp_prob* lp, const glp_smcp& parm) {
+  if (!glpk_input_in_range(lp)) return GLP_EDATA;
+  return glp_simplex(lp, &parm);
+}
+
+bool scale_if_safe(const GlpkProblem& lp) {
+  if (!glpk_input_in_range(lp.get())) return false;
   glp_scale_prob(lp.get(), GLP_SF_AUTO);
   return true;
 }

@@ -7,7 +7,6 @@
 #include <glpk.h>
 
 #include <memory>
-#include <vector>
 
 namespace wrenchcert::internal {
 
@@ -36,13 +35,16 @@ glp_smcp guidance_simplex_parameters(const GlpkProblem& lp);
 /// callers skip GLPK (and go to their exact route) when this is false.
 bool glpk_input_in_range(glp_prob* lp);
 
-/// glp_scale_prob(lp, GLP_SF_AUTO), but only when every nonzero matrix
-/// entry (`entries`, the values given to glp_load_matrix) lies within
-/// [1e-100, 1e100] in magnitude.  Outside that range GLPK's scale factors
-/// can overflow or vanish, and GLPK then aborts the process ("glp_set_sjj:
-/// invalid scale factor") instead of returning an error.  Returns whether
-/// it scaled; unscaled, the float solve may fail, which callers already
-/// treat as "not found this way".
-bool scale_if_safe(const GlpkProblem& lp, const std::vector<double>& entries);
+/// glp_simplex(lp, &parm) when glpk_input_in_range(lp), else GLP_EDATA
+/// without calling GLPK (glp_simplex itself never returns GLP_EDATA).  Every
+/// proposing LP goes through here, so callers treat the refusal like any
+/// other failed solve: "not found this way".
+int simplex_if_in_range(glp_prob* lp, const glp_smcp& parm);
+
+/// glp_scale_prob(lp, GLP_SF_AUTO), but only when glpk_input_in_range(lp):
+/// outside that range GLPK's scale factors can overflow or vanish, and GLPK
+/// then aborts the process ("glp_set_sjj: invalid scale factor") instead of
+/// returning an error.  Returns whether it scaled.
+bool scale_if_safe(const GlpkProblem& lp);
 
 }  // namespace wrenchcert::internal

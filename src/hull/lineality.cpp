@@ -60,8 +60,7 @@ std::optional<std::vector<bool>> propose_support(const std::vector<RVec>& rays) 
   for (std::size_t i = 0; i < R; ++i) glp_set_row_bnds(lp.get(), static_cast<int>(n + i) + 1, GLP_UP, 0.0, 0.0);
   glp_load_matrix(lp.get(), static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
   glp_smcp parm = guidance_simplex_parameters(lp);
-  if (!glpk_input_in_range(lp.get())) return std::nullopt;  // GLPK could abort on it
-  if (glp_simplex(lp.get(), &parm) != 0 || glp_get_status(lp.get()) != GLP_OPT) return std::nullopt;
+  if (simplex_if_in_range(lp.get(), parm) != 0 || glp_get_status(lp.get()) != GLP_OPT) return std::nullopt;
   std::vector<bool> S(R);
   for (std::size_t i = 0; i < R; ++i) S[i] = glp_get_col_prim(lp.get(), static_cast<int>(R + i) + 1) > 0.5;
   return S;

@@ -64,8 +64,7 @@ bool propose(const SmallLp& lp, bool with_objective, Scratch& s) {
   }
   if (s.ar.size() > 1) glp_load_matrix(p, static_cast<int>(s.ar.size()) - 1, s.ia.data(), s.ja.data(), s.ar.data());
   glp_smcp parm = guidance_simplex_parameters(g);
-  if (!glpk_input_in_range(p)) return false;  // GLPK could abort on it
-  if (glp_simplex(p, &parm) != 0 || glp_get_status(p) != GLP_OPT) return false;
+  if (simplex_if_in_range(p, parm) != 0 || glp_get_status(p) != GLP_OPT) return false;
   s.basic_cols.clear();
   s.tight_rows.clear();
   for (int j = 0; j < nv; ++j)

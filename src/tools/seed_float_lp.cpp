@@ -101,17 +101,17 @@ struct LpBuilder {
     }
     int ne = static_cast<int>(ar.size()) - 1;
     if (ne > 0) glp_load_matrix(lp.get(), ne, ia.data(), ja.data(), ar.data());
-    if (options.scale) scale_if_safe(lp, ar);
+    if (options.scale) scale_if_safe(lp);
     glp_smcp parm;
     glp_init_smcp(&parm);  // defaults: primal simplex, tol_bnd 1e-7, tol_dj 1e-7, tol_piv 1e-10
     parm.msg_lev = GLP_MSG_OFF;
     parm.presolve = options.presolve ? GLP_ON : GLP_OFF;
-    if (!glpk_input_in_range(lp.get())) {  // GLPK could abort on it: reported as its failure
+    r.glpk_return = simplex_if_in_range(lp.get(), parm);
+    if (r.glpk_return == GLP_EDATA) {  // GLPK could abort on it: reported as its failure
       r.status = FloatStatus::failed;
       r.note = "numbers beyond GLPK's safe range (|x| outside [1e-100, 1e100]): not solved";
       return r;
     }
-    r.glpk_return = glp_simplex(lp.get(), &parm);
     r.glpk_status = glp_get_status(lp.get());
     if (r.glpk_return != 0) {
       r.status = FloatStatus::failed;
