@@ -34,6 +34,8 @@ struct RMat {
 
 RMat operator*(const RMat& a, const RMat& b);
 RVec operator*(const RMat& a, const RVec& x);
+/// a^T x without forming a^T (a: rows x cols, x: rows entries).
+RVec transpose_times(const RMat& a, const RVec& x);
 RVec operator+(const RVec& a, const RVec& b);
 RVec operator-(const RVec& a, const RVec& b);
 RVec operator*(const Rational& s, const RVec& a);

@@ -155,17 +155,9 @@ std::optional<RVec> part_dual_from_cache(const ForceControlledPart& fc, const RV
     }
     auto y = solve(m, rhs);
     if (!y) continue;
+    const RVec lhs = transpose_times(fc.A, *y);  // A^T y
     bool feasible = true;
-    Rational lhs, product;
-    for (std::size_t e = 0; e < edges && feasible; ++e) {
-      lhs = 0;
-      for (std::size_t j = 0; j < joints; ++j)
-        if (sgn(fc.A(j, e)) != 0 && sgn((*y)[j]) != 0) {
-          mpq_mul(product.get_mpq_t(), fc.A(j, e).get_mpq_t(), (*y)[j].get_mpq_t());
-          lhs += product;
-        }
-      feasible = lhs >= ga[e];
-    }
+    for (std::size_t e = 0; e < edges && feasible; ++e) feasible = lhs[e] >= ga[e];
     if (!feasible) continue;
     if (t > 0) std::rotate(bases.begin(), bases.begin() + static_cast<long>(t), bases.begin() + static_cast<long>(t) + 1);
     return y;
@@ -181,23 +173,16 @@ json inequality_witness(const WrenchData& d, const RVec& a, const Rational& b, I
   if (cache && cache->bases.size() != d.force_controlled.size()) cache->bases.assign(d.force_controlled.size(), {});
   // Twice at most: a cached basis gives a feasible y, optimal by the
   // argument above; should the bound still miss b, the LPs decide.
-  Rational product;
   for (bool use_cache : {cache != nullptr, false}) {
     json ys = json::array();
     Rational bound = dot(a, d.q_known);
     bool from_cache = false;
     for (std::size_t pi = 0; pi < d.force_controlled.size(); ++pi) {
       const auto& fc = d.force_controlled[pi];
-      const std::size_t joints = fc.A.rows, edges = fc.A.cols;
+      const std::size_t joints = fc.A.rows;
       RVec y(joints);
       if (joints > 0) {
-        RVec ga(edges);  // (GC^T a)_e
-        for (std::size_t e = 0; e < edges; ++e)
-          for (std::size_t r = 0; r < fc.GC.rows; ++r)
-            if (sgn(fc.GC(r, e)) != 0 && sgn(a[r]) != 0) {
-              mpq_mul(product.get_mpq_t(), fc.GC(r, e).get_mpq_t(), a[r].get_mpq_t());
-              ga[e] += product;
-            }
+        const RVec ga = transpose_times(fc.GC, a);  // (GC^T a)_e, one per edge
         std::optional<RVec> cached;
         if (use_cache) cached = part_dual_from_cache(fc, ga, cache->bases[pi]);
         if (cached) {

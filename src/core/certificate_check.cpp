@@ -183,20 +183,6 @@ void require_nonnegative(const RVec& v, const std::string& claim, const std::str
 
 using internal::ScaledVector;
 
-RVec transpose_times(const RMat& m, const RVec& x) {  // m^T x
-  RVec out(m.cols);
-  Rational t;  // one product buffer: no temporary per term
-  for (std::size_t r = 0; r < m.rows; ++r) {
-    if (sgn(x[r]) == 0) continue;
-    for (std::size_t c = 0; c < m.cols; ++c) {
-      if (sgn(m(r, c)) == 0) continue;
-      mpq_mul(t.get_mpq_t(), m(r, c).get_mpq_t(), x[r].get_mpq_t());
-      out[c] += t;
-    }
-  }
-  return out;
-}
-
 struct Checker {
   const CertificateReader& rd;
   Model model;

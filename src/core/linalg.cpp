@@ -212,6 +212,21 @@ RVec operator*(const RMat& a, const RVec& x) {
   return y;
 }
 
+RVec transpose_times(const RMat& a, const RVec& x) {
+  if (a.rows != x.size()) throw std::invalid_argument("transposed matrix-vector product: shape mismatch");
+  RVec out(a.cols);
+  Rational t;  // one product buffer: no temporary per term
+  for (std::size_t r = 0; r < a.rows; ++r) {
+    if (sgn(x[r]) == 0) continue;
+    for (std::size_t c = 0; c < a.cols; ++c) {
+      if (sgn(a(r, c)) == 0) continue;
+      mpq_mul(t.get_mpq_t(), a(r, c).get_mpq_t(), x[r].get_mpq_t());
+      out[c] += t;
+    }
+  }
+  return out;
+}
+
 bool is_zero(const RVec& a) {
   for (const auto& x : a)
     if (x != 0) return false;
