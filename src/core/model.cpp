@@ -19,37 +19,45 @@ const char* to_string(PyramidFit f) { return f == PyramidFit::inscribed ? "inscr
 
 namespace {
 
-// a - b and a * b on machine words when the parts fit (the same canonical
+// a - b on machine words when the parts fit (the same canonical
 // values as GMP's; most positions and pyramid edges are short rationals).
 Rational minus(const Rational& a, const Rational& b) {
   Rational r;
   if (!internal::add_small_rational(r, a, b, -1)) r = a - b;
   return r;
 }
-Rational times(const Rational& a, const Rational& b) {
-  Rational r;
-  if (!internal::mul_small_rational(r, a, b)) r = a * b;
-  return r;
-}
-
 }  // namespace
 
 RVec contact_wrench(const Model& m, const RVec& position, const RVec& force) {
   const RVec& o = m.reference_point;
-  if (m.dimension == 2) {
-    const Rational rx = minus(position[0], o[0]), ry = minus(position[1], o[1]);
-    return {force[0], force[1], minus(times(rx, force[1]), times(ry, force[0]))};
+  if (m.dimension != 2 && m.dimension != 3)
+    throw std::logic_error("contact_wrench: model has no geometry (matrix mode)");
+  const std::size_t d = static_cast<std::size_t>(m.dimension);
+  // The lever arm r = position - o (no copy when o is the origin, the usual case).
+  RVec arm;
+  const bool at_origin = is_zero(o);
+  if (!at_origin) {
+    arm.resize(d);
+    for (std::size_t i = 0; i < d; ++i) arm[i] = minus(position[i], o[i]);
   }
-  if (m.dimension == 3) {
-    const RVec r = position - o;
-    return {force[0],
-            force[1],
-            force[2],
-            minus(times(r[1], force[2]), times(r[2], force[1])),
-            minus(times(r[2], force[0]), times(r[0], force[2])),
-            minus(times(r[0], force[1]), times(r[1], force[0]))};
+  const RVec& r = at_origin ? position : arm;
+  // The entries are written in place: a braced list would copy each one.
+  RVec w(d == 2 ? 3 : 6);
+  for (std::size_t i = 0; i < d; ++i) w[i] = force[i];
+  Rational s, t;
+  auto moment = [&](Rational& out, std::size_t a, std::size_t b) {  // r_a f_b - r_b f_a
+    if (!internal::mul_small_rational(s, r[a], force[b])) s = r[a] * force[b];
+    if (!internal::mul_small_rational(t, r[b], force[a])) t = r[b] * force[a];
+    if (!internal::add_small_rational(out, s, t, -1)) out = s - t;
+  };
+  if (d == 2) {
+    moment(w[2], 0, 1);
+  } else {
+    moment(w[3], 1, 2);
+    moment(w[4], 2, 0);
+    moment(w[5], 0, 1);
   }
-  throw std::logic_error("contact_wrench: model has no geometry (matrix mode)");
+  return w;
 }
 
 WrenchData wrench_data(const Model& m) {
@@ -94,6 +102,24 @@ std::optional<RMat> rational_inertia_factor(const Model& model) {
   if (model.inertia_factor) return model.inertia_factor;
   const RMat& M = model.inertia;
   const std::size_t n = M.rows;
+  // A diagonal M (the common case) is its own LDL^T with L = I: K = diag(sqrt M_ii).
+  bool diagonal = true;
+  for (std::size_t i = 0; i < n && diagonal; ++i)
+    for (std::size_t j = 0; j < n && diagonal; ++j) diagonal = i == j || sgn(M(i, j)) == 0;
+  if (diagonal) {
+    RMat K(n, n);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (sgn(M(i, i)) <= 0) return std::nullopt;  // not reached for SPD M
+      if (M(i, i) == 1) {
+        K(i, i) = 1;
+        continue;
+      }
+      auto r = exact_sqrt(M(i, i));
+      if (!r) return std::nullopt;
+      K(i, i) = std::move(*r);
+    }
+    return K;
+  }
   // M = L D L^T (L unit lower triangular); K = sqrt(D) L^T.
   const Ldlt f = ldlt_positive_pivots(M);
   if (f.positive_pivots != n) return std::nullopt;  // not reached for SPD M

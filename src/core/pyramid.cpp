@@ -59,23 +59,30 @@ void dedupe(std::vector<RVec>& edges) {
   edges = std::move(out);
 }
 
-// base + c mu_u + s mu_w for each circle direction (c, s), the products
-// taken in place and the zero terms skipped (the regular s-gon's
-// directions are mostly 0 and +-1).
+// e += c x, with the product skipped for the directions' usual 0 and +-1
+// (the regular s-gon's directions are mostly those).
+void add_scaled(Rational& e, const Rational& c, const Rational& x, Rational& t) {
+  if (sgn(c) == 0 || sgn(x) == 0) return;
+  if (mpq_cmp_si(c.get_mpq_t(), 1, 1) == 0) {
+    mpq_add(e.get_mpq_t(), e.get_mpq_t(), x.get_mpq_t());
+  } else if (mpq_cmp_si(c.get_mpq_t(), -1, 1) == 0) {
+    mpq_sub(e.get_mpq_t(), e.get_mpq_t(), x.get_mpq_t());
+  } else {
+    mpq_mul(t.get_mpq_t(), c.get_mpq_t(), x.get_mpq_t());
+    mpq_add(e.get_mpq_t(), e.get_mpq_t(), t.get_mpq_t());
+  }
+}
+
+// base + c mu_u + s mu_w for each circle direction (c, s).
 void add_edges(const RVec& base, const RVec& mu_u, const RVec& mu_w,
                const std::vector<std::pair<Rational, Rational>>& dirs, std::vector<RVec>& edges) {
   Rational t;
+  edges.reserve(edges.size() + dirs.size());
   for (const auto& [c, sn] : dirs) {
     RVec e = base;
     for (std::size_t i = 0; i < 3; ++i) {
-      if (sgn(c) != 0 && sgn(mu_u[i]) != 0) {
-        mpq_mul(t.get_mpq_t(), c.get_mpq_t(), mu_u[i].get_mpq_t());
-        e[i] += t;
-      }
-      if (sgn(sn) != 0 && sgn(mu_w[i]) != 0) {
-        mpq_mul(t.get_mpq_t(), sn.get_mpq_t(), mu_w[i].get_mpq_t());
-        e[i] += t;
-      }
+      add_scaled(e[i], c, mu_u[i], t);
+      add_scaled(e[i], sn, mu_w[i], t);
     }
     edges.push_back(std::move(e));
   }

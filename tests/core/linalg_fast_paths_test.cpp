@@ -4,6 +4,7 @@
 // sums whose common denominator leaves int64, and long numbers that must take
 // the GMP route.  Every comparison is exact.
 #include "wrenchcert/linalg.h"
+#include "wrenchcert/model.h"
 #include "core/small_int.h"
 
 #include <gtest/gtest.h>
@@ -125,6 +126,44 @@ TEST(LinalgFastPaths, LdltReproducesTheMatrix) {
   indefinite(0, 1) = indefinite(1, 0) = 2;
   indefinite(1, 1) = 3;  // 3 - 4 < 0
   EXPECT_EQ(ldlt_positive_pivots(indefinite).positive_pivots, 1u);
+}
+
+TEST(LinalgFastPaths, InertiaFactorIsTheCholeskyFactor) {
+  // K with K^T K = M, upper triangular with a positive diagonal, is unique
+  // (the Cholesky factor), so the diagonal shortcut and the LDL^T route must
+  // give the same K: both are checked against that characterisation.
+  auto upper_with_positive_diagonal = [](const RMat& K) {
+    for (std::size_t i = 0; i < K.rows; ++i) {
+      if (sgn(K(i, i)) <= 0) return false;
+      for (std::size_t j = 0; j < i; ++j)
+        if (sgn(K(i, j)) != 0) return false;
+    }
+    return true;
+  };
+  Model diag, dense, irrational;
+  diag.inertia = RMat(3, 3);
+  diag.inertia(0, 0) = 1;
+  diag.inertia(1, 1) = Rational(9, 4);
+  diag.inertia(2, 2) = Rational(1, 49);
+  dense.inertia = RMat(2, 2);  // [[4, 2], [2, 5]] = K^T K with K = [[2, 1], [0, 2]]
+  dense.inertia(0, 0) = 4;
+  dense.inertia(0, 1) = dense.inertia(1, 0) = 2;
+  dense.inertia(1, 1) = 5;
+  for (const Model* m : {&diag, &dense}) {
+    auto K = rational_inertia_factor(*m);
+    ASSERT_TRUE(K.has_value());
+    EXPECT_TRUE(upper_with_positive_diagonal(*K));
+    EXPECT_EQ(K->transposed() * *K, m->inertia);
+  }
+  EXPECT_EQ((*rational_inertia_factor(diag))(1, 1), Rational(3, 2));
+  EXPECT_EQ((*rational_inertia_factor(dense))(0, 1), 1);
+  // sqrt(2) is irrational: no rational factor, diagonal or not.
+  irrational.inertia = RMat(2, 2);
+  irrational.inertia(0, 0) = 1;
+  irrational.inertia(1, 1) = 2;
+  EXPECT_FALSE(rational_inertia_factor(irrational).has_value());
+  irrational.inertia(0, 1) = irrational.inertia(1, 0) = Rational(1, 2);  // pivots 1, 7/4
+  EXPECT_FALSE(rational_inertia_factor(irrational).has_value());
 }
 
 TEST(LinalgFastPaths, VectorSumDifferenceAndScalingEqualGmp) {
