@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 using namespace wrenchcert;
@@ -87,6 +88,37 @@ TEST(SmallLp, OptimaEqualTheExactSolverWhenTheBasisOutgrowsInt64) {
   // Entries of about 2^40: 3 x 3 basis minors exceed 2^63, so the basis
   // solve runs on GMP integers (the same proof).
   agree_on_random_programs(1L << 40, 1, 150, 100);
+}
+
+TEST(SmallLp, StartBasesAreOnlyHints) {
+  // A start basis only changes where GLPK begins: a random column set (often
+  // singular or infeasible), a repeated column and an index out of range must
+  // all end at CGAL's optimum, or at "not found", never at another value.
+  std::mt19937 rng(20261220u);
+  int verified = 0;
+  for (int round = 0; round < 200; ++round) {
+    const std::size_t m = 1 + rng() % 6, n = m + 1 + rng() % 8;
+    const RandomLp lp = random_lp(rng, m, n, 9, 4);
+    const Rational expected = cgal_maximum(lp);
+    const std::size_t rows = lp.rows.size();
+    std::vector<std::size_t> cols(n);
+    for (std::size_t j = 0; j < n; ++j) cols[j] = j;
+    std::shuffle(cols.begin(), cols.end(), rng);
+    std::vector<std::vector<std::size_t>> starts{{cols.begin(), cols.begin() + static_cast<long>(rows)}};
+    starts.push_back(std::vector<std::size_t>(rows, cols[0]));
+    starts.push_back(starts[0]);
+    starts.back().back() = n + 3;
+    for (const auto& start : starts) {
+      SmallLp s;
+      ASSERT_TRUE(small_lp_from_rationals(lp.rows, lp.b, lp.c, n, s));
+      s.start_basis = start;
+      if (auto v = small_lp_maximum(s)) {
+        ++verified;
+        EXPECT_EQ(*v, expected) << "round " << round;
+      }
+    }
+  }
+  EXPECT_GE(verified, 480);
 }
 
 TEST(SmallLp, InfeasibleProgramsAreNeverShownFeasible) {

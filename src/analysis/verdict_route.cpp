@@ -90,12 +90,15 @@ bool shown_member(const Multipliers& m, const WrenchData& d, const RVec& target,
 // a float-guided optimum verified in machine integers (small_lp.h), else one
 // verified in GMP rationals (float_guidance.h), else CGAL's exact solver.
 // nullopt: unbounded.
+// `start_basis`: an optional feasible basis for GLPK to start from (small_lp.h).
 std::optional<Rational> lp_maximum(const std::vector<RVec>& rows, const RVec& b, const RVec& c,
-                                   const std::vector<bool>& free) {
+                                   const std::vector<bool>& free, std::vector<std::size_t> start_basis = {}) {
   if (std::find(free.begin(), free.end(), true) == free.end()) {
     SmallLp lp;
-    if (small_lp_from_rationals(rows, b, c, c.size(), lp))
+    if (small_lp_from_rationals(rows, b, c, c.size(), lp)) {
+      lp.start_basis = std::move(start_basis);
       if (auto v = small_lp_maximum(lp)) return v;
+    }
   }
   if (auto v = float_guided_optimum(rows, b, c, free)) return v->value;
   Program p;
@@ -173,7 +176,12 @@ Rational one_norm_distance(const Multipliers& m, const WrenchData& d, const RMat
   }
   RVec c(nv);
   for (std::size_t i = 0; i < n; ++i) c[p0 + i] = c[m0 + i] = -1;
-  auto v = lp_maximum(rows, b, c, std::vector<bool>(nv, false));
+  // x = 0 with p_i or m_i (whose coefficient in row i is positive, resp.
+  // negative) taking up b_i is a feasible basis when there are no part rows.
+  std::vector<std::size_t> start;
+  if (m.part_rows.empty())
+    for (std::size_t i = 0; i < n; ++i) start.push_back(sgn(b[i]) >= 0 ? p0 + i : m0 + i);
+  auto v = lp_maximum(rows, b, c, std::vector<bool>(nv, false), std::move(start));
   for (auto& row : rows) spare.push_back(std::move(row));
   if (!v) internal_error("stability_by_lps", "the 1-norm distance LP is unbounded");
   return -*v;

@@ -64,7 +64,23 @@ bool propose(const SmallLp& lp, bool with_objective, Scratch& s) {
   }
   if (s.ar.size() > 1) glp_load_matrix(p, static_cast<int>(s.ar.size()) - 1, s.ia.data(), s.ja.data(), s.ar.data());
   glp_smcp parm = guidance_simplex_parameters(g);
-  if (simplex_if_in_range(p, parm) != 0 || glp_get_status(p) != GLP_OPT) return false;
+  bool started = false;
+  if (lp.start_basis.size() == lp.rows) {
+    for (int i = 0; i < m; ++i) glp_set_row_stat(p, i + 1, GLP_NS);
+    for (int j = 0; j < nv; ++j) glp_set_col_stat(p, j + 1, GLP_NL);
+    started = true;
+    for (std::size_t j : lp.start_basis) {
+      if (j >= lp.cols || glp_get_col_stat(p, static_cast<int>(j) + 1) == GLP_BS) started = false;
+      else glp_set_col_stat(p, static_cast<int>(j) + 1, GLP_BS);
+    }
+    if (!started) glp_std_basis(p);
+  }
+  int ret = simplex_if_in_range(p, parm);
+  if (started && (ret != 0 || glp_get_status(p) != GLP_OPT) && ret != GLP_EDATA) {  // the hint failed: GLPK's own start
+    glp_std_basis(p);
+    ret = simplex_if_in_range(p, parm);
+  }
+  if (ret != 0 || glp_get_status(p) != GLP_OPT) return false;
   s.basic_cols.clear();
   s.tight_rows.clear();
   for (int j = 0; j < nv; ++j)

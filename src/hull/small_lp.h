@@ -32,6 +32,11 @@ struct SmallLp {
   std::size_t rows = 0, cols = 0;
   std::vector<i64> a, b, c;
   i64 c_scale = 1;
+  /// Optional: `rows` columns forming a basis GLPK starts from (its rows'
+  /// slacks then nonbasic), e.g. a known feasible one, which spares GLPK's
+  /// first phase.  A hint only: GLPK restarts from its own basis if this one
+  /// fails, and whichever basis GLPK ends at is verified exactly.
+  std::vector<std::size_t> start_basis;
 };
 
 /// Scale the rational program (rows of length `cols`) to int64: each column
