@@ -32,7 +32,7 @@ enum class InternalForceHullMethod {
 /// How method 1 (the LP side) decided; every route ends in an exact check.
 enum class InternalForceLpRoute {
   no_columns,          ///< W0 has no column: vacuously never
-  rounded_separator,   ///< never: the rounded unit-sum y separates the columns (checked exactly)
+  rounded_separator,   ///< never: the rounded unit-sum y, perceptron-corrected, separates the columns (checked exactly)
   float_dependency,    ///< may: GLPK's basis, solved exactly, gives k >= 0 with W0 k = 0, 1.k = 1
   float_separator,     ///< never: GLPK's y, rounded and checked exactly
   exact_lp             ///< CGAL's exact LP solver decided

@@ -87,6 +87,15 @@ std::optional<std::vector<Integer>> integer_kernel(std::vector<std::vector<Integ
 /// lcm of all the 1-norms as denominator).
 RVec rounded_unit_sum(const std::vector<RVec>& vectors, long scale = 1024);
 
+/// rounded_unit_sum, then corrected perceptron-style on the rounded vectors
+/// r_j = round(scale v_j / |v_j|_1): while some r_j has y.r_j <= 0 (the first
+/// such j), y += r_j, at most `max_corrections` times.  When the vectors lie
+/// in an open half-space but not well inside, the plain sum can miss while a
+/// few corrections find a separator.  Still only a candidate, deterministic
+/// and defined by exact arithmetic (machine integers; without corrections
+/// when some r_j needs the GMP formula); callers verify y.v > 0 exactly.
+RVec rounded_separator_candidate(const std::vector<RVec>& vectors, int max_corrections, long scale = 1024);
+
 /// Scale v by a positive rational so that its entries are coprime integers
 /// (the canonical representative of the ray through v).  v = 0 stays 0.
 RVec primitive_integer(const RVec& v);

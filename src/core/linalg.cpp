@@ -614,6 +614,44 @@ RVec rounded_unit_sum(const std::vector<RVec>& vectors, long scale) {
   return sum;
 }
 
+RVec rounded_separator_candidate(const std::vector<RVec>& vectors, int max_corrections, long scale) {
+  const std::size_t n = vectors.empty() ? 0 : vectors.front().size();
+  if (max_corrections <= 0 || n == 0 || std::fabs(static_cast<double>(scale)) >= 1e6)
+    return rounded_unit_sum(vectors, scale);
+  // The rounded vectors in machine integers: |entries| <= scale, so y stays
+  // below (count + max_corrections) scale and every y.r_j fits in __int128.
+  thread_local std::vector<std::vector<long>> r;
+  std::size_t count = 0;
+  for (const auto& v : vectors) {
+    if (is_zero(v)) continue;
+    if (r.size() <= count) r.emplace_back();
+    if (v.size() != n || !rounded_unit_entries_from_doubles(v, scale, r[count])) return rounded_unit_sum(vectors, scale);
+    ++count;
+  }
+  r.resize(count);
+  std::vector<long> y(n, 0);
+  for (const auto& rj : r)
+    for (std::size_t k = 0; k < n; ++k) y[k] += rj[k];
+  auto dot_long = [&](const std::vector<long>& a) {
+    __int128 s = 0;
+    for (std::size_t k = 0; k < n; ++k) s += static_cast<__int128>(y[k]) * a[k];
+    return s;
+  };
+  for (int step = 0; step < max_corrections; ++step) {
+    const std::vector<long>* miss = nullptr;
+    for (const auto& rj : r)
+      if (dot_long(rj) <= 0) {
+        miss = &rj;
+        break;
+      }
+    if (!miss) break;
+    for (std::size_t k = 0; k < n; ++k) y[k] += (*miss)[k];
+  }
+  RVec out(n);
+  for (std::size_t k = 0; k < n; ++k) out[k] = y[k];
+  return out;
+}
+
 std::vector<std::string> unit_decimals(const RVec& d, const RMat& metric, int significant) {
   std::vector<std::string> out;
   if (d.empty()) return out;

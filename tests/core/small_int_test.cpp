@@ -315,3 +315,29 @@ TEST(RoundedUnitSum, EqualsTheExactFormula) {
     for (long scale : {1L, 2L, 1024L}) EXPECT_EQ(rounded_unit_sum(vs, scale), exact(vs, scale)) << "trial " << trial;
   }
 }
+
+// The perceptron corrections of rounded_separator_candidate, by hand at
+// scale 4: v1 = (1, 0), v2 = (-3, 1), v3 = (-3, 2) round to r1 = (4, 0),
+// r2 = (-3, 1), r3 = (-2, 2) (4 v3 / 5 = (-2.4, 1.6)).  The plain sum
+// (-1, 3) has y.r1 = -4; then y += r1 -> (3, 3), y.r2 = -6; y += r2 ->
+// (0, 4), y.r1 = 0; y += r1 -> (4, 4), y.r2 = -8; y += r2 -> (1, 5), with
+// y.r = 4, 2, 8 > 0: done, and (1, 5) separates the v exactly (1, 2, 7).
+TEST(RoundedSeparatorCandidate, PerceptronStepsByHand) {
+  const std::vector<RVec> vs{{Rational(1), Rational(0)}, {Rational(-3), Rational(1)}, {Rational(0), Rational(0)},
+                             {Rational(-3), Rational(2)}};
+  EXPECT_EQ(rounded_separator_candidate(vs, 0, 4), (RVec{Rational(-1), Rational(3)}));
+  EXPECT_EQ(rounded_separator_candidate(vs, 0, 4), rounded_unit_sum(vs, 4));
+  EXPECT_EQ(rounded_separator_candidate(vs, 3, 4), (RVec{Rational(4), Rational(4)}));
+  EXPECT_EQ(rounded_separator_candidate(vs, 4, 4), (RVec{Rational(1), Rational(5)}));
+  EXPECT_EQ(rounded_separator_candidate(vs, 100, 4), (RVec{Rational(1), Rational(5)}));  // stops once it separates
+  // v and -v: nothing separates; the corrections stop at their cap.
+  const std::vector<RVec> opposite{{Rational(1), Rational(2)}, {Rational(-1), Rational(-2)}};
+  const RVec y = rounded_separator_candidate(opposite, 50, 1024);
+  EXPECT_FALSE(dot(y, opposite[0]) > 0 && dot(y, opposite[1]) > 0);
+  // An entry beyond double range: the GMP formula, and no corrections.
+  Integer huge;
+  mpz_ui_pow_ui(huge.get_mpz_t(), 10, 400);
+  std::vector<RVec> long_entries = vs;
+  long_entries[0][0] = Rational(huge);
+  EXPECT_EQ(rounded_separator_candidate(long_entries, 10, 4), rounded_unit_sum(long_entries, 4));
+}
