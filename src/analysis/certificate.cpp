@@ -298,13 +298,8 @@ json z1_non_equilibrium(const WrenchData& d, const Polyhedron& P, const Stabilit
   const RMat& K = *r.z1_factor;
   const RMat Kinv = inverse(K);
   // max v s.t. (K^-1 g).s - v >= 0 at points g, (K^-1 r).s >= 0 on rays r, -1 <= s <= 1.
-  std::vector<RVec> generator_rows;  // (K^-1 g, -1 or 0) over (s, v)
-  for (const auto& g : P.generators) {
-    RVec row(n + 1), kg = Kinv * g.w;
-    for (std::size_t i = 0; i < n; ++i) row[i] = kg[i];
-    if (g.is_point) row[n] = -1;
-    generator_rows.push_back(std::move(row));
-  }
+  std::vector<RVec> mapped;  // K^-1 g per generator
+  for (const auto& g : P.generators) mapped.push_back(Kinv * g.w);
   RVec sv(n);
   Rational v;
   // The facet route's dual (analyze_stability), when it gave z1: feasible
@@ -317,9 +312,8 @@ json z1_non_equilibrium(const WrenchData& d, const Polyhedron& P, const Stabilit
     for (const auto& x : Kinv * *r.nearest_point_z1) value += abs(x);
     bool feasible = true;
     for (const auto& x : *r.z1_dual) feasible = feasible && abs(x) <= 1;
-    for (std::size_t j = 0; feasible && j < generator_rows.size(); ++j) {
-      Rational t = 0;
-      for (std::size_t i = 0; i < n; ++i) t += generator_rows[j][i] * (*r.z1_dual)[i];
+    for (std::size_t j = 0; feasible && j < mapped.size(); ++j) {
+      const Rational t = dot(mapped[j], *r.z1_dual);
       feasible = P.generators[j].is_point ? t >= value : sgn(t) >= 0;
     }
     if (feasible) {
@@ -335,6 +329,13 @@ json z1_non_equilibrium(const WrenchData& d, const Polyhedron& P, const Stabilit
   // Variables: s (n, free), v (free), one surplus per generator row, and
   // p_i, m_i >= 0 with s_i + p_i = 1, s_i - m_i = -1.
   if (!have_dual) {
+    std::vector<RVec> generator_rows;  // (K^-1 g, -1 or 0) over (s, v)
+    for (std::size_t j = 0; j < mapped.size(); ++j) {
+      RVec row(n + 1);
+      for (std::size_t i = 0; i < n; ++i) row[i] = mapped[j][i];
+      if (P.generators[j].is_point) row[n] = -1;
+      generator_rows.push_back(std::move(row));
+    }
     const std::size_t G = generator_rows.size(), cols = n + 1 + G + 2 * n;
     std::vector<RVec> rows;
     RVec b;
@@ -378,9 +379,8 @@ json z1_non_equilibrium(const WrenchData& d, const Polyhedron& P, const Stabilit
       v = sol.x[n];
     }
   }
-  RVec a(n);  // a = -K^-T s
-  for (std::size_t c = 0; c < n; ++c)
-    for (std::size_t i = 0; i < n; ++i) a[c] -= Kinv(i, c) * sv[i];
+  RVec a = transpose_times(Kinv, sv);  // a = -K^-T s
+  for (auto& x : a) mpq_neg(x.get_mpq_t(), x.get_mpq_t());
   return json{{"K", exact_matrix(K)},
               {"point", combination(hm, d, *r.nearest_point_z1, false)},
               {"s", exact_vector(sv)},

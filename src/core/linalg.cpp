@@ -44,10 +44,15 @@ RMat RMat::transposed() const {
 RMat operator*(const RMat& a, const RMat& b) {
   if (a.cols != b.rows) throw std::invalid_argument("matrix product: shape mismatch");
   RMat p(a.rows, b.cols);
+  Rational t;  // products in place: no temporaries, zeros of b skipped too
   for (std::size_t i = 0; i < a.rows; ++i)
     for (std::size_t k = 0; k < a.cols; ++k) {
-      if (a(i, k) == 0) continue;
-      for (std::size_t j = 0; j < b.cols; ++j) p(i, j) += a(i, k) * b(k, j);
+      if (sgn(a(i, k)) == 0) continue;
+      for (std::size_t j = 0; j < b.cols; ++j) {
+        if (sgn(b(k, j)) == 0) continue;
+        mpq_mul(t.get_mpq_t(), a(i, k).get_mpq_t(), b(k, j).get_mpq_t());
+        mpq_add(p(i, j).get_mpq_t(), p(i, j).get_mpq_t(), t.get_mpq_t());
+      }
     }
   return p;
 }
@@ -390,6 +395,18 @@ std::optional<RVec> solve(const RMat& a, const RVec& b) {
 RMat inverse(const RMat& a) {
   if (a.rows != a.cols) throw std::domain_error("inverse of a non-square matrix");
   std::size_t n = a.rows;
+  // A diagonal matrix (a diagonal inertia's factor, the common case) inverts entrywise.
+  bool diagonal = true;
+  for (std::size_t i = 0; i < n && diagonal; ++i)
+    for (std::size_t j = 0; j < n && diagonal; ++j) diagonal = i == j || sgn(a(i, j)) == 0;
+  if (diagonal) {
+    RMat inv(n, n);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (sgn(a(i, i)) == 0) throw std::domain_error("inverse of a singular matrix");
+      mpq_inv(inv(i, i).get_mpq_t(), a(i, i).get_mpq_t());
+    }
+    return inv;
+  }
   RMat aug(n, 2 * n);
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = 0; j < n; ++j) aug(i, j) = a(i, j);

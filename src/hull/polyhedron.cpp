@@ -128,7 +128,7 @@ std::vector<RVec> homogenised(const std::vector<Generator>& generators) {
 }
 
 // Stage 3, fast path past the lineality LP: if c = sum of the rays scaled to
-// unit 1-norm has c.r > 0 for every ray (checked exactly), the recession
+// unit 1-norm (perceptron-corrected when it misses) has c.r > 0 for every ray (checked exactly), the recession
 // cone is pointed, there is no lineality, and (c, 1 - min_p c.p) is a
 // slicing functional.  The candidate is rounded to small integers
 // (1024 r / |r|_1 per ray) so that the slice coordinates g / (c.g) stay
@@ -137,7 +137,10 @@ std::optional<RVec> pointed_slicing_candidate(const VRepresentation& v, bool ask
   if (v.rays.empty()) return std::nullopt;
   std::vector<RVec> ray_w;
   for (const auto& r : v.rays) ray_w.push_back(r.w);
-  RVec cx = rounded_unit_sum(ray_w);
+  // Perceptron-corrected (linalg.h), with internal_force's budget: at most 16
+  // corrections per ray and 20 000 dot products.
+  const int corrections = static_cast<int>(std::min<std::size_t>(16 * ray_w.size(), 20000 / ray_w.size()));
+  RVec cx = rounded_separator_candidate(ray_w, corrections);
   bool pointed = true;
   for (const auto& r : v.rays) pointed = pointed && dot(cx, r.w) > 0;
   if (!pointed && ask_glpk) {
