@@ -554,6 +554,43 @@ TEST(FilteredHullModRank, RandomSmallIntegerMatricesEqualRationalRank) {
   }
 }
 
+TEST(FilteredHullModRank, ResiduesEqualTheGmpFormula) {
+  // Each stored row is (num * (l / den)) mod (2^61 - 1), l the lcm of the
+  // row's denominators, floor residues: the machine-word path must give the
+  // formula's residues, at the int64 and uint64 edges and beyond them.
+  const Integer p = (Integer(1) << 61) - 1;
+  auto formula = [&](const RVec& x) {
+    Integer l = 1;
+    for (const auto& q : x) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), q.get_den().get_mpz_t());
+    std::vector<std::uint64_t> row;
+    for (const auto& q : x) {
+      Integer t = q.get_num() * (l / q.get_den()), r;
+      mpz_fdiv_r(r.get_mpz_t(), t.get_mpz_t(), p.get_mpz_t());
+      row.push_back(mpz_get_ui(r.get_mpz_t()));
+    }
+    return row;
+  };
+  auto text = [](const char* s) {
+    Rational q;
+    mpq_set_str(q.get_mpq_t(), s, 10);
+    q.canonicalize();
+    return q;
+  };
+  const std::vector<RVec> rows{
+      {Rational(-1, 4), Rational(1, 2), Rational(0)},
+      {text("-9223372036854775808/3"), text("9223372036854775807/2")},         // int64's ends
+      {text("1/18446744073709551615"), text("-5/18446744073709551615")},       // uint64's largest denominator
+      {text("1/4294967296"), text("1/4294967295")},                             // lcm just below 2^64
+      {text("1/4294967296"), text("1/4294967297")},                             // lcm beyond 2^64: the GMP path
+      {text("9223372036854775808"), Rational(1)},                               // a numerator beyond int64
+      {text("-2305843009213693951"), text("2305843009213693952/7")},            // multiples of p and p + 1
+  };
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    ModVectors h(std::vector<RVec>{rows[i]});
+    EXPECT_EQ(h.v.back(), formula(rows[i])) << "row " << i;
+  }
+}
+
 TEST(FilteredHullModRank, RationalInputsAreScaled) {
   // (1/2, 1/3) = (1/6) (3, 2): parallel -> rank 1.
   ModVectors a({{Rational(1, 2), Rational(1, 3)}, iv({3, 2})});

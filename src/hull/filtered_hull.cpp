@@ -16,6 +16,7 @@ extern "C" {
 }
 
 #include <algorithm>
+#include <numeric>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -274,6 +275,28 @@ std::uint64_t reduce(const Integer& z) {
   return r;
 }
 
+// The row reduce(num * (l / den)) with l the lcm of the denominators, on
+// machine words: the same residues as the GMP formula when every part fits
+// (false otherwise: then the caller runs the formula).
+bool scaled_residues_small(const RVec& x, std::vector<std::uint64_t>& row) {
+  std::uint64_t l = 1;
+  for (const auto& q : x) {
+    if (!mpz_fits_ulong_p(q.get_den_mpz_t())) return false;
+    const std::uint64_t d = mpz_get_ui(q.get_den_mpz_t());
+    const std::uint64_t g = std::gcd(l, d);
+    if (__builtin_mul_overflow(l / g, d, &l)) return false;
+  }
+  row.clear();
+  for (const auto& q : x) {
+    if (!mpz_fits_slong_p(q.get_num_mpz_t())) return false;
+    const __int128 t = static_cast<__int128>(mpz_get_si(q.get_num_mpz_t())) *
+                       static_cast<__int128>(l / mpz_get_ui(q.get_den_mpz_t()));  // |t| < 2^63 * 2^64
+    const __int128 r = t % static_cast<__int128>(kPrime);
+    row.push_back(static_cast<std::uint64_t>(r < 0 ? r + static_cast<__int128>(kPrime) : r));  // floor residue, as mpz_fdiv_ui
+  }
+  return true;
+}
+
 }  // namespace
 
 ModVectors::ModVectors(const std::vector<RVec>& vectors) {
@@ -285,6 +308,12 @@ ModVectors::ModVectors(const std::vector<RVec>& vectors) {
 void ModVectors::add(const RVec& x) {
   if (v.empty()) dim = x.size();
   if (x.size() != dim) internal_error("ModVectors::add", "the vectors' lengths differ");
+  std::vector<std::uint64_t> fast;
+  fast.reserve(dim);
+  if (scaled_residues_small(x, fast)) {
+    v.push_back(std::move(fast));
+    return;
+  }
   Integer l = 1;
   for (const auto& q : x) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), q.get_den().get_mpz_t());
   std::vector<std::uint64_t> row;
