@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <random>
 
 using namespace wrenchcert;
@@ -157,7 +159,9 @@ TEST(FloatGuided, NoSeparatorWhenTheConeIsNotPointed) {
 // on numbers far outside double's comfortable range, instead of returning an
 // error.  glpk_input_in_range (hull/glpk.h) keeps such programs away from it;
 // every caller then takes its exact route.  By hand: 1e150 and 1e-150 are
-// outside [1e-100, 1e100], 1e99 and an infinite bound are not.
+// outside [2^-480, 2^480] (2^480 = 3.1e144), 1e99, 1.5e-101 (a 100-digit
+// family's entries, which an earlier bound of 1e-100 sent to the exact LPs
+// for minutes) and an infinite bound are not.
 TEST(GlpkRange, ProgramsBeyondTheRangeAreNotGivenToGlpk) {
   auto problem = [](double entry, double rhs) {
     GlpkProblem lp = make_glpk_problem();
@@ -172,9 +176,13 @@ TEST(GlpkRange, ProgramsBeyondTheRangeAreNotGivenToGlpk) {
     return lp;
   };
   EXPECT_TRUE(glpk_input_in_range(problem(1e99, 3.0).get()));
+  EXPECT_TRUE(glpk_input_in_range(problem(1.5e-101, 3.0).get()));
+  EXPECT_TRUE(glpk_input_in_range(problem(2.0, 1e101).get()));
+  EXPECT_TRUE(glpk_input_in_range(problem(std::ldexp(1.0, 480), std::ldexp(1.0, -480)).get()));
   EXPECT_FALSE(glpk_input_in_range(problem(1e150, 3.0).get()));
   EXPECT_FALSE(glpk_input_in_range(problem(1e-150, 3.0).get()));
-  EXPECT_FALSE(glpk_input_in_range(problem(2.0, 1e101).get()));
+  EXPECT_FALSE(glpk_input_in_range(problem(std::ldexp(1.0, 481), 3.0).get()));
+  EXPECT_FALSE(glpk_input_in_range(problem(2.0, 1e145).get()));
 }
 
 // A non-equilibrium matrix case with 25-digit numerators over 20-digit

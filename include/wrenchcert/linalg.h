@@ -51,6 +51,9 @@ std::vector<RVec> null_space(RMat a);
 /// A solution of a x = b, or empty optional if the system is inconsistent.
 std::optional<RVec> solve(const RMat& a, const RVec& b);
 /// Inverse of a square nonsingular matrix; throws std::domain_error if singular.
+/// True when every off-diagonal entry is zero (any shape).
+bool is_diagonal(const RMat& a);
+
 RMat inverse(const RMat& a);
 /// Exact determinant (fraction-free elimination would be faster; sizes are tiny).
 Rational determinant(RMat a);

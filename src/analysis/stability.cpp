@@ -63,13 +63,6 @@ Binding z1_binding(const RVec& a, const Model& m, const std::optional<RMat>& k, 
   return b;
 }
 
-bool is_diagonal(const RMat& m) {
-  for (std::size_t i = 0; i < m.rows; ++i)
-    for (std::size_t j = 0; j < m.cols; ++j)
-      if (i != j && m(i, j) != 0) return false;
-  return true;
-}
-
 }  // namespace
 
 // Variables Q (free), lambda (points, sum 1), mu (rays), [s (|.|_1 bounds)].

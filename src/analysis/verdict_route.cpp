@@ -46,24 +46,6 @@ Multipliers multipliers(const WrenchData& d) {
   return m;
 }
 
-bool is_diagonal(const RMat& a) {
-  for (std::size_t i = 0; i < a.rows; ++i)
-    for (std::size_t j = 0; j < a.cols; ++j)
-      if (i != j && a(i, j) != 0) return false;
-  return true;
-}
-
-// K^-1: entrywise for a diagonal K (the factor of a diagonal inertia), else by elimination.
-RMat diagonal_inverse(const RMat& k) {
-  if (!is_diagonal(k)) return inverse(k);
-  RMat inv(k.rows, k.cols);
-  for (std::size_t i = 0; i < k.rows; ++i) {
-    if (sgn(k(i, i)) == 0) throw std::domain_error("inverse of a singular matrix");
-    mpq_inv(inv(i, i).get_mpq_t(), k(i, i).get_mpq_t());
-  }
-  return inv;
-}
-
 // Is `target` in P (homogeneous: in its recession cone)?  True only with a
 // verified float-guided point (W x = target - q_known, A x = tau, x >= 0);
 // false means "not shown this way".
@@ -250,7 +232,7 @@ StabilityResult stability_by_lps(const Model& model, const WrenchData& data, boo
   bool origin_in = false;
   std::optional<Rational> distance;  // min |Kinv Q|_1 over P with K the factor, when computed
   {
-    const RMat kinv = !r.z1_factor ? RMat::identity(n) : diagonal_inverse(*r.z1_factor);
+    const RMat kinv = !r.z1_factor ? RMat::identity(n) : inverse(*r.z1_factor);
     const Rational v = one_norm_distance(m, data, kinv);
     origin_in = v == 0;
     if (r.z1_factor) distance = v;

@@ -392,14 +392,18 @@ std::optional<RVec> solve(const RMat& a, const RVec& b) {
   return x;
 }
 
+bool is_diagonal(const RMat& a) {
+  for (std::size_t i = 0; i < a.rows; ++i)
+    for (std::size_t j = 0; j < a.cols; ++j)
+      if (i != j && sgn(a(i, j)) != 0) return false;
+  return true;
+}
+
 RMat inverse(const RMat& a) {
   if (a.rows != a.cols) throw std::domain_error("inverse of a non-square matrix");
   std::size_t n = a.rows;
   // A diagonal matrix (a diagonal inertia's factor, the common case) inverts entrywise.
-  bool diagonal = true;
-  for (std::size_t i = 0; i < n && diagonal; ++i)
-    for (std::size_t j = 0; j < n && diagonal; ++j) diagonal = i == j || sgn(a(i, j)) == 0;
-  if (diagonal) {
+  if (is_diagonal(a)) {
     RMat inv(n, n);
     for (std::size_t i = 0; i < n; ++i) {
       if (sgn(a(i, i)) == 0) throw std::domain_error("inverse of a singular matrix");

@@ -103,10 +103,7 @@ std::optional<RMat> rational_inertia_factor(const Model& model) {
   const RMat& M = model.inertia;
   const std::size_t n = M.rows;
   // A diagonal M (the common case) is its own LDL^T with L = I: K = diag(sqrt M_ii).
-  bool diagonal = true;
-  for (std::size_t i = 0; i < n && diagonal; ++i)
-    for (std::size_t j = 0; j < n && diagonal; ++j) diagonal = i == j || sgn(M(i, j)) == 0;
-  if (diagonal) {
+  if (is_diagonal(M)) {
     RMat K(n, n);
     for (std::size_t i = 0; i < n; ++i) {
       if (sgn(M(i, i)) <= 0) return std::nullopt;  // not reached for SPD M

@@ -30,9 +30,13 @@ glp_smcp guidance_simplex_parameters(const GlpkProblem& lp) {
 }
 
 namespace {
+// [2^-480, 2^480] (about 1e-144.5 .. 1e144.5): the product of any two such
+// numbers, which GLPK's geometric-mean scaling forms, is a normal double with
+// a margin of 2^62 on either side.
 bool in_range(double v) {
+  static const double lo = std::ldexp(1.0, -480), hi = std::ldexp(1.0, 480);
   const double a = std::fabs(v);
-  return a == 0 || (a >= 1e-100 && a <= 1e100);
+  return a == 0 || (a >= lo && a <= hi);
 }
 }  // namespace
 

@@ -29,10 +29,12 @@ GlpkProblem make_glpk_problem();
 glp_smcp guidance_simplex_parameters(const GlpkProblem& lp);
 
 /// Whether every number of the loaded problem (matrix entries, row and
-/// column bounds, objective) is zero or within [1e-100, 1e100] in
-/// magnitude.  GLPK's simplex can hit an internal assertion on numbers far
-/// outside double's comfortable range, and GLPK then aborts the process;
-/// callers skip GLPK (and go to their exact route) when this is false.
+/// column bounds, objective) is zero or within [2^-480, 2^480] (about
+/// 1e-144 .. 1e144) in magnitude, so that any product of two of them is a
+/// normal double.  GLPK's scaling and simplex can hit an internal assertion
+/// on numbers far outside double's comfortable range, and GLPK then aborts
+/// the process; callers skip GLPK (and go to their exact route) when this is
+/// false.
 bool glpk_input_in_range(glp_prob* lp);
 
 /// glp_simplex(lp, &parm) when glpk_input_in_range(lp), else GLP_EDATA
