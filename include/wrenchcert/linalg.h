@@ -50,10 +50,10 @@ std::size_t rank(RMat a);
 std::vector<RVec> null_space(RMat a);
 /// A solution of a x = b, or empty optional if the system is inconsistent.
 std::optional<RVec> solve(const RMat& a, const RVec& b);
-/// Inverse of a square nonsingular matrix; throws std::domain_error if singular.
 /// True when every off-diagonal entry is zero (any shape).
 bool is_diagonal(const RMat& a);
-
+/// Inverse of a square nonsingular matrix (entrywise when diagonal); throws
+/// std::domain_error if singular.
 RMat inverse(const RMat& a);
 /// Exact determinant (fraction-free elimination would be faster; sizes are tiny).
 Rational determinant(RMat a);
@@ -98,6 +98,11 @@ RVec rounded_unit_sum(const std::vector<RVec>& vectors, long scale = 1024);
 /// and defined by exact arithmetic (machine integers; without corrections
 /// when some r_j needs the GMP formula); callers verify y.v > 0 exactly.
 RVec rounded_separator_candidate(const std::vector<RVec>& vectors, int max_corrections, long scale = 1024);
+
+/// The corrections the callers allow for `count` vectors: 16 per vector, and
+/// at most 20 000 dot products in all (a correction scans the vectors once),
+/// so that vectors nothing separates (force closure) cost little.
+int separator_correction_budget(std::size_t count);
 
 /// Scale v by a positive rational so that its entries are coprime integers
 /// (the canonical representative of the ray through v).  v = 0 stays 0.

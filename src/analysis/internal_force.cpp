@@ -83,10 +83,8 @@ InternalForceResult judge(const Model& model, const WrenchData& data, const Poly
     // is accepted only if it verifies exactly, and then (a) is infeasible by
     // the alternative; otherwise the LPs decide.
     // Perceptron corrections (rounded_separator_candidate) rescue most of
-    // the sums that miss, at most 16 per column and 20 000 dot products in
-    // all: bounded work on force-closure grasps, where nothing separates.
-    const int corrections = static_cast<int>(std::min<std::size_t>(16 * m, 20000 / m));
-    RVec cand = rounded_separator_candidate(pts, corrections);
+    // the sums that miss, with bounded work where nothing separates.
+    RVec cand = rounded_separator_candidate(pts, separator_correction_budget(m));
     bool separates = true;
     for (const auto& c : r.columns) separates = separates && dot(cand, c.wrench) > 0;
     if (separates) {

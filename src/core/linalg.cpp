@@ -2,6 +2,7 @@
 
 #include "core/small_int.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <numeric>
@@ -671,6 +672,10 @@ RVec rounded_separator_candidate(const std::vector<RVec>& vectors, int max_corre
   RVec out(n);
   for (std::size_t k = 0; k < n; ++k) out[k] = y[k];
   return out;
+}
+
+int separator_correction_budget(std::size_t count) {
+  return count == 0 ? 0 : static_cast<int>(std::min<std::size_t>(16 * count, 20000 / count));
 }
 
 std::vector<std::string> unit_decimals(const RVec& d, const RMat& metric, int significant) {

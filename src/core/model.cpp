@@ -107,10 +107,6 @@ std::optional<RMat> rational_inertia_factor(const Model& model) {
     RMat K(n, n);
     for (std::size_t i = 0; i < n; ++i) {
       if (sgn(M(i, i)) <= 0) return std::nullopt;  // not reached for SPD M
-      if (M(i, i) == 1) {
-        K(i, i) = 1;
-        continue;
-      }
       auto r = exact_sqrt(M(i, i));
       if (!r) return std::nullopt;
       K(i, i) = std::move(*r);

@@ -34,7 +34,7 @@ namespace {
 // numbers, which GLPK's geometric-mean scaling forms, is a normal double with
 // a margin of 2^62 on either side.
 bool in_range(double v) {
-  static const double lo = std::ldexp(1.0, -480), hi = std::ldexp(1.0, 480);
+  static const double lo = std::ldexp(1.0, -kGlpkSafeExponent), hi = std::ldexp(1.0, kGlpkSafeExponent);
   const double a = std::fabs(v);
   return a == 0 || (a >= lo && a <= hi);
 }

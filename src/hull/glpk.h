@@ -28,6 +28,9 @@ GlpkProblem make_glpk_problem();
 /// exact route decides instead.
 glp_smcp guidance_simplex_parameters(const GlpkProblem& lp);
 
+/// The binary exponent of GLPK's safe range [2^-k, 2^k] (below).
+inline constexpr int kGlpkSafeExponent = 480;
+
 /// Whether every number of the loaded problem (matrix entries, row and
 /// column bounds, objective) is zero or within [2^-480, 2^480] (about
 /// 1e-144 .. 1e144) in magnitude, so that any product of two of them is a

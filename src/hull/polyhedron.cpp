@@ -137,10 +137,7 @@ std::optional<RVec> pointed_slicing_candidate(const VRepresentation& v, bool ask
   if (v.rays.empty()) return std::nullopt;
   std::vector<RVec> ray_w;
   for (const auto& r : v.rays) ray_w.push_back(r.w);
-  // Perceptron-corrected (linalg.h), with internal_force's budget: at most 16
-  // corrections per ray and 20 000 dot products.
-  const int corrections = static_cast<int>(std::min<std::size_t>(16 * ray_w.size(), 20000 / ray_w.size()));
-  RVec cx = rounded_separator_candidate(ray_w, corrections);
+  RVec cx = rounded_separator_candidate(ray_w, separator_correction_budget(ray_w.size()));
   bool pointed = true;
   for (const auto& r : v.rays) pointed = pointed && dot(cx, r.w) > 0;
   if (!pointed && ask_glpk) {

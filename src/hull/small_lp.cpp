@@ -4,6 +4,8 @@
 
 #include <cstdint>
 #include <numeric>
+#include <utility>
+#include <vector>
 
 namespace wrenchcert::internal {
 
@@ -26,6 +28,7 @@ struct Scratch {
   std::vector<i64> m, xn, yn;
   std::vector<Integer> big, xb, yb;  // the GMP path
   std::vector<i64> col_l, col_g, c_num, c_den;  // the column scaling
+  std::vector<char> start;                      // the start basis's columns
   Integer dx, dy, acc, t;
 };
 Scratch& scratch() {
@@ -64,16 +67,13 @@ bool propose(const SmallLp& lp, bool with_objective, Scratch& s) {
   }
   if (s.ar.size() > 1) glp_load_matrix(p, static_cast<int>(s.ar.size()) - 1, s.ia.data(), s.ja.data(), s.ar.data());
   glp_smcp parm = guidance_simplex_parameters(g);
-  bool started = false;
-  if (lp.start_basis.size() == lp.rows) {
+  // The hint is used only if it names `rows` distinct columns.
+  bool started = lp.start_basis.size() == lp.rows;
+  if (started) s.start.assign(lp.cols, 0);
+  for (std::size_t j : lp.start_basis) started = started && j < lp.cols && !std::exchange(s.start[j], 1);
+  if (started) {
     for (int i = 0; i < m; ++i) glp_set_row_stat(p, i + 1, GLP_NS);
-    for (int j = 0; j < nv; ++j) glp_set_col_stat(p, j + 1, GLP_NL);
-    started = true;
-    for (std::size_t j : lp.start_basis) {
-      if (j >= lp.cols || glp_get_col_stat(p, static_cast<int>(j) + 1) == GLP_BS) started = false;
-      else glp_set_col_stat(p, static_cast<int>(j) + 1, GLP_BS);
-    }
-    if (!started) glp_std_basis(p);
+    for (int j = 0; j < nv; ++j) glp_set_col_stat(p, j + 1, s.start[static_cast<std::size_t>(j)] ? GLP_BS : GLP_NL);
   }
   int ret = simplex_if_in_range(p, parm);
   if (started && (ret != 0 || glp_get_status(p) != GLP_OPT) && ret != GLP_EDATA) {  // the hint failed: GLPK's own start

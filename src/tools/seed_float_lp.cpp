@@ -8,6 +8,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <string>
 
 namespace wrenchcert::internal {
 
@@ -109,7 +110,8 @@ struct LpBuilder {
     r.glpk_return = simplex_if_in_range(lp.get(), parm);
     if (r.glpk_return == GLP_EDATA) {  // GLPK could abort on it: reported as its failure
       r.status = FloatStatus::failed;
-      r.note = "numbers beyond GLPK's safe range (|x| outside [1e-100, 1e100]): not solved";
+      r.note = "numbers beyond GLPK's safe range (|x| outside [2^-" + std::to_string(kGlpkSafeExponent) + ", 2^" +
+               std::to_string(kGlpkSafeExponent) + "]): not solved";
       return r;
     }
     r.glpk_status = glp_get_status(lp.get());
